@@ -1,0 +1,20 @@
+#pragma once
+
+#include <QString>
+#include <QStringList>
+
+#include <optional>
+
+namespace zmp::app {
+
+/// What the console was asked to do on its command line.
+struct ConsoleOptions {
+    bool showHelp = false;
+    bool showVersion = false;
+};
+
+/// Parses zmp-console's command line. On a usage error, returns nullopt and sets *error.
+std::optional<ConsoleOptions> parseConsoleOptions(const QStringList& arguments, QString* error,
+                                                  QString* helpText);
+
+} // namespace zmp::app

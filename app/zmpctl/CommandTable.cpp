@@ -1,0 +1,16 @@
+#include "Command.h"
+
+#include <array>
+
+namespace zmp::cli {
+
+int runInfo(const QStringList& arguments);
+
+std::span<const Command> commands() {
+    static const std::array table{
+        Command{"info", "Versions of zmpctl and of the libraries it runs on.", &runInfo},
+    };
+    return table;
+}
+
+} // namespace zmp::cli

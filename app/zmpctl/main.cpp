@@ -1,0 +1,67 @@
+// zmpctl: the console's core from the command line, for scripts and for tests.
+#include "Command.h"
+
+#include "core/Version.h"
+
+#include <QCoreApplication>
+
+#include <cstdio>
+#include <cstring>
+#include <exception>
+
+namespace {
+
+void printUsage(std::FILE* out) {
+    std::fprintf(out, "Usage: zmpctl <command> [options]\n       zmpctl --version | --help\n"
+                      "       zmpctl <command> --help\n\nCommands:\n");
+    for (const auto& command : zmp::cli::commands()) {
+        std::fprintf(out, "  %-12s %s\n", command.name, command.summary);
+    }
+    std::fprintf(out, "\nExit codes: 0 done, 1 internal failure, 2 usage or bad input, "
+                      "3 the robot fell, 4 link lost, 5 file error.\n");
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    QCoreApplication app(argc, argv);
+    QCoreApplication::setApplicationName(QStringLiteral("zmpctl"));
+    QCoreApplication::setApplicationVersion(QString::fromUtf8(zmp::kVersion));
+    QCoreApplication::setOrganizationName(QString::fromUtf8(zmp::kOrganisation));
+
+    QStringList arguments = QCoreApplication::arguments();
+    arguments.removeFirst();
+    if (arguments.isEmpty()) {
+        printUsage(stderr);
+        return zmp::cli::BadInput;
+    }
+    const QString first = arguments.first();
+    if (first == QLatin1String("--version") || first == QLatin1String("-v")) {
+        std::printf("zmpctl %s\n", zmp::kVersion);
+        return zmp::cli::Ok;
+    }
+    if (first == QLatin1String("--help") || first == QLatin1String("-h") ||
+        first == QLatin1String("help")) {
+        printUsage(stdout);
+        return zmp::cli::Ok;
+    }
+    for (const auto& command : zmp::cli::commands()) {
+        if (first == QLatin1String(command.name)) {
+            try {
+                return command.run(arguments);
+            } catch (const zmp::cli::UsageError& e) {
+                std::fprintf(stderr, "zmpctl %s: %s\n", command.name, e.what());
+                return zmp::cli::BadInput;
+            } catch (const zmp::cli::IoFailure& e) {
+                std::fprintf(stderr, "zmpctl %s: %s\n", command.name, e.what());
+                return zmp::cli::IoError;
+            } catch (const std::exception& e) {
+                std::fprintf(stderr, "zmpctl %s: internal error: %s\n", command.name, e.what());
+                return zmp::cli::Failure;
+            }
+        }
+    }
+    std::fprintf(stderr, "zmpctl: unknown command '%s'. Run 'zmpctl --help' for the commands.\n",
+                 qPrintable(first));
+    return zmp::cli::BadInput;
+}

@@ -1,0 +1,21 @@
+# Finds libsvm (Debian: libsvm-dev). Defines LibSVM::LibSVM and LibSVM_VERSION.
+find_path(LibSVM_INCLUDE_DIR NAMES svm.h PATH_SUFFIXES libsvm)
+find_library(LibSVM_LIBRARY NAMES svm)
+if(LibSVM_INCLUDE_DIR AND EXISTS "${LibSVM_INCLUDE_DIR}/svm.h")
+  file(STRINGS "${LibSVM_INCLUDE_DIR}/svm.h" _svm_version REGEX "^#define LIBSVM_VERSION [0-9]+")
+  string(REGEX MATCH "[0-9]+" _svm_version "${_svm_version}")
+  if(_svm_version)
+    math(EXPR _major "${_svm_version} / 100")
+    math(EXPR _minor "${_svm_version} % 100")
+    set(LibSVM_VERSION "${_major}.${_minor}")
+  endif()
+endif()
+include(FindPackageHandleStandardArgs)
+find_package_handle_standard_args(LibSVM
+  REQUIRED_VARS LibSVM_LIBRARY LibSVM_INCLUDE_DIR VERSION_VAR LibSVM_VERSION)
+if(LibSVM_FOUND AND NOT TARGET LibSVM::LibSVM)
+  add_library(LibSVM::LibSVM UNKNOWN IMPORTED)
+  set_target_properties(LibSVM::LibSVM PROPERTIES
+    IMPORTED_LOCATION "${LibSVM_LIBRARY}" INTERFACE_INCLUDE_DIRECTORIES "${LibSVM_INCLUDE_DIR}")
+endif()
+mark_as_advanced(LibSVM_INCLUDE_DIR LibSVM_LIBRARY)

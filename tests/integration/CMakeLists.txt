@@ -1,0 +1,4 @@
+# Integration tests: real executables, real pseudo-terminals, the real simulator.
+zmp_add_test(tst_zmpctl_cli SOURCES tst_ZmpctlCli.cpp LABEL integration LIBS zmp_version)
+target_compile_definitions(tst_zmpctl_cli PRIVATE ZMPCTL_PATH="$<TARGET_FILE:zmpctl>")
+add_dependencies(tst_zmpctl_cli zmpctl)

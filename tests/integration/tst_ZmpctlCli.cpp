@@ -1,0 +1,86 @@
+// zmpctl's contract with scripts: its version, its help, and its exit codes on usage errors.
+#include "core/Version.h"
+
+#include <QProcess>
+#include <QtTest>
+
+namespace {
+
+struct Run {
+    int exitCode;
+    QString out;
+    QString err;
+};
+
+Run zmpctl(const QStringList& arguments) {
+    QProcess process;
+    process.start(QStringLiteral(ZMPCTL_PATH), arguments);
+    if (!process.waitForFinished(20000)) {
+        process.kill();
+        return {-1, {}, QStringLiteral("timed out")};
+    }
+    return {process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -2,
+            QString::fromUtf8(process.readAllStandardOutput()),
+            QString::fromUtf8(process.readAllStandardError())};
+}
+
+} // namespace
+
+class TestZmpctlCli : public QObject {
+    Q_OBJECT
+private slots:
+    void versionPrintsTheProjectVersion() {
+        const Run r = zmpctl({"--version"});
+        QCOMPARE(r.exitCode, 0);
+        QCOMPARE(r.out.trimmed(), QStringLiteral("zmpctl %1").arg(zmp::kVersion));
+    }
+
+    void helpListsTheCommands() {
+        const Run r = zmpctl({"--help"});
+        QCOMPARE(r.exitCode, 0);
+        QVERIFY(r.out.contains(QStringLiteral("Usage: zmpctl")));
+        QVERIFY(r.out.contains(QStringLiteral("info")));
+    }
+
+    void noArgumentsIsAUsageError() {
+        const Run r = zmpctl({});
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY(r.err.contains(QStringLiteral("Usage: zmpctl")));
+    }
+
+    void unknownCommandIsAUsageError() {
+        const Run r = zmpctl({"frobnicate"});
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY2(r.err.contains(QStringLiteral("unknown command 'frobnicate'")), qPrintable(r.err));
+        QVERIFY(r.out.isEmpty());
+    }
+
+    void unknownOptionIsAUsageError() {
+        const Run r = zmpctl({"info", "--no-such-option"});
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY2(r.err.contains(QStringLiteral("no-such-option")), qPrintable(r.err));
+    }
+
+    void strayArgumentIsAUsageError() {
+        const Run r = zmpctl({"info", "extra"});
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY2(r.err.contains(QStringLiteral("unexpected argument 'extra'")), qPrintable(r.err));
+    }
+
+    void infoJsonNamesTheVersion() {
+        const Run r = zmpctl({"info", "--json"});
+        QCOMPARE(r.exitCode, 0);
+        const QJsonObject o = QJsonDocument::fromJson(r.out.toUtf8()).object();
+        QCOMPARE(o.value(QStringLiteral("zmp")).toString(), QString::fromUtf8(zmp::kVersion));
+        QVERIFY(o.value(QStringLiteral("mujoco")).toString().startsWith(QStringLiteral("2.")));
+    }
+
+    void subcommandHelpExitsZero() {
+        const Run r = zmpctl({"info", "--help"});
+        QCOMPARE(r.exitCode, 0);
+        QVERIFY(r.out.contains(QStringLiteral("zmpctl info")));
+    }
+};
+
+QTEST_MAIN(TestZmpctlCli)
+#include "tst_ZmpctlCli.moc"

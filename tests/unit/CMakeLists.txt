@@ -1,0 +1,1 @@
+# Unit tests: one suite per core folder, no processes, no devices.
