@@ -2,3 +2,4 @@
 add_subdirectory(unit)
 add_subdirectory(integration)
 add_subdirectory(gui)
+add_subdirectory(bench)

@@ -1,0 +1,1 @@
+# Benchmarks (Google Benchmark): built into <build>/bench/, run by scripts/bench.
