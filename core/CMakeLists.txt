@@ -5,3 +5,9 @@
 configure_file(Version.h.in "${CMAKE_CURRENT_BINARY_DIR}/generated/core/Version.h" @ONLY)
 add_library(zmp_version INTERFACE)
 target_include_directories(zmp_version INTERFACE "${CMAKE_CURRENT_BINARY_DIR}/generated")
+
+# The record types every part shares (the session library proper is in session/).
+add_library(zmp_session_types INTERFACE)
+target_include_directories(zmp_session_types INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}")
+
+add_subdirectory(loop)

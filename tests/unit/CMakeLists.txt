@@ -1,1 +1,4 @@
 # Unit tests: one suite per core folder, no processes, no devices.
+zmp_add_test(tst_sample_ring SOURCES tst_SampleRing.cpp LABEL unit LIBS zmp_loop)
+zmp_add_test(tst_loop_state_machine SOURCES tst_LoopStateMachine.cpp LABEL unit LIBS zmp_loop)
+zmp_add_test(tst_parameters SOURCES tst_Parameters.cpp LABEL unit LIBS zmp_loop)

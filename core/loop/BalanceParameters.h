@@ -1,0 +1,32 @@
+#pragma once
+
+#include "loop/ParameterSet.h"
+
+#include <memory>
+
+namespace zmp::loop {
+
+/// The parameters an operator tunes while the robot walks (the GUI's editors and zmpctl walk's
+/// options): the reference and its α and H, the gait's step length and swing time, the
+/// controller and its filter. Defaults are the paper's robot (Table 1, eq. 11, Fig. 3).
+std::shared_ptr<const ParameterModel> makeBalanceParameterModel();
+
+/// Names, so that callers do not spell them twice.
+namespace param {
+inline constexpr const char* kReference = "reference";
+inline constexpr const char* kAlpha = "alpha";
+inline constexpr const char* kHMode = "h-mode";
+inline constexpr const char* kH = "h";
+inline constexpr const char* kHSlope = "h-slope";
+inline constexpr const char* kHIntercept = "h-intercept";
+inline constexpr const char* kStepLength = "step-length";
+inline constexpr const char* kSwingTime = "swing-time";
+inline constexpr const char* kDsp = "dsp";
+inline constexpr const char* kOmega = "omega";
+inline constexpr const char* kController = "controller";
+inline constexpr const char* kKp = "kp";
+inline constexpr const char* kKd = "kd";
+inline constexpr const char* kFilterCutoff = "filter-cutoff";
+} // namespace param
+
+} // namespace zmp::loop

@@ -1,0 +1,146 @@
+#include "loop/ParameterSet.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+namespace zmp::loop {
+
+namespace {
+
+// Full precision for JSON (a value read back is the value written); short for messages.
+std::string formatNumber(double v, int digits = 17) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.*g", digits, v);
+    return buffer;
+}
+
+} // namespace
+
+ParameterModel::ParameterModel(std::vector<ParameterSpec> specs)
+    : specs_(std::move(specs)) {
+    for (std::size_t i = 0; i < specs_.size(); ++i) {
+        const auto& s = specs_[i];
+        if (s.isChoice()) {
+            specs_[i].min = 0;
+            specs_[i].max = static_cast<double>(s.choices.size() - 1);
+            specs_[i].decimals = 0;
+        }
+        if (!(specs_[i].min <= specs_[i].defaultValue && specs_[i].defaultValue <= specs_[i].max)) {
+            throw ParameterError("parameter '" + s.name + "': default outside its range");
+        }
+        for (std::size_t j = 0; j < i; ++j) {
+            if (specs_[j].name == s.name) {
+                throw ParameterError("parameter '" + s.name + "' is defined twice");
+            }
+        }
+    }
+}
+
+std::optional<std::size_t> ParameterModel::find(const std::string& name) const {
+    for (std::size_t i = 0; i < specs_.size(); ++i) {
+        if (specs_[i].name == name) {
+            return i;
+        }
+    }
+    return std::nullopt;
+}
+
+std::size_t ParameterModel::indexOf(const std::string& name) const {
+    if (auto i = find(name)) {
+        return *i;
+    }
+    throw ParameterError("unknown parameter '" + name + "'");
+}
+
+void ParameterModel::check(std::size_t index, double value) const {
+    const auto& s = specs_.at(index);
+    if (!std::isfinite(value)) {
+        throw ParameterError(s.name + ": not a finite number");
+    }
+    if (value < s.min || value > s.max) {
+        std::ostringstream message;
+        message << s.name << ": " << formatNumber(value, 10) << " is out of range ["
+                << formatNumber(s.min, 10) << ", " << formatNumber(s.max, 10) << "]"
+                << (s.unit.empty() ? "" : " " + s.unit);
+        throw ParameterError(message.str());
+    }
+    if (s.isChoice() && value != std::floor(value)) {
+        throw ParameterError(s.name + ": a choice takes a whole index");
+    }
+}
+
+ParameterSet::ParameterSet(std::shared_ptr<const ParameterModel> model, std::vector<double> values,
+                           std::uint32_t version)
+    : model_(std::move(model))
+    , values_(std::move(values))
+    , version_(version) {}
+
+ParameterSet ParameterSet::defaults(std::shared_ptr<const ParameterModel> model) {
+    std::vector<double> values;
+    values.reserve(model->specs().size());
+    for (const auto& s : model->specs()) {
+        values.push_back(s.defaultValue);
+    }
+    return ParameterSet(std::move(model), std::move(values), 1);
+}
+
+ParameterSet ParameterSet::with(const std::string& name, double value) const {
+    const std::size_t i = model_->indexOf(name);
+    model_->check(i, value);
+    std::vector<double> values = values_;
+    values[i] = value;
+    return ParameterSet(model_, std::move(values), version_ + 1);
+}
+
+ParameterSet ParameterSet::withChoice(const std::string& name, const std::string& choice) const {
+    const std::size_t i = model_->indexOf(name);
+    const auto& choices = model_->specs()[i].choices;
+    const auto it = std::find(choices.begin(), choices.end(), choice);
+    if (it == choices.end()) {
+        std::string list;
+        for (const auto& c : choices) {
+            list += (list.empty() ? "" : ", ") + c;
+        }
+        throw ParameterError(name + ": '" + choice + "' is not one of " + list);
+    }
+    return with(name, static_cast<double>(it - choices.begin()));
+}
+
+double ParameterSet::value(const std::string& name) const {
+    return values_[model_->indexOf(name)];
+}
+
+const std::string& ParameterSet::choice(const std::string& name) const {
+    const std::size_t i = model_->indexOf(name);
+    const auto& s = model_->specs()[i];
+    if (!s.isChoice()) {
+        throw ParameterError(name + ": not a choice");
+    }
+    return s.choices.at(static_cast<std::size_t>(values_[i]));
+}
+
+std::vector<std::size_t> ParameterSet::differences(const ParameterSet& other) const {
+    std::vector<std::size_t> changed;
+    for (std::size_t i = 0; i < values_.size() && i < other.values_.size(); ++i) {
+        if (values_[i] != other.values_[i]) {
+            changed.push_back(i);
+        }
+    }
+    return changed;
+}
+
+std::string ParameterSet::toJson() const {
+    std::string json = "{";
+    const auto specs = model_->specs();
+    for (std::size_t i = 0; i < specs.size(); ++i) {
+        json += (i ? "," : "") + std::string("\"") + specs[i].name + "\":";
+        json += specs[i].isChoice()
+                    ? "\"" + specs[i].choices.at(static_cast<std::size_t>(values_[i])) + "\""
+                    : formatNumber(values_[i]);
+    }
+    return json + "}";
+}
+
+} // namespace zmp::loop
