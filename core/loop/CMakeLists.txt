@@ -1,5 +1,10 @@
-#core / loop : the balance loop in its worker thread, its state machine and its parameters.
-zmp_add_library(
-    zmp_loop SOURCES ActiveParameters.cpp ActiveParameters.h BalanceParameters.cpp BalanceParameters
-        .h LoopStateMachine.cpp LoopStateMachine.h ParameterExchange.h ParameterSet.cpp ParameterSet
-        .h ParameterSpec.h SampleRing.h PUBLIC_LIBS zmp_session_types Qt6::Core)
+# core/loop: the balance loop in its worker thread, its state machine and its parameters.
+zmp_add_library(zmp_loop
+  SOURCES
+    ActiveParameters.cpp ActiveParameters.h
+    BalanceParameters.cpp BalanceParameters.h
+    LoopStateMachine.cpp LoopStateMachine.h
+    ParameterExchange.h
+    ParameterSet.cpp ParameterSet.h ParameterSpec.h
+    SampleRing.h
+  PUBLIC_LIBS zmp_session_types Qt6::Core)
