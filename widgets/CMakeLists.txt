@@ -2,4 +2,9 @@
 zmp_add_library(zmp_widgets
   SOURCES
     AboutDialog.cpp AboutDialog.h
-  PUBLIC_LIBS Qt6::Widgets Qwt::Qwt zmp_version)
+    Channel.cpp Channel.h
+    ChannelSeries.cpp ChannelSeries.h
+    LivePlots.cpp LivePlots.h
+    ParameterPanel.cpp ParameterPanel.h
+    SampleHistory.cpp SampleHistory.h
+  PUBLIC_LIBS Qt6::Widgets Qwt::Qwt zmp_version zmp_loop)

@@ -72,4 +72,7 @@ private:
     std::uint32_t version_ = 1;
 };
 
+/// How sets travel between threads and through Qt signals.
+using ParameterSetPtr = std::shared_ptr<const ParameterSet>;
+
 } // namespace zmp::loop
