@@ -11,3 +11,4 @@ add_library(zmp_session_types INTERFACE)
 target_include_directories(zmp_session_types INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}")
 
 add_subdirectory(loop)
+add_subdirectory(robot)

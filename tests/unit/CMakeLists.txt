@@ -2,3 +2,5 @@
 zmp_add_test(tst_sample_ring SOURCES tst_SampleRing.cpp LABEL unit LIBS zmp_loop)
 zmp_add_test(tst_loop_state_machine SOURCES tst_LoopStateMachine.cpp LABEL unit LIBS zmp_loop)
 zmp_add_test(tst_parameters SOURCES tst_Parameters.cpp LABEL unit LIBS zmp_loop)
+zmp_add_test(tst_robot_description SOURCES tst_RobotDescription.cpp LABEL unit
+  LIBS zmp_robot nlohmann_json::nlohmann_json)
