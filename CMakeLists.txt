@@ -32,6 +32,7 @@ set(CMAKE_AUTORCC ON)
 
 enable_testing()
 
+add_subdirectory(firmware)
 add_subdirectory(core)
 add_subdirectory(widgets)
 add_subdirectory(app)

@@ -1,0 +1,29 @@
+#include "link/Decoder.h"
+
+#include "link/WireConversion.h"
+
+namespace zmp::link {
+
+Decoder::Decoder() {
+    zmp_decoder_init(&state_);
+}
+
+std::optional<Frame> Decoder::push(std::uint8_t byte) {
+    zmp_message message;
+    if (zmp_decoder_feed(&state_, byte, &message) != ZMP_DECODE_MESSAGE) {
+        return std::nullopt;
+    }
+    return wire::fromWire(message);
+}
+
+void Decoder::resynchronise() {
+    zmp_decoder_resync(&state_);
+}
+
+DecoderStats Decoder::stats() const {
+    const zmp_decoder_stats& s = state_.stats;
+    return {s.bytes,         s.frames,  s.crc_failures,    s.framing_errors, s.malformed,
+            s.unknown_types, s.resyncs, s.bytes_discarded, s.seq_gaps,       s.seq_rewinds};
+}
+
+} // namespace zmp::link
