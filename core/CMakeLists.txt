@@ -12,3 +12,4 @@ target_include_directories(zmp_session_types INTERFACE "${CMAKE_CURRENT_SOURCE_D
 
 add_subdirectory(loop)
 add_subdirectory(robot)
+add_subdirectory(link)

@@ -4,3 +4,4 @@ zmp_add_test(tst_loop_state_machine SOURCES tst_LoopStateMachine.cpp LABEL unit 
 zmp_add_test(tst_parameters SOURCES tst_Parameters.cpp LABEL unit LIBS zmp_loop)
 zmp_add_test(tst_robot_description SOURCES tst_RobotDescription.cpp LABEL unit
   LIBS zmp_robot nlohmann_json::nlohmann_json)
+zmp_add_test(tst_link_codec SOURCES tst_LinkCodec.cpp LABEL unit LIBS zmp_link_codec)
