@@ -6,3 +6,4 @@ configure_file(Version.h.in "${CMAKE_CURRENT_BINARY_DIR}/generated/core/Version.
 add_library(zmp_version INTERFACE)
 target_include_directories(zmp_version INTERFACE "${CMAKE_CURRENT_BINARY_DIR}/generated")
 add_subdirectory(robot)
+add_subdirectory(signal)

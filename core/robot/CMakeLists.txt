@@ -14,6 +14,11 @@ zmp_add_library(zmp_robot
     DescriptionError.cpp DescriptionError.h
     JsonCursor.cpp JsonCursor.h
     DescriptionLoader.cpp DescriptionLoader.h
+    Planar.h
+    Kinematics.cpp Kinematics.h
+    LegInverseKinematics.cpp LegInverseKinematics.h
+    ForceCalibration.cpp ForceCalibration.h
+    CenterOfPressure.cpp CenterOfPressure.h
     "${CMAKE_CURRENT_BINARY_DIR}/PaperRobotJson.cpp"
   PUBLIC_LIBS Eigen3::Eigen
   PRIVATE_LIBS nlohmann_json::nlohmann_json)
