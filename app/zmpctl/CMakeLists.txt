@@ -8,4 +8,7 @@ add_executable(zmpctl
 target_include_directories(zmpctl PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(zmpctl PRIVATE Qt6::Core zmp_version Eigen3::Eigen LibSVM::LibSVM SQLite::SQLite3 mujoco::mujoco)
 zmp_warnings(zmpctl)
+# reference, estimate, hlaw (issue 3)
+target_sources(zmpctl PRIVATE ReferenceCommand.cpp EstimateCommand.cpp HlawCommand.cpp)
+target_link_libraries(zmpctl PRIVATE zmp_gait zmp_estimation)
 install(TARGETS zmpctl RUNTIME DESTINATION bin)

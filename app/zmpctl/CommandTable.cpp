@@ -5,10 +5,18 @@
 namespace zmp::cli {
 
 int runInfo(const QStringList& arguments);
+int runReference(const QStringList& arguments);
+int runEstimate(const QStringList& arguments);
+int runHlaw(const QStringList& arguments);
 
 std::span<const Command> commands() {
     static const std::array table{
         Command{"info", "Versions of zmpctl and of the libraries it runs on.", &runInfo},
+        Command{"reference", "X_ZMP and X_CoM references (fixed, kurt, shifted, proposed) as CSV.",
+                &runReference},
+        Command{"estimate", "alpha_e and H_e (eqs. 9-10) from a walk's swing-phase ZMP.",
+                &runEstimate},
+        Command{"hlaw", "The H law's line fitted to measured (T_s, H_e) points.", &runHlaw},
     };
     return table;
 }

@@ -1,1 +1,2 @@
 # Benchmarks (Google Benchmark): built into <build>/bench/, run by scripts/bench.
+zmp_add_benchmark(bench_reference SOURCES bench_reference.cpp LIBS zmp_gait Eigen3::Eigen)

@@ -1,0 +1,14 @@
+# zmp_gait: the X_ZMP / X_CoM references (eqs. 2, 4-5, 7-8), the H law (eq. 11) and the gait
+# timing. Plain C++20, no Qt.
+zmp_add_library(zmp_gait SOURCES
+  ClosedFormReference.cpp ClosedFormReference.h
+  GaitClock.cpp GaitClock.h
+  HLaw.cpp HLaw.h
+  ParameterCheck.cpp ParameterCheck.h
+  Reference.cpp Reference.h
+  ReferenceKind.cpp ReferenceKind.h
+  ReferenceParameters.cpp ReferenceParameters.h
+  ReferenceShape.cpp ReferenceShape.h
+  SeriesReference.cpp SeriesReference.h)
+# No Qt here: keep CMake's global AUTOMOC away.
+set_target_properties(zmp_gait PROPERTIES AUTOMOC OFF)
