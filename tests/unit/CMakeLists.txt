@@ -8,3 +8,9 @@ zmp_add_test(tst_link_codec SOURCES tst_LinkCodec.cpp LABEL unit LIBS zmp_link_c
 zmp_add_test(tst_robot_kinematics SOURCES tst_Kinematics.cpp LABEL unit LIBS zmp_robot)
 zmp_add_test(tst_robot_cop SOURCES tst_CenterOfPressure.cpp LABEL unit LIBS zmp_robot)
 zmp_add_test(tst_signal_butterworth SOURCES tst_Butterworth.cpp LABEL unit LIBS zmp_signal)
+zmp_add_test(tst_gait_reference SOURCES tst_GaitReference.cpp tst_ReferenceOracle.h LABEL unit
+  LIBS zmp_gait Eigen3::Eigen)
+zmp_add_test(tst_gait_clock SOURCES tst_GaitClock.cpp LABEL unit LIBS zmp_gait)
+zmp_add_test(tst_gait_parameters SOURCES tst_GaitParameters.cpp LABEL unit LIBS zmp_gait)
+zmp_add_test(tst_estimation SOURCES tst_Estimation.cpp tst_ReferenceOracle.h LABEL unit
+  LIBS zmp_estimation Eigen3::Eigen)
