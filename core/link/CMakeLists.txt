@@ -1,10 +1,31 @@
 # core/link: the console's side of the wire protocol (docs/protocol.md).
 # zmp_link_codec: the thin C++ face of firmware/'s C99 codec (messages in SI units, encoder,
-# decoder); plain C++20 without Qt, so the simulator and tools can use it as the console does.
+# decoder) and the robot side's rules (RobotEndpoint); plain C++20 without Qt, so the simulator
+# and tools can use it as the console does.
 zmp_add_library(zmp_link_codec
   SOURCES
     Messages.h
     WireConversion.h WireConversion.cpp
     Encoder.h Encoder.cpp
     Decoder.h Decoder.cpp
+    RobotEndpoint.h RobotEndpoint.cpp
   PUBLIC_LIBS zmp_firmware)
+
+# zmp_link: transports (serial, TCP, in-process) and the Link on top of them (Qt Core, Network,
+# SerialPort; never Widgets).
+zmp_add_library(zmp_link
+  SOURCES
+    MonotonicClock.h
+    DeviceIo.h
+    Transport.h Transport.cpp
+    SerialSettings.h
+    LowLatency.h LowLatency.cpp
+    SerialTransport.h SerialTransport.cpp
+    SerialPortDiscovery.h SerialPortDiscovery.cpp
+    TcpTransport.h TcpTransport.cpp
+    InProcessTransport.h InProcessTransport.cpp
+    RobotClock.h RobotClock.cpp
+    LinkStatistics.h LinkStatistics.cpp
+    LinkSettings.h
+    Link.h Link.cpp
+  PUBLIC_LIBS zmp_link_codec Qt6::Core Qt6::Network Qt6::SerialPort)

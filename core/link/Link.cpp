@@ -1,0 +1,257 @@
+#include "link/Link.h"
+
+#include "link/MonotonicClock.h"
+
+namespace zmp::link {
+
+namespace {
+
+template <class... Ts> struct Overloaded : Ts... { using Ts::operator()...; };
+template <class... Ts> Overloaded(Ts...) -> Overloaded<Ts...>;
+
+int ceilMs(std::chrono::microseconds t) {
+    return static_cast<int>((t.count() + 999) / 1000);
+}
+
+} // namespace
+
+Link::Link(std::unique_ptr<Transport> transport, LinkSettings settings, QObject* parent)
+    : QObject(parent)
+    , transport_(std::move(transport))
+    , settings_(settings)
+    , period_(settings.period) {
+    // A child, so that moving the link to the loop's thread moves its transport too.
+    transport_->setParent(this);
+    connect(transport_.get(), &Transport::opened, this, &Link::onOpened);
+    connect(transport_.get(), &Transport::stateChanged, this, &Link::onTransportState);
+    connect(transport_.get(), &Transport::bytesReceived, this, &Link::onBytes);
+
+    watchdog_.setSingleShot(true);
+    watchdog_.setTimerType(Qt::PreciseTimer);
+    connect(&watchdog_, &QTimer::timeout, this, &Link::onWatchdog);
+    helloTimer_.setInterval(settings_.helloInterval);
+    connect(&helloTimer_, &QTimer::timeout, this, &Link::sendHello);
+    heartbeatTimer_.setInterval(settings_.heartbeatInterval);
+    connect(&heartbeatTimer_, &QTimer::timeout, this, &Link::sendHeartbeat);
+}
+
+Link::~Link() = default;
+
+void Link::open() {
+    if (state_ == State::Closed) {
+        setState(State::Connecting, tr("opening %1").arg(transport_->describe()));
+    }
+    transport_->open();
+}
+
+void Link::close() {
+    watchdog_.stop();
+    helloTimer_.stop();
+    heartbeatTimer_.stop();
+    transport_->close();
+    setState(State::Closed, tr("closed by hand"));
+}
+
+std::chrono::microseconds Link::watchdogTimeout() const {
+    if (settings_.watchdogTimeout.count() > 0) {
+        return settings_.watchdogTimeout;
+    }
+    return period_ * settings_.watchdogPeriods;
+}
+
+LinkStatistics Link::statistics() const {
+    return tracker_.snapshot(decoder_.stats(), monotonicNs());
+}
+
+std::optional<std::uint16_t> Link::send(const Message& message) {
+    const EncodedFrame frame = encoder_.encode(message);
+    if (!transport_->write(frame.bytes())) {
+        tracker_.sendFailed();
+        return std::nullopt;
+    }
+    tracker_.frameSent(frame.size);
+    return frame.seq;
+}
+
+void Link::engageHold() {
+    pendingHold_ = HoldMode::Engage;
+    send(Hold{HoldMode::Engage});
+}
+
+void Link::releaseHold() {
+    pendingHold_ = HoldMode::Release;
+    send(Hold{HoldMode::Release});
+}
+
+void Link::onOpened() {
+    // Whatever was half-received before belongs to the old connection.
+    decoder_.resynchronise();
+    encoder_.restart();
+    if (everOpened_) {
+        tracker_.reconnected();
+    }
+    everOpened_ = true;
+    setState(State::Handshaking, tr("%1 open, waiting for the robot").arg(transport_->describe()));
+    sendHello();
+    helloTimer_.start();
+    heartbeatTimer_.start();
+}
+
+void Link::onTransportState(Transport::State state, const QString& reason) {
+    // The transport lost its device, or an attempt failed: either way nothing flows.
+    if (state == Transport::State::Reconnecting && state_ != State::Closed &&
+        state_ != State::Connecting) {
+        lose(reason);
+    }
+}
+
+void Link::lose(const QString& reason) {
+    watchdog_.stop();
+    const bool wasUp = state_ == State::Established;
+    if (!transport_->isOpen()) {
+        helloTimer_.stop();
+        heartbeatTimer_.stop();
+        setState(State::Connecting, reason);
+    } else {
+        setState(wasUp ? State::Lost : State::Handshaking, reason);
+    }
+    if (wasUp) {
+        tracker_.linkLost();
+        emit linkLost(reason);
+    }
+}
+
+void Link::onWatchdog() {
+    lose(tr("no valid sensor frame for %1 ms")
+             .arg(static_cast<double>(watchdogTimeout().count()) / 1000.0));
+    // The robot may have restarted and be waiting for a HELLO.
+    helloTimer_.start();
+}
+
+void Link::onBytes(const QByteArray& bytes, qint64 arrivalNs) {
+    const std::span<const std::uint8_t> view(reinterpret_cast<const std::uint8_t*>(bytes.data()),
+                                             static_cast<std::size_t>(bytes.size()));
+    decoder_.feed(view, [this, arrivalNs](const Frame& frame) { handle(frame, arrivalNs); });
+}
+
+void Link::handle(const Frame& frame, qint64 arrivalNs) {
+    emit frameReceived(frame, arrivalNs);
+    std::visit(Overloaded{
+                   [&](const Hello& h) { handleHello(h, frame.seq); },
+                   [&](const SensorFrame& s) { handleSensorFrame(frame.seq, s, arrivalNs); },
+                   [&](const Heartbeat& h) { handleHeartbeat(h, arrivalNs); },
+                   [&](const ErrorReport& e) { emit errorReported(e); },
+                   [](const JointCommand&) {}, // console -> robot only: ignored here
+                   [](const Hold&) {},
+               },
+               frame.message);
+}
+
+void Link::handleHello(const Hello& hello, std::uint16_t seq) {
+    if (hello.role != Role::Robot) {
+        return; // our own HELLO echoed by a loopback: not a robot
+    }
+    QString refusal;
+    ErrorReport report{ErrorCode::Other, 0, seq, {}};
+    if (hello.versionMajor != ZMP_WIRE_VERSION_MAJOR) {
+        refusal = tr("the robot speaks protocol %1.%2, this console %3.%4")
+                      .arg(hello.versionMajor)
+                      .arg(hello.versionMinor)
+                      .arg(ZMP_WIRE_VERSION_MAJOR)
+                      .arg(ZMP_WIRE_VERSION_MINOR);
+        report = {ErrorCode::VersionMismatch, ZMP_WIRE_VERSION_MAJOR, seq, "console speaks v1"};
+    } else if (hello.sensorCount != kSensorCount || hello.jointCount != kJointCount) {
+        refusal = tr("the robot reports %1 sensors and %2 joints; expected %3 and %4")
+                      .arg(hello.sensorCount)
+                      .arg(hello.jointCount)
+                      .arg(kSensorCount)
+                      .arg(kJointCount);
+        report = {ErrorCode::CountMismatch,
+                  static_cast<std::uint8_t>(hello.sensorCount != kSensorCount ? 0 : 1), seq,
+                  "expected 8 sensors, 7 joints"};
+    } else if (settings_.expectedRobotId != 0 && hello.robotId != settings_.expectedRobotId) {
+        refusal = tr("robot %1 answered; expected robot %2")
+                      .arg(hello.robotId)
+                      .arg(settings_.expectedRobotId);
+        report = {ErrorCode::Other, 0, seq, "not the robot expected"};
+    }
+    if (!refusal.isEmpty()) {
+        send(report);
+        helloTimer_.stop(); // asking again will not change its answer
+        emit robotRefused(refusal);
+        return;
+    }
+    robot_ = hello;
+    robotClock_.reset();
+    tracker_.robotRestarted();
+    if (hello.periodUs > 0) {
+        period_ = std::chrono::microseconds(hello.periodUs);
+    }
+    helloTimer_.stop();
+    setState(State::Established, tr("robot %1 answered").arg(hello.robotId));
+    watchdog_.start(ceilMs(watchdogTimeout()));
+    emit established(hello);
+}
+
+void Link::handleSensorFrame(std::uint16_t seq, const SensorFrame& frame, qint64 arrivalNs) {
+    if (state_ != State::Established && state_ != State::Lost) {
+        return; // before the handshake: not yet the loop's business
+    }
+    watchdog_.start(ceilMs(watchdogTimeout()));
+    ReceivedSensorFrame received{seq, frame, arrivalNs, robotClock_.unwrap(frame.robotTimeUs)};
+    tracker_.sensorFrame(arrivalNs, received.robotTimeUs);
+    if (state_ == State::Lost) {
+        helloTimer_.stop();
+        setState(State::Established, tr("sensor frames again"));
+        emit linkRestored();
+    }
+    if (pendingHold_) {
+        const bool holding = frame.has(HoldActive);
+        if ((*pendingHold_ == HoldMode::Engage) == holding) {
+            pendingHold_.reset(); // the robot confirmed
+        } else {
+            send(Hold{*pendingHold_});
+        }
+    }
+    emit sensorFrameReceived(received);
+}
+
+void Link::handleHeartbeat(const Heartbeat& heartbeat, qint64 arrivalNs) {
+    if (!heartbeat.echoSeq) {
+        return; // the robot's own heartbeat: it is alive, the sensor frames say so already
+    }
+    for (auto& [seq, sentNs] : heartbeatsSent_) {
+        if (sentNs != 0 && seq == *heartbeat.echoSeq) {
+            tracker_.roundTrip(arrivalNs - sentNs);
+            sentNs = 0;
+            return;
+        }
+    }
+}
+
+void Link::sendHello() {
+    Hello hello;
+    hello.role = Role::Console;
+    hello.robotId = settings_.expectedRobotId;
+    send(hello);
+}
+
+void Link::sendHeartbeat() {
+    const qint64 now = monotonicNs();
+    const auto seq =
+        send(Heartbeat{static_cast<std::uint32_t>((now / 1000) & 0xFFFFFFFF), std::nullopt});
+    if (seq) {
+        heartbeatsSent_[nextHeartbeatSlot_] = {*seq, now};
+        nextHeartbeatSlot_ = (nextHeartbeatSlot_ + 1) % heartbeatsSent_.size();
+    }
+}
+
+void Link::setState(State state, const QString& reason) {
+    if (state == state_) {
+        return;
+    }
+    state_ = state;
+    emit stateChanged(state, reason);
+}
+
+} // namespace zmp::link

@@ -1,0 +1,22 @@
+#pragma once
+// The console side's timing (docs/protocol.md, "Timing").
+
+#include <chrono>
+#include <cstdint>
+
+namespace zmp::link {
+
+struct LinkSettings {
+    /// The robot's sensor frame period, until its HELLO tells its own.
+    std::chrono::microseconds period{10000};
+    /// Link loss after this many periods without a valid sensor frame ...
+    int watchdogPeriods = 3;
+    /// ... or after this time when not zero, whatever the period.
+    std::chrono::microseconds watchdogTimeout{0};
+    std::chrono::milliseconds helloInterval{500};
+    std::chrono::milliseconds heartbeatInterval{250};
+    /// The robot accepted: 0 for any.
+    std::uint32_t expectedRobotId = 0;
+};
+
+} // namespace zmp::link

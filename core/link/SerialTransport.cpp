@@ -1,0 +1,95 @@
+#include "link/SerialTransport.h"
+
+#include "link/DeviceIo.h"
+#include "link/LowLatency.h"
+
+#include <QSerialPortInfo>
+
+namespace zmp::link {
+
+SerialTransport::SerialTransport(SerialSettings settings, QObject* parent)
+    : Transport(parent)
+    , settings_(std::move(settings)) {
+    connect(&port_, &QSerialPort::readyRead, this, &SerialTransport::onReadyRead);
+    connect(&port_, &QSerialPort::errorOccurred, this, &SerialTransport::onError);
+}
+
+SerialTransport::~SerialTransport() {
+    port_.close();
+}
+
+QString SerialTransport::describe() const {
+    return tr("serial %1 at %2 baud").arg(settings_.port).arg(settings_.baudRate);
+}
+
+QString SerialTransport::resolvePort() const {
+    if (!serialNumber_.isEmpty()) {
+        for (const QSerialPortInfo& info : QSerialPortInfo::availablePorts()) {
+            if (info.serialNumber() == serialNumber_) {
+                return info.systemLocation();
+            }
+        }
+    }
+    return settings_.port;
+}
+
+Transport::Attempt SerialTransport::attemptOpen(QString& error) {
+    if (settings_.baudRate <= 0) {
+        error = tr("baud rate %1 is not positive").arg(settings_.baudRate);
+        return Attempt::Failed;
+    }
+    port_.setPortName(resolvePort());
+    if (!port_.open(QIODevice::ReadWrite)) {
+        error = tr("cannot open %1: %2").arg(port_.portName(), port_.errorString());
+        return Attempt::Failed;
+    }
+    if (!port_.setBaudRate(settings_.baudRate) || !port_.setDataBits(QSerialPort::Data8) ||
+        !port_.setParity(QSerialPort::NoParity) || !port_.setStopBits(QSerialPort::OneStop) ||
+        !port_.setFlowControl(QSerialPort::NoFlowControl)) {
+        error = tr("cannot set %1 to %2 baud 8N1: %3")
+                    .arg(port_.portName())
+                    .arg(settings_.baudRate)
+                    .arg(port_.errorString());
+        return Attempt::Failed;
+    }
+    lowLatencyNote_ = settings_.lowLatency ? setLowLatency(static_cast<int>(port_.handle()))
+                                           : tr("low-latency flag not asked for");
+    // Remember the device, not the name, when it has an identity: it may come back elsewhere.
+    const QSerialPortInfo info(port_);
+    if (!info.serialNumber().isEmpty()) {
+        serialNumber_ = info.serialNumber();
+    }
+    port_.clearError();
+    return Attempt::Opened;
+}
+
+void SerialTransport::release() {
+    if (port_.isOpen()) {
+        port_.close();
+    }
+    port_.clearError();
+}
+
+bool SerialTransport::write(std::span<const std::uint8_t> bytes) {
+    if (!isOpen()) {
+        return false;
+    }
+    return writeNow(port_, bytes);
+}
+
+void SerialTransport::onReadyRead() {
+    readArrived(port_, [this](const QByteArray& bytes, qint64 ns) { deliver(bytes, ns); });
+}
+
+void SerialTransport::onError(QSerialPort::SerialPortError error) {
+    if (error == QSerialPort::NoError || !isOpen()) {
+        return;
+    }
+    if (error == QSerialPort::ReadError || error == QSerialPort::ResourceError ||
+        error == QSerialPort::WriteError) {
+        // Closing here stops Qt 6.4's ReadError loop on a vanished pseudo-terminal.
+        connectionLost(tr("%1 lost: %2").arg(port_.portName(), port_.errorString()));
+    }
+}
+
+} // namespace zmp::link
