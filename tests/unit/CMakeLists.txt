@@ -14,3 +14,5 @@ zmp_add_test(tst_gait_clock SOURCES tst_GaitClock.cpp LABEL unit LIBS zmp_gait)
 zmp_add_test(tst_gait_parameters SOURCES tst_GaitParameters.cpp LABEL unit LIBS zmp_gait)
 zmp_add_test(tst_estimation SOURCES tst_Estimation.cpp tst_ReferenceOracle.h LABEL unit
   LIBS zmp_estimation Eigen3::Eigen)
+zmp_add_test(tst_link_statistics SOURCES tst_LinkStatistics.cpp LABEL unit LIBS zmp_link)
+zmp_add_test(tst_link_in_process SOURCES tst_LinkInProcess.cpp tst_LinkRobotSide.h LABEL unit LIBS zmp_link)
