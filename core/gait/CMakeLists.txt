@@ -12,3 +12,7 @@ zmp_add_library(zmp_gait SOURCES
   SeriesReference.cpp SeriesReference.h)
 # No Qt here: keep CMake's global AUTOMOC away.
 set_target_properties(zmp_gait PROPERTIES AUTOMOC OFF)
+
+# The designed walking gait (issue 8): joint trajectories by the legs' inverse kinematics.
+target_sources(zmp_gait PRIVATE Quintic.cpp Quintic.h WalkingGait.cpp WalkingGait.h)
+target_link_libraries(zmp_gait PUBLIC zmp_robot)

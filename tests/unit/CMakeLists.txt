@@ -16,3 +16,4 @@ zmp_add_test(tst_estimation SOURCES tst_Estimation.cpp tst_ReferenceOracle.h LAB
   LIBS zmp_estimation Eigen3::Eigen)
 zmp_add_test(tst_link_statistics SOURCES tst_LinkStatistics.cpp LABEL unit LIBS zmp_link)
 zmp_add_test(tst_link_in_process SOURCES tst_LinkInProcess.cpp tst_LinkRobotSide.h LABEL unit LIBS zmp_link)
+zmp_add_test(tst_walking_gait SOURCES tst_WalkingGait.cpp LABEL unit LIBS zmp_gait zmp_robot)
