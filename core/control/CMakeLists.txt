@@ -1,0 +1,24 @@
+# core/control: the balance controllers (none, PD, SVR), the output stage (saturation, rate
+# limit, torso/ankle split, joint limits), libsvm model and scaling files, and the trainer.
+# Plain C++20 with Eigen and libsvm: no Qt.
+zmp_add_library(zmp_control
+  SOURCES
+    Controller.h
+    ControlSamples.cpp ControlSamples.h
+    Errors.h
+    FeatureScaling.cpp FeatureScaling.h
+    OutputStage.cpp OutputStage.h
+    PdController.cpp PdController.h
+    Sha256.cpp Sha256.h
+    Sidecar.cpp Sidecar.h
+    SvrController.cpp SvrController.h
+    SvrFiles.cpp SvrFiles.h
+    SvrModel.cpp SvrModel.h
+    SvrModelReader.cpp SvrModelReader.h
+    SvrModelWriter.cpp SvrModelWriter.h
+    SvrTrainer.cpp SvrTrainer.h
+    TextFile.cpp TextFile.h
+    TextInput.cpp TextInput.h
+    VectorExp.cpp VectorExp.h
+  PUBLIC_LIBS Eigen3::Eigen
+  PRIVATE_LIBS LibSVM::LibSVM)

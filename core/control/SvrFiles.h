@@ -1,0 +1,43 @@
+#pragma once
+
+#include "control/FeatureScaling.h"
+#include "control/Sidecar.h"
+#include "control/SvrModel.h"
+#include "control/SvrTrainer.h"
+
+#include <filesystem>
+#include <optional>
+
+namespace zmp::control {
+
+/// A model as trained here is three files side by side: MODEL (libsvm's format), MODEL.scale
+/// (svm-scale -s's format) and MODEL.meta (the sidecar, naming the other two).
+std::filesystem::path scalePathFor(const std::filesystem::path& model);
+std::filesystem::path sidecarPathFor(const std::filesystem::path& model);
+
+/// A model with what belongs to it.
+struct LoadedSvr {
+    SvrModel model;
+    std::optional<FeatureScaling> scaling;
+    std::optional<Sidecar> sidecar;
+    std::filesystem::path modelPath;
+    std::filesystem::path scalePath;   ///< empty without scaling
+    std::filesystem::path sidecarPath; ///< empty without sidecar
+};
+
+/// Loads MODEL and its scaling: `scale` when given; otherwise the one MODEL.meta names (a
+/// missing file it names is a FileError); otherwise none (a model from svm-train on unscaled
+/// features). InputError for a malformed file, FileError for one that cannot be read.
+LoadedSvr loadSvr(const std::filesystem::path& model,
+                  const std::optional<std::filesystem::path>& scale = std::nullopt);
+
+/// What the sidecar of a training says (docs/controller.md lists the keys).
+Sidecar trainingSidecar(const TrainingResult& result, const ControlSamples& samples,
+                        const TrainerOptions& options, const std::string& modelFile,
+                        const std::string& scaleFile);
+
+/// Writes MODEL, MODEL.scale (when the features were scaled) and MODEL.meta.
+void saveTraining(const TrainingResult& result, const ControlSamples& samples,
+                  const TrainerOptions& options, const std::filesystem::path& model);
+
+} // namespace zmp::control

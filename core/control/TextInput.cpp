@@ -1,0 +1,127 @@
+#include "control/TextInput.h"
+
+#include "control/Errors.h"
+
+#include <charconv>
+#include <cmath>
+
+namespace zmp::control {
+
+LineReader::LineReader(std::istream& in, std::string source)
+    : in_(in)
+    , source_(std::move(source)) {}
+
+bool LineReader::next() {
+    if (!std::getline(in_, line_)) {
+        return false;
+    }
+    ++number_;
+    if (!line_.empty() && line_.back() == '\r') {
+        line_.pop_back();
+    }
+    return true;
+}
+
+void LineReader::fail(const std::string& message) const {
+    throw InputError(source_ + ":" + std::to_string(number_) + ": " + message);
+}
+
+void LineReader::failFile(const std::string& message) const {
+    throw InputError(source_ + ": " + message);
+}
+
+std::string_view trim(std::string_view text) {
+    const auto first = text.find_first_not_of(" \t\r\n");
+    if (first == std::string_view::npos) {
+        return {};
+    }
+    const auto last = text.find_last_not_of(" \t\r\n");
+    return text.substr(first, last - first + 1);
+}
+
+std::vector<std::string_view> splitWhitespace(std::string_view text) {
+    std::vector<std::string_view> tokens;
+    std::size_t pos = 0;
+    while (pos < text.size()) {
+        const auto start = text.find_first_not_of(" \t", pos);
+        if (start == std::string_view::npos) {
+            break;
+        }
+        auto end = text.find_first_of(" \t", start);
+        if (end == std::string_view::npos) {
+            end = text.size();
+        }
+        tokens.push_back(text.substr(start, end - start));
+        pos = end;
+    }
+    return tokens;
+}
+
+std::vector<std::string_view> splitCells(std::string_view text, char separator) {
+    std::vector<std::string_view> cells;
+    std::size_t start = 0;
+    while (true) {
+        const auto end = text.find(separator, start);
+        cells.push_back(
+            trim(text.substr(start, end == std::string_view::npos ? end : end - start)));
+        if (end == std::string_view::npos) {
+            return cells;
+        }
+        start = end + 1;
+    }
+}
+
+std::optional<double> parseFinite(std::string_view token) {
+    if (token.size() > 1 && token.front() == '+') {
+        token.remove_prefix(1);
+    }
+    double value = 0;
+    const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
+    if (token.empty() || ec != std::errc() || end != token.data() + token.size() ||
+        !std::isfinite(value)) {
+        return std::nullopt;
+    }
+    return value;
+}
+
+std::optional<long long> parseInteger(std::string_view token) {
+    if (token.size() > 1 && token.front() == '+') {
+        token.remove_prefix(1);
+    }
+    long long value = 0;
+    const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
+    if (token.empty() || ec != std::errc() || end != token.data() + token.size()) {
+        return std::nullopt;
+    }
+    return value;
+}
+
+std::string printable(std::string_view text, std::size_t limit) {
+    static constexpr char kHex[] = "0123456789abcdef";
+    std::string out;
+    for (const char c : text.substr(0, limit)) {
+        const auto byte = static_cast<unsigned char>(c);
+        if (byte >= 0x20 && byte < 0x7f) {
+            out += c;
+        } else {
+            out += "\\x";
+            out += kHex[byte >> 4];
+            out += kHex[byte & 0xf];
+        }
+    }
+    if (text.size() > limit) {
+        out += "...";
+    }
+    return out;
+}
+
+std::string formatExact(double value) {
+    // to_chars, unlike printf, ignores the locale (Qt applications set LC_NUMERIC from the
+    // environment); general format with 17 digits is printf's "%.17g", as libsvm writes.
+    char buffer[40];
+    const auto result =
+        std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::general, 17);
+    return std::string(buffer, result.ptr);
+}
+
+} // namespace zmp::control

@@ -1,0 +1,299 @@
+// The trainer: an SVR taught by the PD teacher reproduces the teacher's analytic law; the
+// cross-validation error of a grid point equals the one computed here directly with libsvm on
+// the same contiguous folds; progress, cancellation, bad input; the saved files load back.
+#include "control/Errors.h"
+#include "control/SvrController.h"
+#include "control/SvrFiles.h"
+#include "control/SvrTrainer.h"
+
+#include <QCryptographicHash>
+#include <QFile>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <libsvm/svm.h>
+
+#include <cmath>
+#include <random>
+
+using namespace zmp::control;
+
+namespace {
+
+// The teacher, unfiltered: c = kp e + kd Δe / dt (tst_PdController checks PdController gives
+// exactly this).
+constexpr double kKp = -2.0;     // rad/m
+constexpr double kKd = -0.1;     // rad s/m
+constexpr double kPeriod = 0.01; // s
+
+double teacher(double e, double de) {
+    return kKp * e + kKd * de / kPeriod;
+}
+
+// Rows spread over the region a walk visits: |e| <= 2 cm, |Δe| <= 0.5 mm a period.
+ControlSamples teacherSamples(int rows, unsigned seed, double shrink = 1.0) {
+    std::mt19937 random(seed);
+    std::uniform_real_distribution<double> e(-0.02 * shrink, 0.02 * shrink);
+    std::uniform_real_distribution<double> de(-5e-4 * shrink, 5e-4 * shrink);
+    ControlSamples s;
+    s.features.resize(rows, 2);
+    s.targets_rad.resize(rows);
+    for (int i = 0; i < rows; ++i) {
+        s.features(i, 0) = e(random);
+        s.features(i, 1) = de(random);
+        s.targets_rad(i) = teacher(s.features(i, 0), s.features(i, 1));
+    }
+    s.source = "generated";
+    return s;
+}
+
+// The controller's worst gap to the teacher over fresh rows.
+double worstGap(const TrainingResult& result, const ControlSamples& test) {
+    SvrController controller(result.model, result.scaling);
+    double worst = 0.0;
+    for (Eigen::Index i = 0; i < test.features.rows(); ++i) {
+        const double c = controller.correction({test.features(i, 0), test.features(i, 1), kPeriod});
+        worst = std::max(worst, std::abs(c - test.targets_rad(i)));
+    }
+    return worst;
+}
+
+void quiet(const char*) {}
+
+struct ModelDeleter {
+    void operator()(svm_model* m) const { svm_free_and_destroy_model(&m); }
+};
+
+// The mean squared error of k-fold cross-validation over contiguous blocks of rows, computed
+// with libsvm alone.
+double libsvmFoldMse(const ControlSamples& s, const HyperParameters& p, int folds) {
+    const int rows = static_cast<int>(s.features.rows());
+    std::vector<std::array<svm_node, 3>> nodes(static_cast<std::size_t>(rows));
+    for (int i = 0; i < rows; ++i) {
+        nodes[static_cast<std::size_t>(i)] = {svm_node{1, s.features(i, 0)},
+                                              svm_node{2, s.features(i, 1)}, svm_node{-1, 0.0}};
+    }
+    svm_parameter param{};
+    param.svm_type = EPSILON_SVR;
+    param.kernel_type = RBF;
+    param.gamma = p.gamma;
+    param.C = p.c;
+    param.p = p.epsilon;
+    param.eps = 1e-3 * std::sqrt((s.targets_rad.array() - s.targets_rad.mean()).square().sum() /
+                                 (s.targets_rad.size() - 1));
+    param.cache_size = 100;
+    param.shrinking = 1;
+    svm_set_print_string_function(&quiet);
+    double squares = 0.0;
+    for (int f = 0; f < folds; ++f) {
+        const int begin = rows * f / folds, end = rows * (f + 1) / folds;
+        std::vector<svm_node*> x;
+        std::vector<double> y;
+        for (int i = 0; i < rows; ++i) {
+            if (i < begin || i >= end) {
+                x.push_back(nodes[static_cast<std::size_t>(i)].data());
+                y.push_back(s.targets_rad(i));
+            }
+        }
+        svm_problem problem{static_cast<int>(y.size()), y.data(), x.data()};
+        std::unique_ptr<svm_model, ModelDeleter> model(svm_train(&problem, &param));
+        for (int i = begin; i < end; ++i) {
+            const double r = svm_predict(model.get(), nodes[static_cast<std::size_t>(i)].data()) -
+                             s.targets_rad(i);
+            squares += r * r;
+        }
+    }
+    return squares / rows;
+}
+
+TrainerOptions smallGrid(int folds) {
+    TrainerOptions options;
+    options.grid = TrainingGrid{{1.0, 10.0}, {1e-3}, {0.5, 2.0}};
+    options.folds = folds;
+    return options;
+}
+
+} // namespace
+
+class TestSvrTrainer : public QObject {
+    Q_OBJECT
+private slots:
+    void rbfModelReproducesTheTeacher() {
+        TrainerOptions options;
+        options.parameters = {100.0, 2e-4, 0.5};
+        const TrainingResult result = trainSvr(teacherSamples(400, 1), options);
+        QVERIFY(result.scaling);
+        QVERIFY(result.model.supportVectorCount() > 10);
+        const double gap = worstGap(result, teacherSamples(300, 2, 0.95));
+        // Teacher corrections reach 0.045 rad; the tube's half width is 2e-4 rad.
+        QVERIFY2(gap <= 3e-4, qPrintable(QStringLiteral("worst gap %1 rad").arg(gap)));
+        QVERIFY(result.trainingRmse_rad <= 2e-4);
+        QVERIFY(result.grid.empty());
+    }
+
+    // A linear kernel learns a linear law to within its tube, and far outside the training
+    // region (here 3 times as far) to within the tube scaled as far.
+    void linearModelIsTheTeachersLaw() {
+        TrainerOptions options;
+        options.kernel.type = KernelType::Linear;
+        options.parameters = {100.0, 1e-5, 0.0};
+        const TrainingResult result = trainSvr(teacherSamples(200, 3), options);
+        const double gap = worstGap(result, teacherSamples(200, 4, 3.0));
+        QVERIFY2(gap <= 5e-5, qPrintable(QStringLiteral("worst gap %1 rad").arg(gap)));
+    }
+
+    void crossValidationIsLibsvmOnContiguousFolds() {
+        ControlSamples s = teacherSamples(120, 5);
+        s.features.col(0) /= 0.02; // features already of order 1: no scaling needed
+        s.features.col(1) /= 5e-4;
+        TrainerOptions options = smallGrid(4);
+        options.scaleFeatures = false;
+        const TrainingResult result = trainSvr(s, options);
+        QVERIFY(!result.scaling);
+        QCOMPARE(result.grid.size(), std::size_t(4));
+        QCOMPARE(result.folds, 4);
+        double best = std::numeric_limits<double>::infinity();
+        for (const GridPoint& point : result.grid) {
+            const double expected = libsvmFoldMse(s, point.parameters, 4);
+            QVERIFY2(std::abs(point.cvMse_rad2 - expected) <= 1e-12 * expected,
+                     qPrintable(QStringLiteral("%1 vs %2").arg(point.cvMse_rad2).arg(expected)));
+            best = std::min(best, expected);
+        }
+        for (const GridPoint& point : result.grid) {
+            if (point.cvMse_rad2 == best) {
+                QCOMPARE(result.chosen.c, point.parameters.c);
+                QCOMPARE(result.chosen.gamma, point.parameters.gamma);
+                break;
+            }
+        }
+    }
+
+    void reportsProgressForEveryTraining() {
+        std::vector<TrainingProgress> reports;
+        trainSvr(teacherSamples(60, 6), smallGrid(3),
+                 [&](const TrainingProgress& p) { reports.push_back(p); });
+        // 4 grid points x 3 folds, then the final model; plus one report per finished point.
+        QCOMPARE(reports.size(), std::size_t(13 + 4));
+        int done = 0, finished = 0;
+        for (const TrainingProgress& p : reports) {
+            QCOMPARE(p.total, 13);
+            if (p.finished) {
+                ++finished;
+                QCOMPARE(p.done, done);
+                QCOMPARE(p.done % 3, 0);
+            } else {
+                QCOMPARE(p.done, done + 1);
+                done = p.done;
+            }
+        }
+        QCOMPARE(done, 13);
+        QCOMPARE(finished, 4);
+    }
+
+    void cancellationStopsBeforeTheNextTraining() {
+        std::atomic<bool> cancel{false};
+        int reports = 0;
+        QVERIFY_THROWS_EXCEPTION(TrainingCancelled, trainSvr(
+                                                        teacherSamples(60, 7), smallGrid(3),
+                                                        [&](const TrainingProgress& p) {
+                                                            ++reports;
+                                                            if (p.done == 2) {
+                                                                cancel = true;
+                                                            }
+                                                        },
+                                                        &cancel));
+        QCOMPARE(reports, 2);
+    }
+
+    void rejectsBadInput() {
+        TrainerOptions options;
+        QVERIFY_THROWS_EXCEPTION(InputError, trainSvr(ControlSamples{}, options));
+        ControlSamples noTargets = teacherSamples(10, 8);
+        noTargets.targets_rad.resize(0);
+        QVERIFY_THROWS_EXCEPTION(InputError, trainSvr(noTargets, options));
+        options.parameters.c = 0.0;
+        QVERIFY_THROWS_EXCEPTION(InputError, trainSvr(teacherSamples(10, 8), options));
+        options.parameters = {1.0, -0.1, 0.5};
+        QVERIFY_THROWS_EXCEPTION(InputError, trainSvr(teacherSamples(10, 8), options));
+        options.parameters = {1.0, 0.1, 0.0};
+        QVERIFY_THROWS_EXCEPTION(InputError, trainSvr(teacherSamples(10, 8), options));
+        QVERIFY_THROWS_EXCEPTION(InputError, trainSvr(teacherSamples(9, 8), smallGrid(5)));
+        QVERIFY_THROWS_EXCEPTION(InputError, trainSvr(teacherSamples(30, 8), smallGrid(1)));
+        try {
+            trainSvr(teacherSamples(9, 8), smallGrid(5));
+        } catch (const InputError& e) {
+            QCOMPARE(QString::fromUtf8(e.what()),
+                     QStringLiteral("train: 9 rows are too few for 5 folds (2 rows a fold)"));
+        }
+    }
+
+    void defaultGridFollowsTheTargetsSpread() {
+        ControlSamples s = teacherSamples(3, 9);
+        s.targets_rad << 1.0, 2.0, 3.0; // standard deviation 1
+        const TrainingGrid g = defaultGrid(s);
+        QCOMPARE(g.c, (std::vector<double>{0.1, 1.0, 10.0, 100.0}));
+        QCOMPARE(g.gamma, (std::vector<double>{0.1, 0.5, 2.0, 8.0}));
+        QCOMPARE(g.epsilon, (std::vector<double>{0.01, 0.1}));
+    }
+
+    void savedFilesLoadBackAndNameTheirData() {
+        QTemporaryDir dir;
+        const QString csv = dir.filePath(QStringLiteral("teach.csv"));
+        {
+            const ControlSamples s = teacherSamples(80, 10);
+            QFile f(csv);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write("e_m,de_m,correction_rad\n");
+            for (Eigen::Index i = 0; i < s.features.rows(); ++i) {
+                f.write(QStringLiteral("%1,%2,%3\n")
+                            .arg(s.features(i, 0), 0, 'g', 17)
+                            .arg(s.features(i, 1), 0, 'g', 17)
+                            .arg(s.targets_rad(i), 0, 'g', 17)
+                            .toUtf8());
+            }
+        }
+        const ControlSamples samples = loadControlSamples(csv.toStdString(), CsvTargets::Required);
+        const TrainerOptions options = smallGrid(2);
+        const TrainingResult result = trainSvr(samples, options);
+        const std::filesystem::path model = dir.filePath(QStringLiteral("pd.svr")).toStdString();
+        saveTraining(result, samples, options, model);
+
+        const LoadedSvr loaded = loadSvr(model);
+        QVERIFY(loaded.scaling && loaded.sidecar);
+        QCOMPARE(loaded.scalePath, scalePathFor(model));
+        const Sidecar& meta = *loaded.sidecar;
+        QCOMPARE(meta.get("training.rows"), std::optional<std::string>("80"));
+        QFile f(csv);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QByteArray hash = QCryptographicHash::hash(f.readAll(), QCryptographicHash::Sha256);
+        QCOMPARE(meta.get("training.sha256"),
+                 std::optional<std::string>(hash.toHex().toStdString()));
+        QCOMPARE(meta.get("kernel"), std::optional<std::string>("rbf"));
+        QCOMPARE(meta.get("selection"), std::optional<std::string>("cross-validation"));
+        QCOMPARE(meta.get("cv.folds"), std::optional<std::string>("2"));
+        QCOMPARE(meta.get("scale"), std::optional<std::string>("pd.svr.scale"));
+        QVERIFY(meta.get("cv.mse_rad2"));
+
+        SvrController inMemory(result.model, result.scaling);
+        SvrController fromFiles(loaded.model, loaded.scaling);
+        for (Eigen::Index i = 0; i < samples.features.rows(); ++i) {
+            const ControlInput in{samples.features(i, 0), samples.features(i, 1), kPeriod};
+            QCOMPARE(fromFiles.correction(in), inMemory.correction(in));
+        }
+
+        // Without its sidecar the model loads unscaled; a scaling can be named instead.
+        QVERIFY(std::filesystem::remove(sidecarPathFor(model)));
+        QVERIFY(!loadSvr(model).scaling);
+        QVERIFY(loadSvr(model, scalePathFor(model)).scaling);
+        // A sidecar naming a scaling that is not there is a file error.
+        {
+            QFile side(QString::fromStdString(sidecarPathFor(model).string()));
+            QVERIFY(side.open(QIODevice::WriteOnly));
+            side.write("format=zmp-svr-sidecar 1\nscale=gone.scale\n");
+        }
+        QVERIFY_THROWS_EXCEPTION(FileError, loadSvr(model));
+    }
+};
+
+QTEST_APPLESS_MAIN(TestSvrTrainer)
+#include "tst_SvrTrainer.moc"
