@@ -56,6 +56,17 @@ void WalkingGait::start(double t, const StepPlan& plan, int steps, double x0) {
 
 void WalkingGait::stop() { stopRequested_ = true; }
 
+void WalkingGait::reset() {
+    state_ = StepState{};
+    feetX_ = {0.0, 0.0};
+    stopRequested_ = false;
+    stepBegan_ = false;
+    finished_ = false;
+    lastT_ = 0;
+    lastComX_ = 0;
+    lateralTo_ = 0;
+}
+
 void WalkingGait::beginStep(double t) {
     const long long k = state_.step + 1;
     const StepPlan plan = nextPlan_;

@@ -76,6 +76,8 @@ public:
     void start(double t, const StepPlan& plan, int steps, double x0 = 0.0);
     /// The plan the next steps take when they begin (parameters edited mid-walk).
     void setPlan(const StepPlan& plan) { nextPlan_ = plan; }
+    /// Forgets any walk: standing again with the feet side by side at world x = 0.
+    void reset();
     /// The next step to begin is the closing one. No effect once the closing step has begun.
     void stop();
 

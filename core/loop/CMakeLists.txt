@@ -8,3 +8,10 @@ zmp_add_library(zmp_loop
     ParameterSet.cpp ParameterSet.h ParameterSpec.h
     SampleRing.h
   PUBLIC_LIBS zmp_session_types Qt6::Core)
+
+# The pipeline and the loop itself (they need every other part of core).
+zmp_add_library(zmp_balance
+  SOURCES
+    BalanceLoop.cpp BalanceLoop.h
+    BalancePipeline.cpp BalancePipeline.h
+  PUBLIC_LIBS zmp_loop zmp_gait zmp_robot zmp_signal zmp_control zmp_link Qt6::Core)

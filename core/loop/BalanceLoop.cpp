@@ -1,0 +1,298 @@
+#include "loop/BalanceLoop.h"
+
+#include "control/SvrController.h"
+#include "link/MonotonicClock.h"
+
+#include <QMetaType>
+
+#include <algorithm>
+
+namespace zmp::loop {
+
+namespace {
+
+constexpr std::size_t kGuiRingCapacity = 8192; // 80 s at 100 Hz: a stalled GUI loses nothing soon
+
+std::string describe(const ParameterSet& set, const std::vector<std::size_t>& indices) {
+    std::string text;
+    for (std::size_t i : indices) {
+        const auto& spec = set.model().specs()[i];
+        text += (text.empty() ? "" : ", ") + spec.name + " = ";
+        text += spec.isChoice() ? spec.choices.at(static_cast<std::size_t>(set.value(i)))
+                                : std::to_string(set.value(i));
+    }
+    return text;
+}
+
+} // namespace
+
+BalanceLoop::BalanceLoop(const robot::RobotDescription& description,
+                         std::shared_ptr<ParameterExchange> parameters, double period_s,
+                         QObject* parent)
+    : QObject(parent)
+    , description_(description)
+    , parameters_(std::move(parameters))
+    , active_(parameters_->latest())
+    , pipeline_(description, period_s)
+    , ring_(kGuiRingCapacity)
+    , lastMeasured_(description.homePosture()) {
+    qRegisterMetaType<zmp::session::LoopState>();
+    qRegisterMetaType<zmp::session::SessionEvent>();
+    pipeline_.configure(active_);
+}
+
+BalanceLoop::~BalanceLoop() = default;
+
+void BalanceLoop::setTransport(std::unique_ptr<link::Transport> transport,
+                               link::LinkSettings settings) {
+    link_ = std::make_unique<link::Link>(std::move(transport), settings);
+    connect(link_.get(), &link::Link::sensorFrameReceived, this, &BalanceLoop::onSensorFrame);
+    connect(link_.get(), &link::Link::established, this, &BalanceLoop::onEstablished);
+    connect(link_.get(), &link::Link::linkLost, this, &BalanceLoop::onLinkLost);
+    connect(link_.get(), &link::Link::stateChanged, this, &BalanceLoop::onLinkState);
+    connect(link_.get(), &link::Link::linkRestored, this, [this] {
+        machine_.linkUp(); // frames again: holding may now be resumed
+        emitEvent(session::SessionEvent::Kind::Link, "sensor frames flow again");
+    });
+    connect(link_.get(), &link::Link::errorReported, this, [this](const link::ErrorReport& e) {
+        emitEvent(session::SessionEvent::Kind::Robot, "robot error report: " + e.text);
+    });
+    connect(link_.get(), &link::Link::robotRefused, this, [this](const QString& reason) {
+        emitEvent(session::SessionEvent::Kind::Link, "robot refused: " + reason.toStdString());
+    });
+}
+
+void BalanceLoop::setSvr(std::shared_ptr<control::SvrController> svr) {
+    pipeline_.setSvr(std::move(svr));
+}
+
+void BalanceLoop::emitEvent(session::SessionEvent::Kind kind, std::string text) {
+    session::SessionEvent event;
+    event.time_ns = link::monotonicNs();
+    event.period = period_;
+    event.kind = kind;
+    event.text = std::move(text);
+    if (sink_) {
+        sink_->record(event);
+    }
+    emit eventOccurred(event);
+}
+
+void BalanceLoop::take(const std::optional<Transition>& t, const char* what) {
+    if (!t) {
+        emit refused(QString::fromUtf8(what), QString::fromStdString(machine_.refusal()));
+        return;
+    }
+    emitEvent(session::SessionEvent::Kind::State, std::string(toString(t->from)) + " -> " +
+                                                      toString(t->to) + ": " + t->reason);
+    emit stateChanged(t->from, t->to, QString::fromStdString(t->reason));
+}
+
+void BalanceLoop::connectLink() {
+    if (!link_) {
+        emit refused(QStringLiteral("connect"), QStringLiteral("no transport"));
+        return;
+    }
+    emitEvent(session::SessionEvent::Kind::Link,
+              "connecting to " + link_->transport().describe().toStdString());
+    link_->open();
+}
+
+void BalanceLoop::disconnectLink() {
+    if (!link_) {
+        return;
+    }
+    const bool wasWalking = machine_.state() == LoopState::Walking || machine_.state() == LoopState::Stopping;
+    link_->close();
+    take(machine_.linkClosed("closed by the operator"), "disconnect");
+    pipeline_.reset();
+    if (wasWalking) {
+        emit walkEnded(QStringLiteral("disconnected"));
+    }
+}
+
+void BalanceLoop::onEstablished(const link::Hello& robot) {
+    emitEvent(session::SessionEvent::Kind::Link,
+              "robot " + std::to_string(robot.robotId) + " answered, protocol " +
+                  std::to_string(robot.versionMajor) + "." + std::to_string(robot.versionMinor));
+    if (machine_.state() == LoopState::Disconnected) {
+        take(machine_.linkUp(), "link up");
+    }
+}
+
+void BalanceLoop::onLinkState(link::Link::State state, const QString& reason) {
+    if (state == link::Link::State::Connecting && machine_.state() == LoopState::Connected) {
+        // The transport went away before anything was commanded: back to disconnected.
+        take(machine_.linkClosed(reason.toStdString()), "link state");
+    }
+}
+
+void BalanceLoop::onLinkLost(const QString& reason) {
+    const bool wasWalking = machine_.state() == LoopState::Walking || machine_.state() == LoopState::Stopping;
+    if (machine_.state() == LoopState::Connected) {
+        take(machine_.linkClosed(reason.toStdString()), "link lost");
+        return;
+    }
+    take(machine_.linkLost(reason.toStdString()), "link lost");
+    if (wasWalking) {
+        emit walkEnded(QStringLiteral("link lost"));
+    }
+}
+
+void BalanceLoop::stand() {
+    const LoopState before = machine_.state();
+    take(before == LoopState::Holding ? machine_.resume() : machine_.stand(), "stand");
+    if (machine_.state() == LoopState::Standing && before != LoopState::Standing) {
+        pipeline_.beginStanding(lastRobotTime_, lastMeasured_);
+    }
+}
+
+void BalanceLoop::walk(int steps) {
+    if (machine_.state() == LoopState::Standing && !pipeline_.settled(lastRobotTime_)) {
+        emit refused(QStringLiteral("walk"), QStringLiteral("still moving to the standing posture"));
+        return;
+    }
+    const auto t = machine_.walk();
+    take(t, "walk");
+    if (t) {
+        applyParameters(true);
+        stepsWanted_ = std::max(steps, 0);
+        lastStep_ = 0;
+        pipeline_.startWalk(lastRobotTime_, stepsWanted_);
+    }
+}
+
+void BalanceLoop::stop() {
+    const auto t = machine_.stop("stop requested");
+    take(t, "stop");
+    if (t) {
+        pipeline_.stopWalk();
+    }
+}
+
+void BalanceLoop::emergencyStop() {
+    const bool wasWalking = machine_.state() == LoopState::Walking || machine_.state() == LoopState::Stopping;
+    emitEvent(session::SessionEvent::Kind::Operator, "emergency stop");
+    take(machine_.emergencyStop(), "emergency stop");
+    if (link_) {
+        link_->engageHold(); // the robot holds its posture at once; no command follows
+    }
+    if (wasWalking) {
+        emit walkEnded(QStringLiteral("emergency stop"));
+    }
+}
+
+void BalanceLoop::resume() {
+    const auto t = machine_.resume();
+    take(t, "resume");
+    if (t) {
+        if (link_) {
+            link_->releaseHold();
+        }
+        pipeline_.reset();
+        pipeline_.beginStanding(lastRobotTime_, lastMeasured_);
+    }
+}
+
+void BalanceLoop::applyParameters(bool atBoundary) {
+    const auto change = active_.offer(parameters_->latest(), atBoundary);
+    std::vector<std::size_t> applied = change.applied;
+    if (atBoundary && active_.pending()) {
+        const auto more = active_.stepBoundary();
+        applied.insert(applied.end(), more.begin(), more.end());
+    }
+    if (applied.empty() && change.deferred.empty()) {
+        return;
+    }
+    if (!applied.empty()) {
+        try {
+            pipeline_.configure(active_);
+        } catch (const std::exception& e) {
+            emitEvent(session::SessionEvent::Kind::Parameter,
+                      std::string("parameters refused, the previous ones stay: ") + e.what());
+            return;
+        }
+        emitEvent(session::SessionEvent::Kind::Parameter,
+                  "applied v" + std::to_string(active_.target().version()) + ": " +
+                      describe(active_.target(), applied));
+    }
+    if (!change.deferred.empty()) {
+        emitEvent(session::SessionEvent::Kind::Parameter,
+                  "at the next step, v" + std::to_string(change.version) + ": " +
+                      describe(active_.target(), change.deferred));
+    }
+    if (!active_.pending()) {
+        emit parametersApplied(active_.version());
+    }
+}
+
+void BalanceLoop::onSensorFrame(const link::ReceivedSensorFrame& frame) {
+    ++period_;
+    const LoopState state = machine_.state();
+    const bool walking = state == LoopState::Walking || state == LoopState::Stopping;
+
+    PeriodInput in;
+    std::copy(frame.frame.forces.begin(), frame.frame.forces.end(), in.forceCounts.begin());
+    if (frame.frame.servoPositions) {
+        robot::JointAngles q;
+        std::copy(frame.frame.servoPositions->begin(), frame.frame.servoPositions->end(), q.begin());
+        in.servoPositions = q;
+        lastMeasured_ = q;
+    }
+    in.robotTime_s = static_cast<double>(frame.robotTimeUs) * 1e-6;
+    in.robotStatus = frame.frame.status;
+    in.arrival_ns = frame.arrivalNs;
+    in.sensorSequence = frame.seq;
+    lastRobotTime_ = in.robotTime_s;
+
+    // Parameters: at once when standing, at the step boundary when walking (before the new
+    // step is planned, so the gait and the reference take them together).
+    applyParameters(!walking || pipeline_.stepBeginsAt(in.robotTime_s));
+
+    session::LoopSample sample;
+    robot::JointAngles command{};
+    pipeline_.step(in, walking, sample, command);
+    const bool commanding = state == LoopState::Standing || walking;
+    if (commanding && link_) {
+        link::JointCommand c;
+        c.answersSeq = frame.seq;
+        std::copy(command.begin(), command.end(), c.targets.begin());
+        link_->send(c);
+    }
+    sample.period = period_;
+    sample.parameterVersion = active_.version();
+    sample.state = state;
+    sample.latency_s = static_cast<double>(link::monotonicNs() - frame.arrivalNs) * 1e-9;
+
+    if (frame.frame.has(link::StatusBit::Fallen) && state != LoopState::Holding &&
+        state != LoopState::Disconnected) {
+        emitEvent(session::SessionEvent::Kind::Robot, "the robot reports a fall");
+        take(machine_.fell(), "fall");
+        if (link_) {
+            link_->engageHold();
+        }
+        if (walking) {
+            emit walkEnded(QStringLiteral("fell"));
+        }
+    } else if (walking) {
+        if (pipeline_.stepBegan() && sample.step > lastStep_) {
+            emit stepFinished(lastStep_);
+            lastStep_ = sample.step;
+        }
+        if (state == LoopState::Walking && pipeline_.closingStep()) {
+            take(machine_.stop(stepsWanted_ > 0 ? "the last step began" : "stop requested"), "stop");
+        }
+        if (pipeline_.walkFinished()) {
+            emit stepFinished(lastStep_);
+            take(machine_.stepFinished(), "walk finished");
+            emit walkEnded(QStringLiteral("walked"));
+        }
+    }
+
+    ring_.push(sample);
+    if (sink_) {
+        sink_->record(sample);
+    }
+}
+
+} // namespace zmp::loop

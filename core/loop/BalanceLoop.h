@@ -1,0 +1,106 @@
+#pragma once
+
+#include "link/Link.h"
+#include "loop/ActiveParameters.h"
+#include "loop/BalancePipeline.h"
+#include "loop/LoopStateMachine.h"
+#include "loop/ParameterExchange.h"
+#include "loop/SampleRing.h"
+#include "session/LoopSample.h"
+#include "session/SessionEvent.h"
+
+#include <QObject>
+
+#include <functional>
+#include <memory>
+
+namespace zmp::control {
+class SvrController;
+}
+
+namespace zmp::loop {
+
+/// Where the loop's output goes besides the GUI ring: the recorder. Called on the loop thread;
+/// an implementation must not block (queue and return).
+class LoopSink {
+public:
+    virtual ~LoopSink() = default;
+    virtual void record(const session::LoopSample& sample) = 0;
+    virtual void record(const session::SessionEvent& event) = 0;
+};
+
+/// The balance loop (issue 8): lives on its own thread with its link; every sensor frame runs
+/// the pipeline and answers with a joint command at once (driven by frame arrival, not by a
+/// timer). Commands from other threads arrive as queued slot calls; parameters arrive through
+/// the ParameterExchange as whole versioned sets. Its output is one LoopSample per period into
+/// a single-producer ring for the GUI (drops counted) and into the sink (the recorder).
+class BalanceLoop : public QObject {
+    Q_OBJECT
+public:
+    BalanceLoop(const robot::RobotDescription& description,
+                std::shared_ptr<ParameterExchange> parameters, double period_s = 0.01,
+                QObject* parent = nullptr);
+    ~BalanceLoop() override;
+
+    /// Before connectLink(), on the loop's thread: the way to the robot.
+    void setTransport(std::unique_ptr<link::Transport> transport, link::LinkSettings settings = {});
+    /// Before connectLink(): where samples and events go (may be null).
+    void setSink(LoopSink* sink) { sink_ = sink; }
+    void setSvr(std::shared_ptr<control::SvrController> svr);
+    /// The GUI's ring (single producer: this loop; single consumer: the GUI thread).
+    SampleRing<session::LoopSample>& ring() { return ring_; }
+
+    LoopState state() const { return machine_.state(); }
+    const std::string& holdReason() const { return machine_.holdReason(); }
+    link::Link* link() const { return link_.get(); }
+    const BalancePipeline& pipeline() const { return pipeline_; }
+    std::uint64_t periods() const { return period_; }
+
+public slots:
+    void connectLink();
+    void disconnectLink();
+    void stand();
+    /// Walks `steps` steps (0: until stop()).
+    void walk(int steps);
+    void stop();
+    void emergencyStop();
+    void resume();
+
+signals:
+    void stateChanged(zmp::session::LoopState from, zmp::session::LoopState to, const QString& reason);
+    void eventOccurred(const zmp::session::SessionEvent& event);
+    /// A step ended during a walk (the metrics of eqs. 12-13 follow from the samples).
+    void stepFinished(int step);
+    /// Walking ended: finished its steps, stopped, fell, or lost the link (then holding).
+    void walkEnded(const QString& how);
+    /// A command was refused (e.g. walk while not standing), with the reason.
+    void refused(const QString& what, const QString& reason);
+    /// A parameter set was applied (all of it in force).
+    void parametersApplied(quint32 version);
+
+private:
+    void onSensorFrame(const link::ReceivedSensorFrame& frame);
+    void onEstablished(const link::Hello& robot);
+    void onLinkLost(const QString& reason);
+    void onLinkState(link::Link::State state, const QString& reason);
+    void take(const std::optional<Transition>& t, const char* what);
+    void emitEvent(session::SessionEvent::Kind kind, std::string text);
+    void applyParameters(bool atBoundary);
+
+    robot::RobotDescription description_;
+    std::shared_ptr<ParameterExchange> parameters_;
+    ActiveParameters active_;
+    BalancePipeline pipeline_;
+    LoopStateMachine machine_;
+    SampleRing<session::LoopSample> ring_;
+    std::unique_ptr<link::Link> link_;
+    LoopSink* sink_ = nullptr;
+    std::uint64_t period_ = 0;
+    int stepsWanted_ = 0;
+    bool walkPending_ = false;
+    int lastStep_ = -1;
+    double lastRobotTime_ = 0;
+    robot::JointAngles lastMeasured_{};
+};
+
+} // namespace zmp::loop
