@@ -4,7 +4,10 @@ zmp_add_library(zmp_widgets
     AboutDialog.cpp AboutDialog.h
     Channel.cpp Channel.h
     ChannelSeries.cpp ChannelSeries.h
+    EventLog.cpp EventLog.h
+    LinkStatusPanel.cpp LinkStatusPanel.h
+    WalkControls.cpp WalkControls.h
     LivePlots.cpp LivePlots.h
     ParameterPanel.cpp ParameterPanel.h
     SampleHistory.cpp SampleHistory.h
-  PUBLIC_LIBS Qt6::Widgets Qwt::Qwt zmp_version zmp_loop)
+  PUBLIC_LIBS Qt6::Widgets Qwt::Qwt zmp_version zmp_loop zmp_link)

@@ -38,7 +38,14 @@ BalanceLoop::BalanceLoop(const robot::RobotDescription& description,
     , lastMeasured_(description.homePosture()) {
     qRegisterMetaType<zmp::session::LoopState>();
     qRegisterMetaType<zmp::session::SessionEvent>();
+    qRegisterMetaType<zmp::link::LinkStatistics>();
     pipeline_.configure(active_);
+    statisticsTimer_.setParent(this); // moves to the loop's thread with it
+    connect(&statisticsTimer_, &QTimer::timeout, this, [this] {
+        if (link_) {
+            emit statisticsUpdated(link_->statistics(), ring_.dropped());
+        }
+    });
 }
 
 BalanceLoop::~BalanceLoop() = default;
@@ -96,6 +103,7 @@ void BalanceLoop::connectLink() {
     emitEvent(session::SessionEvent::Kind::Link,
               "connecting to " + link_->transport().describe().toStdString());
     link_->open();
+    statisticsTimer_.start(500);
 }
 
 void BalanceLoop::disconnectLink() {
@@ -104,6 +112,7 @@ void BalanceLoop::disconnectLink() {
     }
     const bool wasWalking = machine_.state() == LoopState::Walking || machine_.state() == LoopState::Stopping;
     link_->close();
+    statisticsTimer_.stop();
     take(machine_.linkClosed("closed by the operator"), "disconnect");
     pipeline_.reset();
     if (wasWalking) {

@@ -10,6 +10,7 @@
 #include "session/SessionEvent.h"
 
 #include <QObject>
+#include <QTimer>
 
 #include <functional>
 #include <memory>
@@ -77,6 +78,9 @@ signals:
     void refused(const QString& what, const QString& reason);
     /// A parameter set was applied (all of it in force).
     void parametersApplied(quint32 version);
+    /// About twice a second while connected: the link's statistics and the samples the GUI ring
+    /// had to drop (never silent).
+    void statisticsUpdated(const zmp::link::LinkStatistics& link, quint64 guiDrops);
 
 private:
     void onSensorFrame(const link::ReceivedSensorFrame& frame);
@@ -99,6 +103,7 @@ private:
     int stepsWanted_ = 0;
     bool walkPending_ = false;
     int lastStep_ = -1;
+    QTimer statisticsTimer_;
     double lastRobotTime_ = 0;
     robot::JointAngles lastMeasured_{};
 };

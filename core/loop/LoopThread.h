@@ -1,0 +1,41 @@
+#pragma once
+
+#include "loop/BalanceLoop.h"
+
+#include <QThread>
+
+#include <functional>
+#include <memory>
+
+namespace zmp::loop {
+
+/// The balance loop on a thread of its own, with its transport made there (a transport's timers
+/// and sockets belong to the thread that uses them). Commands go to the loop as queued calls;
+/// the loop's signals reach the caller's thread queued as well.
+class LoopThread {
+public:
+    using TransportFactory = std::function<std::unique_ptr<link::Transport>()>;
+
+    LoopThread(const robot::RobotDescription& description,
+               std::shared_ptr<ParameterExchange> parameters, double period_s = 0.01);
+    /// Stops the loop (closing its link) and joins the thread.
+    ~LoopThread();
+    LoopThread(const LoopThread&) = delete;
+    LoopThread& operator=(const LoopThread&) = delete;
+
+    /// Makes the transport on the loop's thread and waits until it is in place.
+    void setTransport(const TransportFactory& factory, link::LinkSettings settings = {});
+    /// The loop, for connecting signals and queued calls; never call its methods directly from
+    /// another thread (use invoke()).
+    BalanceLoop* loop() const { return loop_; }
+    /// Runs f on the loop's thread, queued (returns at once).
+    void invoke(std::function<void(BalanceLoop&)> f);
+    /// Runs f on the loop's thread and waits for it.
+    void invokeAndWait(std::function<void(BalanceLoop&)> f);
+
+private:
+    QThread thread_;
+    BalanceLoop* loop_ = nullptr;
+};
+
+} // namespace zmp::loop

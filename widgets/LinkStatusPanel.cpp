@@ -1,0 +1,70 @@
+#include "widgets/LinkStatusPanel.h"
+
+#include <QFormLayout>
+#include <QLabel>
+
+namespace zmp::widgets {
+
+namespace {
+
+QString milliseconds(const std::optional<double>& s) {
+    return s ? QStringLiteral("%1 ms").arg(*s * 1e3, 0, 'f', 1) : QStringLiteral("–");
+}
+
+} // namespace
+
+LinkStatusPanel::LinkStatusPanel(QWidget* parent)
+    : QWidget(parent) {
+    setObjectName("linkStatusPanel");
+    auto* form = new QFormLayout(this);
+    description_ = new QLabel(tr("not connected"), this);
+    description_->setObjectName("linkDescription");
+    description_->setWordWrap(true);
+    form->addRow(description_);
+    addRow("framesIn", tr("Frames in / bytes"));
+    addRow("framesOut", tr("Frames out / bytes"));
+    addRow("crc", tr("CRC failures"));
+    addRow("resyncs", tr("Resyncs / discarded bytes"));
+    addRow("gaps", tr("Sequence gaps"));
+    addRow("age", tr("Last frame age"));
+    addRow("rtt", tr("Round trip (smoothed)"));
+    addRow("jitter", tr("Arrival jitter"));
+    addRow("losses", tr("Losses / reconnections"));
+    addRow("drops", tr("Samples dropped (plots)"));
+}
+
+void LinkStatusPanel::addRow(const QString& key, const QString& label) {
+    auto* value = new QLabel(QStringLiteral("–"), this);
+    value->setObjectName(key);
+    value->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    values_[key] = value;
+    static_cast<QFormLayout*>(layout())->addRow(label, value);
+}
+
+QString LinkStatusPanel::value(const QString& key) const {
+    const auto it = values_.find(key);
+    return it == values_.end() ? QString() : it->second->text();
+}
+
+void LinkStatusPanel::setDescription(const QString& text) { description_->setText(text); }
+
+void LinkStatusPanel::setStatistics(const link::LinkStatistics& s, quint64 guiDrops) {
+    values_["framesIn"]->setText(QStringLiteral("%1 / %2").arg(s.received.frames).arg(s.received.bytes));
+    values_["framesOut"]->setText(QStringLiteral("%1 / %2").arg(s.framesSent).arg(s.bytesSent));
+    values_["crc"]->setText(QString::number(s.received.crcFailures));
+    values_["resyncs"]->setText(
+        QStringLiteral("%1 / %2").arg(s.received.resyncs).arg(s.received.bytesDiscarded));
+    values_["gaps"]->setText(QString::number(s.received.seqGaps));
+    values_["age"]->setText(milliseconds(s.lastSensorFrameAgeS));
+    const bool stale = !s.lastSensorFrameAgeS || *s.lastSensorFrameAgeS > 0.1;
+    values_["age"]->setStyleSheet(stale ? QStringLiteral("color: #c62828; font-weight: bold")
+                                        : QString());
+    values_["rtt"]->setText(milliseconds(s.roundTripS) + QStringLiteral(" (") +
+                            milliseconds(s.smoothedRoundTripS) + QStringLiteral(")"));
+    values_["jitter"]->setText(milliseconds(s.arrivalJitterS));
+    values_["losses"]->setText(QStringLiteral("%1 / %2").arg(s.linkLosses).arg(s.reconnections));
+    values_["drops"]->setText(QString::number(guiDrops));
+    values_["drops"]->setStyleSheet(guiDrops ? QStringLiteral("color: #b06000") : QString());
+}
+
+} // namespace zmp::widgets
