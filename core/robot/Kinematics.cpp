@@ -27,35 +27,47 @@ void Kinematics::solveFromTorso(const JointAngles& q, const PlanarPose& torso,
                                 RobotPose& pose) const {
     pose.links[index(LinkId::Torso)] = torso;
     pose.torsoPitchRad = torso.pitchRad;
+    const PitchRotation torsoRotation(torso.pitchRad);
+    const auto inTorso = [&](const Eigen::Vector2d& v) {
+        return Eigen::Vector2d(torso.positionM + torsoRotation(v));
+    };
 
     // The pendulum turns about x: its point (x, y, z) goes to (x, y cos θ − z sin θ,
     // y sin θ + z cos θ), whose sagittal part is (x, y sin θ + z cos θ).
     const Link& pendulum = d_.link(LinkId::Pendulum);
     const double lateral = q[index(JointId::Lateral)];
     PlanarPose& pivot = pose.links[index(LinkId::Pendulum)];
-    pivot.positionM = transform(torso, {0.0, d_.link(LinkId::Torso).lengthM});
+    const Eigen::Vector2d pivotInTorso(0.0, d_.link(LinkId::Torso).lengthM);
+    pivot.positionM = inTorso(pivotInTorso);
     pivot.pitchRad = torso.pitchRad;
     const Eigen::Vector2d pendulumCom(pendulum.comM.x(), pendulum.comM.y() * std::sin(lateral) +
                                                              pendulum.comM.z() * std::cos(lateral));
-    pose.linkComM[index(LinkId::Pendulum)] = transform(pivot, pendulumCom);
-    pose.linkComM[index(LinkId::Torso)] = transform(torso, sagittal(d_.link(LinkId::Torso).comM));
+    pose.linkComM[index(LinkId::Pendulum)] = inTorso(pivotInTorso + pendulumCom);
+    pose.linkComM[index(LinkId::Torso)] = inTorso(sagittal(d_.link(LinkId::Torso).comM));
 
     for (const Side side : {Side::Left, Side::Right}) {
         const Leg l = leg(side);
         PlanarPose& thigh = pose.links[index(l.thigh)];
         thigh.positionM = torso.positionM; // both hip axes project onto the torso's origin
         thigh.pitchRad = torso.pitchRad + q[index(l.hip)];
+        const PitchRotation thighRotation(thigh.pitchRad);
         PlanarPose& shank = pose.links[index(l.shank)];
-        shank.positionM = transform(thigh, {0.0, -d_.link(l.thigh).lengthM});
+        shank.positionM = thigh.positionM + thighRotation({0.0, -d_.link(l.thigh).lengthM});
         shank.pitchRad = thigh.pitchRad + q[index(l.knee)];
+        const PitchRotation shankRotation(shank.pitchRad);
         PlanarPose& foot = pose.links[index(l.foot)];
-        foot.positionM = transform(shank, {0.0, -d_.link(l.shank).lengthM});
+        foot.positionM = shank.positionM + shankRotation({0.0, -d_.link(l.shank).lengthM});
         foot.pitchRad = shank.pitchRad + q[index(l.ankle)];
-        for (const LinkId id : {l.thigh, l.shank, l.foot}) {
-            pose.linkComM[index(id)] = transform(pose.links[index(id)], sagittal(d_.link(id).comM));
-        }
+        const PitchRotation footRotation(foot.pitchRad);
+
+        pose.linkComM[index(l.thigh)] =
+            thigh.positionM + thighRotation(sagittal(d_.link(l.thigh).comM));
+        pose.linkComM[index(l.shank)] =
+            shank.positionM + shankRotation(sagittal(d_.link(l.shank).comM));
+        pose.linkComM[index(l.foot)] =
+            foot.positionM + footRotation(sagittal(d_.link(l.foot).comM));
         PlanarPose& sole = pose.soles[index(side)];
-        sole.positionM = transform(foot, {-d_.feet.ankleXM, -d_.feet.ankleHeightM});
+        sole.positionM = foot.positionM + footRotation({-d_.feet.ankleXM, -d_.feet.ankleHeightM});
         sole.pitchRad = foot.pitchRad;
     }
 

@@ -14,11 +14,23 @@ struct PlanarPose {
     double pitchRad = 0;
 };
 
-/// Turns a vector (x, z) of a frame pitched by `pitch` into the parent frame's axes.
+/// A pitch rotation with its sine and cosine worked out once: turns a vector (x, z) of a frame
+/// pitched by `pitch` into the parent frame's axes.
+struct PitchRotation {
+    explicit PitchRotation(double pitch)
+        : c(std::cos(pitch))
+        , s(std::sin(pitch)) {}
+
+    Eigen::Vector2d operator()(const Eigen::Vector2d& v) const {
+        return {c * v.x() + s * v.y(), -s * v.x() + c * v.y()};
+    }
+
+    double c;
+    double s;
+};
+
 inline Eigen::Vector2d rotatePitch(double pitch, const Eigen::Vector2d& v) {
-    const double c = std::cos(pitch);
-    const double s = std::sin(pitch);
-    return {c * v.x() + s * v.y(), -s * v.x() + c * v.y()};
+    return PitchRotation(pitch)(v);
 }
 
 /// The point `local` (x, z) of the frame `frame`, in the frame's parent.

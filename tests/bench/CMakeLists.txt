@@ -1,1 +1,2 @@
 # Benchmarks (Google Benchmark): built into <build>/bench/, run by scripts/bench.
+zmp_add_benchmark(bench_sensing SOURCES bench_sensing.cpp LIBS zmp_robot zmp_signal)

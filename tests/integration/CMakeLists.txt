@@ -2,3 +2,6 @@
 zmp_add_test(tst_zmpctl_cli SOURCES tst_ZmpctlCli.cpp LABEL integration LIBS zmp_version)
 target_compile_definitions(tst_zmpctl_cli PRIVATE ZMPCTL_PATH="$<TARGET_FILE:zmpctl>")
 add_dependencies(tst_zmpctl_cli zmpctl)
+zmp_add_test(tst_zmpctl_filter_cop SOURCES tst_ZmpctlFilterCop.cpp LABEL integration)
+target_compile_definitions(tst_zmpctl_filter_cop PRIVATE ZMPCTL_PATH="$<TARGET_FILE:zmpctl>")
+add_dependencies(tst_zmpctl_filter_cop zmpctl)
