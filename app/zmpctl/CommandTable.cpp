@@ -8,6 +8,8 @@ int runInfo(const QStringList& arguments);
 int runReference(const QStringList& arguments);
 int runEstimate(const QStringList& arguments);
 int runHlaw(const QStringList& arguments);
+int runFilter(const QStringList& arguments);
+int runCop(const QStringList& arguments);
 
 std::span<const Command> commands() {
     static const std::array table{
@@ -17,6 +19,9 @@ std::span<const Command> commands() {
         Command{"estimate", "alpha_e and H_e (eqs. 9-10) from a walk's swing-phase ZMP.",
                 &runEstimate},
         Command{"hlaw", "The H law's line fitted to measured (T_s, H_e) points.", &runHlaw},
+        Command{"filter", "Butterworth low-pass of the columns of a CSV table.", &runFilter},
+        Command{"cop", "Foot forces and centres of pressure from raw force-sensor readings.",
+                &runCop},
     };
     return table;
 }

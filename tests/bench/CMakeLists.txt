@@ -1,2 +1,3 @@
 # Benchmarks (Google Benchmark): built into <build>/bench/, run by scripts/bench.
 zmp_add_benchmark(bench_reference SOURCES bench_reference.cpp LIBS zmp_gait Eigen3::Eigen)
+zmp_add_benchmark(bench_sensing SOURCES bench_sensing.cpp LIBS zmp_robot zmp_signal)

@@ -25,3 +25,5 @@ zmp_add_test(tst_control_output_stage SOURCES tst_ControlOutputStage.cpp LABEL u
 zmp_add_test(tst_control_inputs SOURCES tst_ControlInputs.cpp LABEL unit LIBS zmp_control)
 zmp_add_test(tst_control_vector_exp SOURCES tst_ControlVectorExp.cpp LABEL unit LIBS zmp_control)
 zmp_add_test(tst_svr_trainer SOURCES tst_SvrTrainer.cpp LABEL unit LIBS zmp_control LibSVM::LibSVM)
+zmp_add_test(tst_robot_sensing_period SOURCES tst_RobotSensingPeriod.cpp LABEL unit
+  LIBS zmp_robot zmp_signal)
