@@ -5,3 +5,4 @@
 configure_file(Version.h.in "${CMAKE_CURRENT_BINARY_DIR}/generated/core/Version.h" @ONLY)
 add_library(zmp_version INTERFACE)
 target_include_directories(zmp_version INTERFACE "${CMAKE_CURRENT_BINARY_DIR}/generated")
+add_subdirectory(session)

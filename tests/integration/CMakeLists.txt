@@ -2,3 +2,9 @@
 zmp_add_test(tst_zmpctl_cli SOURCES tst_ZmpctlCli.cpp LABEL integration LIBS zmp_version)
 target_compile_definitions(tst_zmpctl_cli PRIVATE ZMPCTL_PATH="$<TARGET_FILE:zmpctl>")
 add_dependencies(tst_zmpctl_cli zmpctl)
+zmp_add_test(tst_session_recorder SOURCES tst_SessionRecorder.cpp LABEL integration
+  LIBS zmp_session SQLite::SQLite3)
+zmp_add_test(tst_session_recorder_cli SOURCES tst_SessionRecorderCli.cpp LABEL integration
+  LIBS zmp_session SQLite::SQLite3)
+target_compile_definitions(tst_session_recorder_cli PRIVATE ZMPCTL_PATH="$<TARGET_FILE:zmpctl>")
+add_dependencies(tst_session_recorder_cli zmpctl)

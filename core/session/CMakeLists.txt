@@ -1,0 +1,18 @@
+# core/session: recording sessions in SQLite, reading them back, CSV export, the paper's
+# performance indexes (eqs. 12-13). Qt Core (threads, timers) and Debian's sqlite3 C API; never
+# Widgets. PerformanceIndexes is plain C++ so that the live loop can use it as it is.
+zmp_add_library(zmp_session
+  SOURCES
+    LoopSample.h SessionEvent.h SessionMetadata.h SessionError.h
+    PerformanceIndexes.cpp PerformanceIndexes.h
+    SqliteDatabase.cpp SqliteDatabase.h
+    SessionSchema.cpp SessionSchema.h
+    SessionWriter.cpp SessionWriter.h
+    SessionReader.cpp SessionReader.h
+    CsvExport.cpp CsvExport.h
+    RecordQueue.cpp RecordQueue.h
+    RecorderStats.h
+    RecorderWorker.cpp RecorderWorker.h
+    Recorder.cpp Recorder.h
+  PUBLIC_LIBS Qt6::Core
+  PRIVATE_LIBS SQLite::SQLite3 zmp_version)

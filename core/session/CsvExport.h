@@ -1,0 +1,37 @@
+#pragma once
+
+#include "session/LoopSample.h"
+#include "session/SessionEvent.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <ostream>
+#include <string>
+
+namespace zmp::session {
+
+class SessionReader;
+struct SampleRange;
+
+/// The name of an event kind as exports and `zmpctl` print it ("state", "parameter", ...).
+const char* eventKindName(SessionEvent::Kind kind);
+
+/// The samples' CSV header: t_s (session time), then every column of the samples table in its
+/// order, angles renamed from _rad to _deg. Every column names its unit (docs/session-format.md).
+std::string sampleCsvHeader();
+/// One sample as a CSV line (no newline): angles in degrees, NaN as an empty cell, numbers in
+/// the shortest form that reads back to the same double.
+std::string sampleCsvRow(const LoopSample& sample, std::int64_t timeOrigin_ns);
+
+/// The events' CSV header: t_s, time_ns, period, kind, text.
+std::string eventCsvHeader();
+/// One event as a CSV line (no newline); the text quoted as RFC 4180 says.
+std::string eventCsvRow(const SessionEvent& event, std::int64_t timeOrigin_ns);
+
+/// Writes the header and every sample of `range` to `out`; returns the rows written. Throws
+/// SessionError (Io) when `out` fails.
+std::size_t exportSamplesCsv(SessionReader& reader, const SampleRange& range, std::ostream& out);
+/// Writes the header and every event to `out`; returns the rows written.
+std::size_t exportEventsCsv(SessionReader& reader, std::ostream& out);
+
+} // namespace zmp::session

@@ -1,0 +1,84 @@
+#include "session/RecorderWorker.h"
+
+#include "session/SessionError.h"
+
+namespace zmp::session {
+
+void RecorderCounters::setError(const std::string& message) {
+    const std::lock_guard lock(errorMutex_);
+    if (error_.empty()) {
+        error_ = message; // the first failure is the one that explains the others
+    }
+}
+
+std::string RecorderCounters::error() const {
+    const std::lock_guard lock(errorMutex_);
+    return error_;
+}
+
+RecorderWorker::RecorderWorker(std::unique_ptr<SessionWriter> writer, RecordQueue& queue,
+                               RecorderCounters& counters, std::chrono::milliseconds flushInterval)
+    : writer_(std::move(writer))
+    , queue_(queue)
+    , counters_(counters)
+    , timer_(this) {
+    timer_.setInterval(flushInterval);
+    connect(&timer_, &QTimer::timeout, this, &RecorderWorker::drain);
+}
+
+RecorderWorker::~RecorderWorker() = default;
+
+void RecorderWorker::start() {
+    timer_.start();
+}
+
+void RecorderWorker::drain() {
+    queue_.takeInto(batch_);
+    if (batch_.empty() || !writer_) {
+        return;
+    }
+    try {
+        writer_->write(batch_.samples, batch_.events);
+        counters_.samplesWritten.fetch_add(batch_.samples.size(), std::memory_order_relaxed);
+        counters_.eventsWritten.fetch_add(batch_.events.size(), std::memory_order_relaxed);
+        counters_.transactions.fetch_add(1, std::memory_order_relaxed);
+        counters_.fileBytes.store(writer_->fileBytes(), std::memory_order_relaxed);
+    } catch (const SessionError& e) {
+        fail(e.what());
+    }
+}
+
+void RecorderWorker::fail(const std::string& message) {
+    // The batch in hand and whatever is still queued can no longer be written: refuse new rows,
+    // count the lost ones, and say so once.
+    queue_.close();
+    std::uint64_t lost = batch_.size();
+    batch_.clear();
+    queue_.takeInto(batch_);
+    lost += batch_.size();
+    batch_.clear();
+    counters_.unwritten.fetch_add(lost, std::memory_order_relaxed);
+    counters_.failed.store(true, std::memory_order_relaxed);
+    counters_.setError(message);
+    timer_.stop();
+    writer_.reset();
+    emit failed(QString::fromStdString(message));
+}
+
+bool RecorderWorker::finish() {
+    timer_.stop();
+    queue_.close();
+    drain(); // after close() nothing more can arrive: this takes the last rows
+    if (writer_) {
+        try {
+            writer_->close();
+            counters_.fileBytes.store(writer_->fileBytes(), std::memory_order_relaxed);
+        } catch (const SessionError& e) {
+            fail(e.what());
+        }
+        writer_.reset();
+    }
+    return !counters_.failed.load(std::memory_order_relaxed);
+}
+
+} // namespace zmp::session

@@ -1,0 +1,81 @@
+#pragma once
+
+#include "session/LoopSample.h"
+#include "session/SessionEvent.h"
+#include "session/SessionMetadata.h"
+#include "session/SqliteDatabase.h"
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace zmp::session {
+
+/// Which samples to read: all, those of a session-time interval, or of a period interval (both
+/// ends included). Session time is seconds since timeOrigin_ns().
+struct SampleRange {
+    enum class Kind { All, Time, Periods };
+    Kind kind = Kind::All;
+    double from_s = 0;
+    double to_s = 0;
+    std::uint64_t firstPeriod = 0;
+    std::uint64_t lastPeriod = 0;
+
+    static SampleRange all() { return {}; }
+    static SampleRange time(double from_s, double to_s);
+    static SampleRange periods(std::uint64_t first, std::uint64_t last);
+};
+
+/// A session in numbers, for `zmpctl session info` and the GUI's replay header.
+struct SessionSummary {
+    std::uint64_t samples = 0;
+    std::uint64_t events = 0;
+    std::uint64_t firstPeriod = 0; ///< 0 when there are no samples
+    std::uint64_t lastPeriod = 0;
+    double duration_s = 0; ///< from the first sample's arrival to the last one's
+    /// Distinct step numbers among the walking samples (isWalkingState).
+    std::uint64_t steps = 0;
+};
+
+/// Reads a session file, treating it as untrusted input: opened read-only and defensively
+/// (trusted_schema off, no triggers or views), checked before use (SQLite header and size,
+/// application id, schema version, quick_check, every table's shape) and every value checked
+/// as it is read. All failures are SessionErrors with a message that names the file and what is
+/// wrong with it.
+class SessionReader {
+public:
+    explicit SessionReader(const std::string& path);
+
+    const std::string& path() const { return db_.path(); }
+    int schemaVersion() const { return schemaVersion_; }
+    const SessionMetadata& metadata() const { return metadata_; }
+    /// The earliest monotonic time in the file (first sample's arrival or first event), the
+    /// origin of session time (t_s in exports); 0 for a session with no rows.
+    std::int64_t timeOrigin_ns() const { return timeOrigin_ns_; }
+
+    SessionSummary summary();
+
+    /// The samples of `range` in recording order.
+    std::vector<LoopSample> samples(const SampleRange& range = SampleRange::all());
+    /// The same, one at a time, without holding them all in memory.
+    void forEachSample(const SampleRange& range, const std::function<void(const LoopSample&)>& f);
+
+    /// Every event in recording order.
+    std::vector<SessionEvent> events();
+    void forEachEvent(const std::function<void(const SessionEvent&)>& f);
+
+private:
+    void checkIdentity();
+    void checkIntegrity();
+    void checkTables();
+    void readMetadata();
+    void readTimeOrigin();
+
+    SqliteDatabase db_;
+    int schemaVersion_ = 0;
+    SessionMetadata metadata_;
+    std::int64_t timeOrigin_ns_ = 0;
+};
+
+} // namespace zmp::session

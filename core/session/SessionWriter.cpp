@@ -1,0 +1,164 @@
+#include "session/SessionWriter.h"
+
+#include "session/SessionSchema.h"
+
+#include "core/Version.h"
+
+#include <QDateTime>
+
+#include <filesystem>
+#include <stdexcept>
+#include <system_error>
+
+namespace zmp::session {
+
+namespace {
+
+std::string insertSql(const char* table) {
+    const TableShape& shape = sessionTable(table);
+    // The table's first column is its key (seq) that SQLite numbers itself.
+    return "INSERT INTO " + shape.name + " (" + columnList(shape, false) + ") VALUES (" +
+           placeholders(shape.columns.size() - 1) + ")";
+}
+
+std::string insertMetadataSql() {
+    const TableShape& shape = sessionTable("metadata");
+    return "INSERT OR REPLACE INTO metadata (" + columnList(shape, true) + ") VALUES (" +
+           placeholders(shape.columns.size()) + ")";
+}
+
+std::string nowUtc() {
+    return QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs).toStdString();
+}
+
+void insertMetadata(SqliteStatement& insert, const std::string& key, const std::string& value) {
+    insert.bind(1, key);
+    insert.bind(2, value);
+    insert.step();
+    insert.reset();
+}
+
+SessionMetadata completed(SessionMetadata metadata) {
+    for (const char* key : {metadata_key::kSoftwareVersion, metadata_key::kStartTimeUtc,
+                            metadata_key::kRobotId, metadata_key::kEndTimeUtc}) {
+        if (metadata.values.count(key)) {
+            throw std::invalid_argument(std::string("session metadata: '") + key +
+                                        "' is a fixed key, not a free-form one");
+        }
+    }
+    if (metadata.softwareVersion.empty()) {
+        metadata.softwareVersion = kVersion;
+    }
+    if (metadata.startTimeUtc.empty()) {
+        metadata.startTimeUtc = nowUtc();
+    }
+    return metadata;
+}
+
+// A new session file: refuses or clears an existing file (and the log files SQLite keeps beside
+// it), then creates the schema and writes the metadata in one transaction.
+SqliteDatabase createSession(const std::string& path, const SessionMetadata& metadata,
+                             const SessionWriter::Options& options) {
+    std::error_code ec;
+    if (std::filesystem::exists(path, ec)) {
+        if (!options.replaceExisting) {
+            throw SessionError(SessionError::Kind::Io,
+                               path + ": the file exists; a session is never written over one");
+        }
+        for (const char* suffix : {"", "-wal", "-shm", "-journal"}) {
+            std::filesystem::remove(path + suffix, ec);
+            if (ec) {
+                throw SessionError(SessionError::Kind::Io,
+                                   path + suffix + ": cannot remove: " + ec.message());
+            }
+        }
+    }
+    SqliteDatabase db(path, SqliteDatabase::Mode::Create);
+    // WAL: readers (replay, `zmpctl session info` while recording) never block the writer, a
+    // commit is one append to the log, and a crash loses nothing that was committed.
+    db.exec("PRAGMA journal_mode=WAL");
+    db.exec(options.syncEveryCommit ? "PRAGMA synchronous=FULL" : "PRAGMA synchronous=NORMAL");
+    db.exec(("PRAGMA busy_timeout=" + std::to_string(options.busyTimeout_ms)).c_str());
+    SqliteTransaction transaction(db);
+    db.exec(("PRAGMA application_id=" + std::to_string(kApplicationId)).c_str());
+    db.exec(("PRAGMA user_version=" + std::to_string(kSchemaVersion)).c_str());
+    db.exec(schemaSql().c_str());
+    {
+        SqliteStatement insert = db.prepare(insertMetadataSql());
+        insertMetadata(insert, metadata_key::kSoftwareVersion, metadata.softwareVersion);
+        insertMetadata(insert, metadata_key::kStartTimeUtc, metadata.startTimeUtc);
+        insertMetadata(insert, metadata_key::kRobotId, metadata.robotId);
+        for (const auto& [key, value] : metadata.values) {
+            insertMetadata(insert, key, value);
+        }
+    }
+    transaction.commit();
+    return db;
+}
+
+} // namespace
+
+SessionWriter::SessionWriter(const std::string& path, const SessionMetadata& metadata)
+    : SessionWriter(path, metadata, Options{}) {}
+
+SessionWriter::SessionWriter(const std::string& path, const SessionMetadata& metadata,
+                             const Options& options)
+    : metadata_(completed(metadata))
+    , db_(createSession(path, metadata_, options))
+    , insertSample_(db_.prepare(insertSql("samples")))
+    , insertEvent_(db_.prepare(insertSql("events")))
+    , insertMetadata_(db_.prepare(insertMetadataSql())) {}
+
+void SessionWriter::write(std::span<const LoopSample> samples,
+                          std::span<const SessionEvent> events) {
+    if (closed_) {
+        throw std::logic_error("SessionWriter::write after close");
+    }
+    const auto columns = sampleColumns();
+    SqliteTransaction transaction(db_);
+    try {
+        for (const LoopSample& s : samples) {
+            int index = 1;
+            for (const SampleColumn& c : columns) {
+                if (c.integer) {
+                    insertSample_.bind(index++, c.getInteger(s));
+                } else {
+                    insertSample_.bind(index++, c.getReal(s));
+                }
+            }
+            insertSample_.step();
+            insertSample_.reset();
+        }
+        for (const SessionEvent& e : events) {
+            insertEvent_.bind(1, e.time_ns);
+            insertEvent_.bind(2, static_cast<std::int64_t>(e.period));
+            insertEvent_.bind(3, static_cast<std::int64_t>(e.kind));
+            insertEvent_.bind(4, std::string_view(e.text));
+            insertEvent_.step();
+            insertEvent_.reset();
+        }
+    } catch (...) {
+        // A statement that failed mid-step must be reset before the rollback can run.
+        insertSample_.reset();
+        insertEvent_.reset();
+        throw;
+    }
+    transaction.commit();
+}
+
+void SessionWriter::close() {
+    if (closed_) {
+        return;
+    }
+    closed_ = true;
+    insertMetadata(insertMetadata_, metadata_key::kEndTimeUtc, nowUtc());
+    db_.exec("PRAGMA wal_checkpoint(TRUNCATE)");
+    db_.exec("PRAGMA journal_mode=DELETE");
+}
+
+std::uint64_t SessionWriter::fileBytes() {
+    return static_cast<std::uint64_t>(db_.pragmaInteger("page_count") *
+                                      db_.pragmaInteger("page_size"));
+}
+
+} // namespace zmp::session

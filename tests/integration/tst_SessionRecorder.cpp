@@ -1,0 +1,238 @@
+// The Recorder with its real thread and a real file: what the loop's thread records comes back
+// whole and in order; a burst of 100 000 samples while the disk is unavailable is queued, not
+// dropped, and the producer is not held up; a crash (SIGKILL of a real process) loses nothing
+// that was committed.
+#include "../unit/tst_SessionTestData.h"
+
+#include "session/Recorder.h"
+#include "session/SessionError.h"
+#include "session/SessionReader.h"
+
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <cstdio>
+#include <sqlite3.h>
+#include <thread>
+
+using namespace zmp::session;
+namespace data = zmp::session::testdata;
+
+namespace {
+
+constexpr int kCrashCommitted = 500;
+
+// Another program holding the session file's write lock: while it does, no commit can happen.
+class WriteLock {
+public:
+    explicit WriteLock(const QString& path) {
+        sqlite3_open(path.toUtf8().constData(), &db_);
+        ok_ = sqlite3_exec(db_, "BEGIN IMMEDIATE", nullptr, nullptr, nullptr) == SQLITE_OK;
+    }
+    ~WriteLock() { release(); }
+    bool ok() const { return ok_; }
+    void release() {
+        if (db_) {
+            sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+            sqlite3_close(db_);
+            db_ = nullptr;
+        }
+    }
+
+private:
+    sqlite3* db_ = nullptr;
+    bool ok_ = false;
+};
+
+// The one number a query gives, asked of the file by SQLite directly.
+int count(const std::string& path, const char* query) {
+    sqlite3* db = nullptr;
+    sqlite3_stmt* statement = nullptr;
+    int n = -1;
+    if (sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr) == SQLITE_OK &&
+        sqlite3_prepare_v2(db, query, -1, &statement, nullptr) == SQLITE_OK &&
+        sqlite3_step(statement) == SQLITE_ROW) {
+        n = sqlite3_column_int(statement, 0);
+    }
+    sqlite3_finalize(statement);
+    sqlite3_close(db);
+    return n;
+}
+
+// The child of crashLosesNothingCommitted: records, waits for the commit, says so, records more
+// that will never be committed, and waits to be killed.
+int crashChild(int argc, char** argv) {
+    QCoreApplication app(argc, argv);
+    Recorder recorder;
+    Recorder::Options options;
+    options.flushInterval = std::chrono::milliseconds(20);
+    recorder.open(argv[2], {}, options);
+    for (int i = 0; i < kCrashCommitted; ++i) {
+        recorder.record(data::sample(i));
+    }
+    recorder.record(data::event(0));
+    QTimer poll; // the commits happen on the recorder's thread; look at its counters
+    QObject::connect(&poll, &QTimer::timeout, [&] {
+        if (recorder.stats().rowsWritten() == kCrashCommitted + 1) {
+            poll.stop();
+            // Nothing commits these before the kill: the flush interval is long past.
+            std::printf("committed\n");
+            std::fflush(stdout);
+        }
+    });
+    poll.start(5);
+    return QCoreApplication::exec();
+}
+
+} // namespace
+
+class TestSessionRecorder : public QObject {
+    Q_OBJECT
+private:
+    QTemporaryDir dir_;
+    std::string path(const char* name) const {
+        return dir_.filePath(QString::fromLatin1(name)).toStdString();
+    }
+
+private slots:
+    void whatTheLoopThreadRecordsComesBackInOrder() {
+        const std::string file = path("recorded.db");
+        Recorder recorder;
+        SessionMetadata metadata;
+        metadata.robotId = "sim";
+        metadata.values["controller"] = "pd";
+        recorder.open(file, metadata);
+        std::thread loop([&recorder] { // the balance loop's thread
+            for (int i = 0; i < 3000; ++i) {
+                QVERIFY(recorder.record(data::sample(i)));
+                if (i % 3 == 0 && i / 3 < 100) {
+                    QVERIFY(recorder.record(data::event(i / 3)));
+                }
+            }
+        });
+        loop.join();
+        QVERIFY(recorder.close());
+        const RecorderStats stats = recorder.stats();
+        QCOMPARE(stats.samplesWritten, std::uint64_t{3000});
+        QCOMPARE(stats.eventsWritten, std::uint64_t{100});
+        QCOMPARE(stats.pending, std::uint64_t{0});
+        QCOMPARE(stats.unwritten, std::uint64_t{0});
+        QVERIFY(stats.transactions >= 1);
+        QCOMPARE(stats.fileBytes,
+                 static_cast<std::uint64_t>(QFileInfo(QString::fromStdString(file)).size()));
+
+        SessionReader reader(file);
+        QCOMPARE(reader.metadata().robotId, std::string("sim"));
+        const auto samples = reader.samples();
+        QCOMPARE(samples.size(), std::size_t{3000});
+        for (int i = 0; i < 3000; ++i) {
+            const QString d =
+                data::difference(samples[static_cast<std::size_t>(i)], data::sample(i));
+            QVERIFY2(d.isEmpty(), qPrintable(QStringLiteral("sample %1: %2").arg(i).arg(d)));
+        }
+        const auto events = reader.events();
+        QCOMPARE(events.size(), std::size_t{100});
+        for (int i = 0; i < 100; ++i) {
+            QVERIFY(
+                data::difference(events[static_cast<std::size_t>(i)], data::event(i)).isEmpty());
+        }
+        // The closed file stands alone: no log beside it.
+        QVERIFY(!QFile::exists(QString::fromStdString(file + "-wal")));
+    }
+
+    void burstWhileTheDiskIsHeldIsQueuedNotDropped() {
+        const std::string file = path("burst.db");
+        Recorder recorder;
+        recorder.open(file, {});
+        WriteLock lock(QString::fromStdString(file)); // from now on no commit can succeed
+        QVERIFY(lock.ok());
+        constexpr int kBurst = 100'000;
+        std::thread loop([&recorder] {
+            LoopSample s = data::sample(7);
+            for (int i = 0; i < kBurst; ++i) {
+                s.period = static_cast<std::uint64_t>(i);
+                if (!recorder.record(s)) {
+                    return;
+                }
+            }
+        });
+        loop.join(); // every record() returned while the writer could not write a single row
+        RecorderStats stats = recorder.stats();
+        QCOMPARE(stats.rowsWritten(), std::uint64_t{0});
+        QCOMPARE(stats.refused, std::uint64_t{0});
+        QVERIFY2(stats.queueHighWater > 0 && stats.queueHighWater <= kBurst,
+                 qPrintable(QString::number(stats.queueHighWater)));
+        lock.release();
+        QTRY_COMPARE_WITH_TIMEOUT(recorder.stats().samplesWritten, std::uint64_t{kBurst}, 30000);
+        QVERIFY(recorder.close());
+        stats = recorder.stats();
+        QCOMPARE(stats.unwritten, std::uint64_t{0});
+        QCOMPARE(stats.pending, std::uint64_t{0});
+
+        // Counted by SQLite itself: every period once, in the order recorded.
+        QCOMPARE(SessionReader(file).summary().samples, std::uint64_t{kBurst});
+        QCOMPARE(count(file, "SELECT count(DISTINCT period) FROM samples"), kBurst);
+        QCOMPARE(count(file, "SELECT count(*) FROM samples WHERE period != seq - 1"), 0);
+    }
+
+    void crashLosesNothingCommitted() {
+        const std::string file = path("crash.db");
+        QProcess child;
+        child.start(QCoreApplication::applicationFilePath(),
+                    {QStringLiteral("--crash-child"), QString::fromStdString(file)});
+        QVERIFY(child.waitForStarted());
+        QByteArray out;
+        QTRY_VERIFY_WITH_TIMEOUT((out += child.readAllStandardOutput()).contains("committed") ||
+                                     child.state() == QProcess::NotRunning,
+                                 5000);
+        QCOMPARE(child.state(), QProcess::Running);
+        child.kill(); // SIGKILL: no destructor, no close, no checkpoint
+        QVERIFY(child.waitForFinished());
+        QVERIFY(QFile::exists(QString::fromStdString(file + "-wal"))); // it really was cut short
+
+        SessionReader reader(file);
+        const auto samples = reader.samples();
+        QCOMPARE(samples.size(), std::size_t{kCrashCommitted});
+        for (int i = 0; i < kCrashCommitted; ++i) {
+            QVERIFY(
+                data::difference(samples[static_cast<std::size_t>(i)], data::sample(i)).isEmpty());
+        }
+        QCOMPARE(reader.events().size(), std::size_t{1});
+        QVERIFY(!reader.metadata().values.count(metadata_key::kEndTimeUtc)); // never closed
+    }
+
+    void recordingOutsideASessionIsRefusedAndCounted() {
+        Recorder recorder;
+        QVERIFY(!recorder.record(data::sample(0))); // not open yet
+        recorder.open(path("refused.db"), {});
+        QVERIFY(recorder.record(data::sample(1)));
+        QVERIFY(recorder.close());
+        QVERIFY(!recorder.record(data::event(0))); // closed
+        QCOMPARE(recorder.stats().refused, std::uint64_t{2});
+        QCOMPARE(recorder.stats().samplesWritten, std::uint64_t{1});
+        QVERIFY_THROWS_EXCEPTION(std::logic_error, recorder.open(path("again.db"), {}));
+    }
+
+    void unwritablePathFailsAtOpen() {
+        Recorder recorder;
+        try {
+            recorder.open(path("no-such-dir/session.db"), {});
+            QFAIL("opened a session in a directory that does not exist");
+        } catch (const SessionError& e) {
+            QCOMPARE(e.kind(), SessionError::Kind::Io);
+        }
+        QVERIFY(!recorder.isOpen());
+    }
+};
+
+int main(int argc, char** argv) {
+    if (argc == 3 && std::strcmp(argv[1], "--crash-child") == 0) {
+        return crashChild(argc, argv);
+    }
+    QCoreApplication app(argc, argv);
+    TestSessionRecorder test;
+    return QTest::qExec(&test, argc, argv);
+}
+
+#include "tst_SessionRecorder.moc"

@@ -1,0 +1,367 @@
+// Session files through real files in a temporary directory: write, read back exactly, ranges,
+// metadata, CSV export; and untrusted files refused with the right kind and message.
+#include "tst_SessionTestData.h"
+
+#include "session/CsvExport.h"
+#include "session/SessionError.h"
+#include "session/SessionReader.h"
+#include "session/SessionSchema.h"
+#include "session/SessionWriter.h"
+
+#include "core/Version.h"
+
+#include <QFile>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <numbers>
+#include <set>
+#include <sqlite3.h>
+#include <sstream>
+
+using namespace zmp::session;
+namespace data = zmp::session::testdata;
+
+namespace {
+
+constexpr int kSamples = 2000;
+constexpr int kEvents = 40;
+
+SessionMetadata someMetadata() {
+    SessionMetadata m;
+    m.robotId = "paper-biped-01";
+    m.values["robot_description"] = "{\"name\": \"biped\", \"mass_kg\": 2.3,\n \"note\": \"ü\"}";
+    m.values["controller"] = "svr";
+    m.values["parameters"] = "{\"alpha\": 0.125, \"H\": 0.45}";
+    return m;
+}
+
+// A closed session of kSamples samples and kEvents events, written in batches of 100.
+void writeSession(const QString& path, int samples = kSamples, int events = kEvents) {
+    SessionWriter writer(path.toStdString(), someMetadata());
+    std::vector<LoopSample> batch;
+    for (int i = 0; i < samples; ++i) {
+        batch.push_back(data::sample(i));
+        if (batch.size() == 100 || i == samples - 1) {
+            writer.write(batch, {});
+            batch.clear();
+        }
+    }
+    std::vector<SessionEvent> e;
+    for (int i = 0; i < events; ++i) {
+        e.push_back(data::event(i));
+    }
+    writer.write({}, e);
+    writer.close();
+}
+
+// Runs SQL on a file with SQLite itself, as another program would.
+void sql(const QString& path, const char* statement) {
+    sqlite3* db = nullptr;
+    QCOMPARE(sqlite3_open(path.toUtf8().constData(), &db), SQLITE_OK);
+    char* error = nullptr;
+    const int rc = sqlite3_exec(db, statement, nullptr, nullptr, &error);
+    const QString message = QString::fromUtf8(error ? error : "");
+    sqlite3_free(error);
+    sqlite3_close(db);
+    QVERIFY2(rc == SQLITE_OK, qPrintable(message));
+}
+
+// The SessionError a reader of `path` throws; its kind and message.
+struct Refusal {
+    bool thrown = false;
+    SessionError::Kind kind = SessionError::Kind::Io;
+    QString message;
+};
+
+Refusal refusalOf(const QString& path, bool readEverything = false) {
+    try {
+        SessionReader reader(path.toStdString());
+        if (readEverything) {
+            reader.samples();
+            reader.events();
+        }
+    } catch (const SessionError& e) {
+        return {true, e.kind(), QString::fromUtf8(e.what())};
+    }
+    return {};
+}
+
+#define QVERIFY_REFUSED(refusal, expectedKind, text)                                               \
+    do {                                                                                           \
+        const Refusal r_ = (refusal);                                                              \
+        QVERIFY2(r_.thrown, "the file was accepted");                                              \
+        QVERIFY2(r_.kind == (expectedKind), qPrintable(r_.message));                               \
+        QVERIFY2(r_.message.contains(QStringLiteral(text)), qPrintable(r_.message));               \
+    } while (false)
+
+void writeBytes(const QString& path, const QByteArray& bytes) {
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write(bytes);
+}
+
+} // namespace
+
+class TestSessionFile : public QObject {
+    Q_OBJECT
+private:
+    QTemporaryDir dir_;
+    QString path(const char* name) const { return dir_.filePath(QString::fromLatin1(name)); }
+
+private slots:
+    void samplesAndEventsReadBackExactly() {
+        const QString file = path("roundtrip.db");
+        writeSession(file);
+        SessionReader reader(file.toStdString());
+        QCOMPARE(reader.schemaVersion(), 1);
+        const auto samples = reader.samples();
+        QCOMPARE(samples.size(), std::size_t{kSamples});
+        for (int i = 0; i < kSamples; ++i) {
+            const QString d =
+                data::difference(samples[static_cast<std::size_t>(i)], data::sample(i));
+            QVERIFY2(d.isEmpty(), qPrintable(QStringLiteral("sample %1: %2").arg(i).arg(d)));
+        }
+        const auto events = reader.events();
+        QCOMPARE(events.size(), std::size_t{kEvents});
+        for (int i = 0; i < kEvents; ++i) {
+            const QString d = data::difference(events[static_cast<std::size_t>(i)], data::event(i));
+            QVERIFY2(d.isEmpty(), qPrintable(QStringLiteral("event %1: %2").arg(i).arg(d)));
+        }
+    }
+
+    void metadataReadsBackWithTheFixedKeysFilledIn() {
+        const QString file = path("metadata.db");
+        writeSession(file, 1, 0);
+        SessionReader reader(file.toStdString());
+        const SessionMetadata& m = reader.metadata();
+        QCOMPARE(QString::fromStdString(m.softwareVersion), QString::fromUtf8(zmp::kVersion));
+        QCOMPARE(QString::fromStdString(m.robotId), QStringLiteral("paper-biped-01"));
+        const QDateTime start =
+            QDateTime::fromString(QString::fromStdString(m.startTimeUtc), Qt::ISODateWithMs);
+        QVERIFY2(start.isValid(), m.startTimeUtc.c_str());
+        QVERIFY(std::abs(start.secsTo(QDateTime::currentDateTimeUtc())) < 3600);
+        auto values = m.values;
+        QVERIFY(values.count(metadata_key::kEndTimeUtc)); // closed properly
+        values.erase(metadata_key::kEndTimeUtc);
+        QVERIFY(values == someMetadata().values);
+    }
+
+    void rangesSelectInOrder() {
+        const QString file = path("ranges.db");
+        writeSession(file, 300, 3);
+        SessionReader reader(file.toStdString());
+        // The events start 1 ns after the first sample: the first sample is the time origin.
+        QCOMPARE(reader.timeOrigin_ns(), data::kFirstArrival_ns);
+        const auto byPeriod = reader.samples(SampleRange::periods(1005, 1010));
+        QCOMPARE(byPeriod.size(), std::size_t{6});
+        for (std::size_t k = 0; k < byPeriod.size(); ++k) {
+            QCOMPARE(byPeriod[k].period, 1005 + k);
+        }
+        // Samples every 10 ms: [0.05 s, 0.1 s] holds samples 5..10.
+        const auto byTime = reader.samples(SampleRange::time(0.05, 0.1));
+        QCOMPARE(byTime.size(), std::size_t{6});
+        QCOMPARE(byTime.front().period, std::uint64_t{1005});
+        QCOMPARE(byTime.back().period, std::uint64_t{1010});
+        QVERIFY(reader.samples(SampleRange::periods(5000, 6000)).empty());
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, SampleRange::time(1, 0));
+    }
+
+    void summaryCountsRowsDurationAndSteps() {
+        const QString file = path("summary.db");
+        const int n = 250;
+        writeSession(file, n, 7);
+        std::set<int> walkedSteps; // steps with a walking or stopping sample
+        for (int i = 0; i < n; ++i) {
+            const LoopSample s = data::sample(i);
+            if (s.state == LoopState::Walking || s.state == LoopState::Stopping) {
+                walkedSteps.insert(s.step);
+            }
+        }
+        SessionReader reader(file.toStdString());
+        const SessionSummary s = reader.summary();
+        QCOMPARE(s.samples, std::uint64_t{n});
+        QCOMPARE(s.events, std::uint64_t{7});
+        QCOMPARE(s.firstPeriod, std::uint64_t{1000});
+        QCOMPARE(s.lastPeriod, std::uint64_t{1000 + n - 1});
+        QVERIFY(std::abs(s.duration_s - (n - 1) * 0.01) < 1e-9);
+        QCOMPARE(s.steps, walkedSteps.size());
+    }
+
+    void csvNamesEveryUnitAndGivesAnglesInDegrees() {
+        const QString file = path("csv.db");
+        writeSession(file, 20, 2);
+        SessionReader reader(file.toStdString());
+        std::ostringstream out;
+        QCOMPARE(exportSamplesCsv(reader, SampleRange::all(), out), std::size_t{20});
+        const QStringList lines =
+            QString::fromStdString(out.str()).split(QLatin1Char('\n'), Qt::SkipEmptyParts);
+        QCOMPARE(lines.size(), 21);
+        const QStringList header = lines[0].split(QLatin1Char(','));
+        QCOMPARE(header.first(), QStringLiteral("t_s"));
+        // Every column names its unit, except the counts and codes listed here.
+        const QStringList unitless{
+            "period", "sensor_sequence", "parameter_version", "state",
+            "step",   "phase",           "support_foot",      "robot_status"};
+        const QStringList units{"_s", "_ns", "_m", "_N", "_deg"};
+        for (const QString& name : header) {
+            const bool named = std::any_of(units.begin(), units.end(),
+                                           [&](const QString& u) { return name.endsWith(u); });
+            QVERIFY2(named || unitless.contains(name), qPrintable(name));
+            QVERIFY2(!name.endsWith(QStringLiteral("_rad")), qPrintable(name));
+        }
+        const int theta = static_cast<int>(header.indexOf(QStringLiteral("theta_torso_deg")));
+        const int hip = static_cast<int>(header.indexOf(QStringLiteral("command_hip_left_deg")));
+        const int xZmp = static_cast<int>(header.indexOf(QStringLiteral("x_zmp_m")));
+        const int xCom = static_cast<int>(header.indexOf(QStringLiteral("x_com_ref_m")));
+        QVERIFY(theta > 0 && hip > 0 && xZmp > 0 && xCom > 0);
+        for (int i = 0; i < 20; ++i) {
+            const QStringList cells = lines[i + 1].split(QLatin1Char(','));
+            QCOMPARE(cells.size(), header.size());
+            const LoopSample s = data::sample(i);
+            QCOMPARE(cells[0].toDouble(), i / 100.0); // i periods of 10 ms
+            QCOMPARE(cells[theta].toDouble(), s.thetaTorso_rad * 180 / std::numbers::pi);
+            QCOMPARE(cells[hip].toDouble(), s.jointCommand_rad[0] * 180 / std::numbers::pi);
+            QCOMPARE(cells[xZmp].toDouble(), s.xZmp_m); // shortest form reads back exactly
+            QCOMPARE(cells[xCom].isEmpty(), std::isnan(s.xComRef_m)); // NaN: an empty cell
+        }
+    }
+
+    void eventCsvQuotesText() {
+        const QString file = path("events.db");
+        writeSession(file, 3, 2);
+        SessionReader reader(file.toStdString());
+        std::ostringstream out;
+        QCOMPARE(exportEventsCsv(reader, out), std::size_t{2});
+        const std::string csv = out.str();
+        QVERIFY(csv.starts_with("t_s,time_ns,period,kind,text\n"));
+        // event 1: kind 1 (parameter), 30 ms after the origin plus 1 ns, the quotes doubled.
+        const std::string second = "0.030000001," + std::to_string(data::event(1).time_ns) +
+                                   ",1003,parameter,\"event 1: \"\"quoted\"\", comma, ünïcode, "
+                                   "α = 0.125\nnew line\"\n";
+        QVERIFY2(csv.ends_with(second), csv.c_str());
+    }
+
+    void documentationNamesEveryColumn() {
+        QFile doc(QStringLiteral(ZMP_SOURCE_DIR "/docs/session-format.md"));
+        QVERIFY(doc.open(QIODevice::ReadOnly));
+        const QString text = QString::fromUtf8(doc.readAll());
+        for (const TableShape& table : sessionTables()) {
+            for (const ColumnShape& c : table.columns) {
+                QVERIFY2(text.contains(QStringLiteral("`%1`").arg(QString::fromStdString(c.name))),
+                         c.name.c_str());
+            }
+        }
+        for (const QString& name : QString::fromStdString(sampleCsvHeader()).split(',')) {
+            QVERIFY2(text.contains(QStringLiteral("`%1`").arg(name)), qPrintable(name));
+        }
+        QVERIFY(text.contains(QStringLiteral("user_version = %1").arg(kSchemaVersion)));
+    }
+
+    void writerRefusesToOverwriteUnlessAsked() {
+        const QString file = path("exists.db");
+        writeBytes(file, "something precious");
+        try {
+            SessionWriter writer(file.toStdString(), {});
+            QFAIL("an existing file was overwritten");
+        } catch (const SessionError& e) {
+            QCOMPARE(e.kind(), SessionError::Kind::Io);
+            QVERIFY(QString::fromUtf8(e.what()).contains(QStringLiteral("exists")));
+        }
+        SessionWriter::Options replace;
+        replace.replaceExisting = true;
+        SessionWriter writer(file.toStdString(), {}, replace);
+        writer.write(std::vector{data::sample(0)}, {});
+        writer.close();
+        QCOMPARE(SessionReader(file.toStdString()).samples().size(), std::size_t{1});
+    }
+
+    void writerRefusesReservedMetadataKeys() {
+        SessionMetadata m;
+        m.values[metadata_key::kRobotId] = "x";
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
+                                 SessionWriter(path("reserved.db").toStdString(), m));
+    }
+
+    void missingFileAndDirectoryAreIoErrors() {
+        QVERIFY_REFUSED(refusalOf(path("no-such.db")), SessionError::Kind::Io, "no such file");
+        QVERIFY_REFUSED(refusalOf(dir_.path()), SessionError::Kind::Io, "not a regular file");
+        QVERIFY_THROWS_EXCEPTION(SessionError,
+                                 SessionWriter(path("no-dir/session.db").toStdString(), {}));
+    }
+
+    void foreignFilesAreNotSessions() {
+        const QString text = path("text.db");
+        writeBytes(text, "t_s,x_zmp_m\n0,0.01\n");
+        QVERIFY_REFUSED(refusalOf(text), SessionError::Kind::NotASession, "not an SQLite database");
+        const QString empty = path("empty.db");
+        writeBytes(empty, {});
+        QVERIFY_REFUSED(refusalOf(empty), SessionError::Kind::NotASession, "empty");
+        const QString other = path("other.db");
+        sql(other, "CREATE TABLE samples (x REAL); INSERT INTO samples VALUES (1.5)");
+        QVERIFY_REFUSED(refusalOf(other), SessionError::Kind::NotASession, "another application");
+    }
+
+    void newerSchemaIsRefused() {
+        const QString file = path("newer.db");
+        writeSession(file, 5, 0);
+        sql(file, "PRAGMA user_version = 2");
+        QVERIFY_REFUSED(refusalOf(file), SessionError::Kind::NewerSchema, "schema version 2");
+    }
+
+    void wrongTableShapeIsRefused() {
+        const QString dropped = path("dropped-column.db");
+        writeSession(dropped, 5, 0);
+        sql(dropped, "ALTER TABLE samples DROP COLUMN x_zmp_m");
+        QVERIFY_REFUSED(refusalOf(dropped), SessionError::Kind::NotASession, "'x_zmp_m REAL'");
+        const QString noEvents = path("no-events.db");
+        writeSession(noEvents, 5, 0);
+        sql(noEvents, "DROP TABLE events");
+        QVERIFY_REFUSED(refusalOf(noEvents), SessionError::Kind::NotASession, "no table 'events'");
+        const QString view = path("view.db");
+        writeSession(view, 5, 0);
+        sql(view, "DROP TABLE events; CREATE VIEW events AS SELECT * FROM metadata");
+        QVERIFY_REFUSED(refusalOf(view), SessionError::Kind::NotASession, "no table 'events'");
+    }
+
+    void truncatedFileIsRefused() {
+        const QString file = path("truncated.db");
+        writeSession(file);
+        QFile f(file);
+        const qint64 size = f.size();
+        QVERIFY(size > 16 * 4096);
+        QVERIFY(f.resize(size / 2));
+        QVERIFY_REFUSED(refusalOf(file), SessionError::Kind::Corrupt, "truncated");
+        QVERIFY(f.resize(size / 2 - 100)); // cut mid-page
+        QVERIFY_REFUSED(refusalOf(file), SessionError::Kind::Corrupt, "truncated");
+        QVERIFY(f.resize(60)); // less than the header
+        QVERIFY_REFUSED(refusalOf(file), SessionError::Kind::Corrupt, "truncated");
+    }
+
+    void overwrittenPagesAreRefused() {
+        const QString file = path("damaged.db");
+        writeSession(file);
+        QFile f(file);
+        QVERIFY(f.open(QIODevice::ReadWrite));
+        const qint64 size = f.size();
+        QVERIFY(f.seek((size / 4096 / 2) * 4096)); // a page in the middle: the samples' b-tree
+        f.write(QByteArray(4096, '\xa5'));
+        f.close();
+        QVERIFY_REFUSED(refusalOf(file, true), SessionError::Kind::Corrupt, "damaged");
+    }
+
+    void impossibleValuesAreRefused() {
+        const QString file = path("bad-state.db");
+        writeSession(file, 5, 1);
+        sql(file, "UPDATE samples SET state = 9 WHERE period = 1003");
+        QVERIFY_REFUSED(refusalOf(file, true), SessionError::Kind::InvalidValue,
+                        "state = 9 is out of range [0, 5]");
+        const QString kind = path("bad-kind.db");
+        writeSession(kind, 5, 1);
+        sql(kind, "UPDATE events SET kind = 77");
+        QVERIFY_REFUSED(refusalOf(kind, true), SessionError::Kind::InvalidValue, "kind = 77");
+    }
+};
+
+QTEST_GUILESS_MAIN(TestSessionFile)
+#include "tst_SessionFile.moc"
