@@ -1,18 +1,24 @@
 # zmpctl: core from the command line. One file a subcommand; CommandTable.cpp lists them.
+# Each part adds its own target_sources / target_link_libraries block below.
 add_executable(zmpctl
   main.cpp
   Command.h
   CommandTable.cpp
   CliOptions.cpp CliOptions.h
-  InfoCommand.cpp
-  NumericCsv.cpp NumericCsv.h
-  FilterCommand.cpp
-  CopCommand.cpp)
+  InfoCommand.cpp)
 target_include_directories(zmpctl PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(zmpctl PRIVATE Qt6::Core zmp_version Eigen3::Eigen LibSVM::LibSVM SQLite::SQLite3 mujoco::mujoco)
-target_link_libraries(zmpctl PRIVATE zmp_signal zmp_robot)
 zmp_warnings(zmpctl)
+install(TARGETS zmpctl RUNTIME DESTINATION bin)
+
 # reference, estimate, hlaw (issue 3)
 target_sources(zmpctl PRIVATE ReferenceCommand.cpp EstimateCommand.cpp HlawCommand.cpp)
 target_link_libraries(zmpctl PRIVATE zmp_gait zmp_estimation)
-install(TARGETS zmpctl RUNTIME DESTINATION bin)
+
+# filter, cop (issue 4)
+target_sources(zmpctl PRIVATE NumericCsv.cpp NumericCsv.h FilterCommand.cpp CopCommand.cpp)
+target_link_libraries(zmpctl PRIVATE zmp_signal zmp_robot)
+
+# session (recording)
+target_sources(zmpctl PRIVATE SessionCommand.cpp)
+target_link_libraries(zmpctl PRIVATE zmp_session)

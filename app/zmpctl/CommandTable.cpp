@@ -10,6 +10,7 @@ int runEstimate(const QStringList& arguments);
 int runHlaw(const QStringList& arguments);
 int runFilter(const QStringList& arguments);
 int runCop(const QStringList& arguments);
+int runSession(const QStringList& arguments);
 
 std::span<const Command> commands() {
     static const std::array table{
@@ -22,6 +23,8 @@ std::span<const Command> commands() {
         Command{"filter", "Butterworth low-pass of the columns of a CSV table.", &runFilter},
         Command{"cop", "Foot forces and centres of pressure from raw force-sensor readings.",
                 &runCop},
+        Command{"session", "A recorded session: info, export (CSV), metrics (eqs. 12-13).",
+                &runSession},
     };
     return table;
 }

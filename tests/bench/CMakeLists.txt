@@ -1,3 +1,4 @@
 # Benchmarks (Google Benchmark): built into <build>/bench/, run by scripts/bench.
 zmp_add_benchmark(bench_reference SOURCES bench_reference.cpp LIBS zmp_gait Eigen3::Eigen)
 zmp_add_benchmark(bench_sensing SOURCES bench_sensing.cpp LIBS zmp_robot zmp_signal)
+zmp_add_benchmark(bench_recorder SOURCES bench_recorder.cpp LIBS zmp_session Qt6::Core)

@@ -8,3 +8,9 @@ add_dependencies(tst_zmpctl_reference zmpctl)
 zmp_add_test(tst_zmpctl_filter_cop SOURCES tst_ZmpctlFilterCop.cpp LABEL integration)
 target_compile_definitions(tst_zmpctl_filter_cop PRIVATE ZMPCTL_PATH="$<TARGET_FILE:zmpctl>")
 add_dependencies(tst_zmpctl_filter_cop zmpctl)
+zmp_add_test(tst_session_recorder SOURCES tst_SessionRecorder.cpp LABEL integration
+  LIBS zmp_session SQLite::SQLite3)
+zmp_add_test(tst_session_recorder_cli SOURCES tst_SessionRecorderCli.cpp LABEL integration
+  LIBS zmp_session SQLite::SQLite3)
+target_compile_definitions(tst_session_recorder_cli PRIVATE ZMPCTL_PATH="$<TARGET_FILE:zmpctl>")
+add_dependencies(tst_session_recorder_cli zmpctl)

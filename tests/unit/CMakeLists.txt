@@ -27,3 +27,6 @@ zmp_add_test(tst_control_vector_exp SOURCES tst_ControlVectorExp.cpp LABEL unit 
 zmp_add_test(tst_svr_trainer SOURCES tst_SvrTrainer.cpp LABEL unit LIBS zmp_control LibSVM::LibSVM)
 zmp_add_test(tst_robot_sensing_period SOURCES tst_RobotSensingPeriod.cpp LABEL unit
   LIBS zmp_robot zmp_signal)
+zmp_add_test(tst_performance_metrics SOURCES tst_PerformanceMetrics.cpp LABEL unit LIBS zmp_session)
+zmp_add_test(tst_session_file SOURCES tst_SessionFile.cpp tst_SessionTestData.h LABEL unit
+  LIBS zmp_session zmp_version SQLite::SQLite3)
