@@ -34,6 +34,7 @@ enable_testing()
 
 add_subdirectory(firmware)
 add_subdirectory(core)
+add_subdirectory(sim)
 add_subdirectory(widgets)
 add_subdirectory(app)
 add_subdirectory(packaging)

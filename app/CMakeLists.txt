@@ -1,3 +1,4 @@
 # app/: thin executables that only wire core/ and widgets/ together.
 add_subdirectory(console)
 add_subdirectory(zmpctl)
+add_subdirectory(robot-sim)

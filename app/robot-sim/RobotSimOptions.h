@@ -1,0 +1,39 @@
+#pragma once
+// zmp-robot-sim's command line (docs/simulator.md, "zmp-robot-sim"): what it serves, how fast,
+// with which robot and models, and the disturbances of the run.
+
+#include "sim/Disturbance.h"
+#include "sim/SimServer.h"
+#include "sim/Simulator.h"
+
+#include "robot/RobotDescription.h"
+
+#include <QStringList>
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace zmp::robotsim {
+
+struct RobotSimOptions {
+    robot::RobotDescription robot;
+    sim::SimulatorConfig simulator;
+    sim::ServerConfig server;
+    std::vector<sim::Disturbance> disturbances;
+    /// Serve on a TCP port (else on a pseudo-terminal).
+    bool tcp = false;
+    int tcpPort = 0;
+    std::string bindAddress = "127.0.0.1";
+    std::filesystem::path link;
+    /// Only write the MJCF model to this file and exit.
+    std::filesystem::path writeMjcf;
+};
+
+/// Parses the arguments (without the program's name). Throws cli::UsageError for a bad command
+/// line or a refused description, cli::IoFailure for a description file it cannot read; returns
+/// nullopt when --help was printed.
+std::optional<RobotSimOptions> parseRobotSimOptions(const QStringList& arguments);
+
+} // namespace zmp::robotsim

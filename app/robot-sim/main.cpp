@@ -1,0 +1,143 @@
+// zmp-robot-sim: the simulated robot as a separate process, on a pseudo-terminal or a TCP port,
+// so that the console connects to it exactly as to the real robot (docs/simulator.md).
+#include "Command.h"
+#include "RobotSimOptions.h"
+
+#include "sim/MjcfWriter.h"
+#include "sim/MujocoModel.h"
+#include "sim/PtyPort.h"
+#include "sim/SimServer.h"
+#include "sim/Simulator.h"
+#include "sim/TcpPort.h"
+
+#include "core/Version.h"
+
+#include <QCoreApplication>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+
+namespace {
+
+std::atomic<bool> stopRequested{false};
+
+void onSignal(int) {
+    stopRequested.store(true);
+}
+
+void installSignalHandlers() {
+    struct sigaction action {};
+    action.sa_handler = &onSignal;
+    sigemptyset(&action.sa_mask);
+    action.sa_flags = 0; // no SA_RESTART: the wait returns at once
+    sigaction(SIGINT, &action, nullptr);
+    sigaction(SIGTERM, &action, nullptr);
+    std::signal(SIGPIPE, SIG_IGN);
+}
+
+int writeMjcf(const zmp::robotsim::RobotSimOptions& o) {
+    std::ofstream out(o.writeMjcf, std::ios::binary | std::ios::trunc);
+    out << zmp::sim::writeMjcf(o.robot, o.simulator.robot.model);
+    out.close();
+    if (!out) {
+        std::fprintf(stderr, "zmp-robot-sim: cannot write %s\n", o.writeMjcf.c_str());
+        return zmp::cli::IoError;
+    }
+    return zmp::cli::Ok;
+}
+
+void printEvent(const zmp::sim::EndpointEvent& e) {
+    const std::string_view kind = zmp::sim::name(e.kind);
+    std::fprintf(stderr, "zmp-robot-sim: t=%.3f s: %.*s%s%s\n", e.timeS,
+                 static_cast<int>(kind.size()), kind.data(), e.detail.empty() ? "" : ": ",
+                 e.detail.c_str());
+}
+
+void printSummary(const zmp::sim::Simulator& sim, const zmp::sim::SimServer& server,
+                  const zmp::sim::BytePort& port) {
+    const auto& s = server.stats();
+    const auto& e = sim.endpoint().stats();
+    const auto d = sim.endpoint().decoderStats();
+    std::fprintf(stderr,
+                 "zmp-robot-sim: %.3f s simulated in %.3f s (x%.1f), %llu periods, %llu sensor "
+                 "frames, %llu commands applied, %llu ignored; from the console %u frames, %u "
+                 "CRC failures, %u framing errors, %u sequence gaps; to the console %llu bytes "
+                 "sent, %llu lost with no console there, %llu beyond the line's rate\n",
+                 sim.timeS(), s.wallS, s.wallS > 0 ? sim.timeS() / s.wallS : 0.0,
+                 static_cast<unsigned long long>(s.periods),
+                 static_cast<unsigned long long>(e.sensorFrames),
+                 static_cast<unsigned long long>(e.commandsApplied),
+                 static_cast<unsigned long long>(e.commandsIgnored), d.frames, d.crcFailures,
+                 d.framingErrors, d.seqGaps, static_cast<unsigned long long>(e.bytesSent),
+                 static_cast<unsigned long long>(port.bytesDropped()),
+                 static_cast<unsigned long long>(s.bytesOverflowed));
+}
+
+int serve(const zmp::robotsim::RobotSimOptions& o) {
+    zmp::sim::Simulator sim(o.robot, o.simulator);
+    for (const auto& d : o.disturbances) {
+        sim.schedule(d);
+    }
+    sim.endpoint().setEventSink(&printEvent);
+    std::unique_ptr<zmp::sim::BytePort> port;
+    if (o.tcp) {
+        port = std::make_unique<zmp::sim::TcpPort>(o.tcpPort, o.bindAddress);
+        std::printf("tcp %s\n", port->address().c_str());
+    } else {
+        auto pty = std::make_unique<zmp::sim::PtyPort>(o.server.baud, o.link);
+        std::printf("pty %s\n", pty->address().c_str());
+        if (!pty->link().empty()) {
+            std::printf("link %s\n", pty->link().c_str());
+        }
+        port = std::move(pty);
+    }
+    std::fflush(stdout);
+    zmp::sim::SimServer server(sim, *port, o.server);
+    sim.endpoint().announce(); // the robot boots: an unprompted HELLO
+    server.run(stopRequested);
+    printSummary(sim, server, *port);
+    return zmp::cli::Ok;
+}
+
+int fail(const std::exception& e, const char* what, int code) {
+    std::fprintf(stderr, "zmp-robot-sim: %s%s\n", what, e.what());
+    return code;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    QCoreApplication app(argc, argv);
+    QCoreApplication::setApplicationName(QStringLiteral("zmp-robot-sim"));
+    QCoreApplication::setApplicationVersion(QString::fromUtf8(zmp::kVersion));
+    QStringList arguments = QCoreApplication::arguments();
+    arguments.removeFirst();
+    if (arguments.contains(QStringLiteral("--version"))) {
+        std::printf("zmp-robot-sim %s (MuJoCo %s)\n", zmp::kVersion, mj_versionString());
+        return zmp::cli::Ok;
+    }
+    try {
+        const auto options = zmp::robotsim::parseRobotSimOptions(arguments);
+        if (!options) {
+            return zmp::cli::Ok; // --help
+        }
+        if (!options->writeMjcf.empty()) {
+            return writeMjcf(*options);
+        }
+        installSignalHandlers();
+        return serve(*options);
+    } catch (const zmp::cli::UsageError& e) {
+        return fail(e, "", zmp::cli::BadInput);
+    } catch (const zmp::cli::IoFailure& e) {
+        return fail(e, "", zmp::cli::IoError);
+    } catch (const zmp::sim::PortError& e) {
+        return fail(e, "", zmp::cli::IoError);
+    } catch (const zmp::sim::SimError& e) {
+        return fail(e, "the robot cannot be simulated: ", zmp::cli::BadInput);
+    } catch (const std::exception& e) {
+        return fail(e, "internal error: ", zmp::cli::Failure);
+    }
+}
