@@ -14,3 +14,8 @@ zmp_add_test(tst_session_recorder_cli SOURCES tst_SessionRecorderCli.cpp LABEL i
   LIBS zmp_session SQLite::SQLite3)
 target_compile_definitions(tst_session_recorder_cli PRIVATE ZMPCTL_PATH="$<TARGET_FILE:zmpctl>")
 add_dependencies(tst_session_recorder_cli zmpctl)
+zmp_add_test(tst_sim_robot_process SOURCES tst_SimRobotProcess.cpp LABEL integration
+  LIBS zmp_robot zmp_link_codec mujoco::mujoco Qt6::SerialPort Qt6::Network)
+target_compile_definitions(tst_sim_robot_process PRIVATE
+  ZMP_ROBOT_SIM_PATH="$<TARGET_FILE:zmp-robot-sim>")
+add_dependencies(tst_sim_robot_process zmp-robot-sim)

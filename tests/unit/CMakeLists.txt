@@ -30,3 +30,7 @@ zmp_add_test(tst_robot_sensing_period SOURCES tst_RobotSensingPeriod.cpp LABEL u
 zmp_add_test(tst_performance_metrics SOURCES tst_PerformanceMetrics.cpp LABEL unit LIBS zmp_session)
 zmp_add_test(tst_session_file SOURCES tst_SessionFile.cpp tst_SessionTestData.h LABEL unit
   LIBS zmp_session zmp_version SQLite::SQLite3)
+zmp_add_test(tst_sim_robot SOURCES tst_SimulatedRobot.cpp LABEL unit LIBS zmp_sim)
+zmp_add_test(tst_sim_sensor_model SOURCES tst_SimSensorModel.cpp LABEL unit LIBS zmp_sim)
+zmp_add_test(tst_sim_endpoint SOURCES tst_SimEndpoint.cpp LABEL unit LIBS zmp_sim)
+zmp_add_test(tst_sim_disturbance SOURCES tst_SimDisturbance.cpp LABEL unit LIBS zmp_sim)
