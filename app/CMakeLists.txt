@@ -1,4 +1,5 @@
 # app/: thin executables that only wire core/ and widgets/ together.
+add_subdirectory(common)
 add_subdirectory(console)
 add_subdirectory(zmpctl)
 add_subdirectory(robot-sim)

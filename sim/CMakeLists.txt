@@ -22,3 +22,9 @@ zmp_add_library(zmp_sim
     TcpPort.cpp TcpPort.h
     SimServer.cpp SimServer.h
   PUBLIC_LIBS zmp_robot zmp_link_codec mujoco::mujoco Eigen3::Eigen)
+
+# The simulator as a link transport for the console (zmp-console --simulate, zmpctl walk
+# --simulate, the loop's tests): Qt, so a library of its own.
+zmp_add_library(zmp_sim_transport
+  SOURCES SimTransport.cpp SimTransport.h
+  PUBLIC_LIBS zmp_sim zmp_link Qt6::Core)

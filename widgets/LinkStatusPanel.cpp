@@ -46,10 +46,13 @@ QString LinkStatusPanel::value(const QString& key) const {
     return it == values_.end() ? QString() : it->second->text();
 }
 
-void LinkStatusPanel::setDescription(const QString& text) { description_->setText(text); }
+void LinkStatusPanel::setDescription(const QString& text) {
+    description_->setText(text);
+}
 
 void LinkStatusPanel::setStatistics(const link::LinkStatistics& s, quint64 guiDrops) {
-    values_["framesIn"]->setText(QStringLiteral("%1 / %2").arg(s.received.frames).arg(s.received.bytes));
+    values_["framesIn"]->setText(
+        QStringLiteral("%1 / %2").arg(s.received.frames).arg(s.received.bytes));
     values_["framesOut"]->setText(QStringLiteral("%1 / %2").arg(s.framesSent).arg(s.bytesSent));
     values_["crc"]->setText(QString::number(s.received.crcFailures));
     values_["resyncs"]->setText(

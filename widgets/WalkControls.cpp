@@ -53,7 +53,8 @@ WalkControls::WalkControls(QWidget* parent)
     stop_ = button(tr("Stop"), "stopButton");
     resume_ = button(tr("Resume"), "resumeButton");
     emergency_ = button(tr("EMERGENCY STOP (Esc)"), "emergencyButton");
-    emergency_->setStyleSheet(QStringLiteral("background: #c62828; color: white; font-weight: bold; padding: 8px"));
+    emergency_->setStyleSheet(
+        QStringLiteral("background: #c62828; color: white; font-weight: bold; padding: 8px"));
     steps_ = new QSpinBox(this);
     steps_->setObjectName("stepsBox");
     steps_->setRange(0, 1000);
@@ -73,10 +74,12 @@ WalkControls::WalkControls(QWidget* parent)
     QObject::connect(connect_, &QPushButton::clicked, this, &WalkControls::connectRequested);
     QObject::connect(disconnect_, &QPushButton::clicked, this, &WalkControls::disconnectRequested);
     QObject::connect(stand_, &QPushButton::clicked, this, &WalkControls::standRequested);
-    QObject::connect(walk_, &QPushButton::clicked, this, [this] { emit walkRequested(steps_->value()); });
+    QObject::connect(walk_, &QPushButton::clicked, this,
+                     [this] { emit walkRequested(steps_->value()); });
     QObject::connect(stop_, &QPushButton::clicked, this, &WalkControls::stopRequested);
     QObject::connect(resume_, &QPushButton::clicked, this, &WalkControls::resumeRequested);
-    QObject::connect(emergency_, &QPushButton::clicked, this, &WalkControls::emergencyStopRequested);
+    QObject::connect(emergency_, &QPushButton::clicked, this,
+                     &WalkControls::emergencyStopRequested);
     auto* esc = new QShortcut(QKeySequence(Qt::Key_Escape), this);
     esc->setContext(Qt::ApplicationShortcut);
     QObject::connect(esc, &QShortcut::activated, this, &WalkControls::emergencyStopRequested);

@@ -22,3 +22,7 @@ target_link_libraries(zmpctl PRIVATE zmp_signal zmp_robot)
 # session (recording)
 target_sources(zmpctl PRIVATE SessionCommand.cpp)
 target_link_libraries(zmpctl PRIVATE zmp_session)
+
+# walk (issue 8)
+target_sources(zmpctl PRIVATE WalkCommand.cpp)
+target_link_libraries(zmpctl PRIVATE zmp_balance zmp_app_common zmp_session)

@@ -44,6 +44,17 @@ bool CliParser::parse(const QStringList& arguments, int maxPositional) {
     return true;
 }
 
+QStringList renameConstantH(QStringList arguments) {
+    for (QString& a : arguments) {
+        if (a == QLatin1String("--h")) {
+            a = QLatin1String("--") + kConstantHOption;
+        } else if (a.startsWith(QLatin1String("--h="))) {
+            a = QLatin1String("--") + kConstantHOption + a.mid(3);
+        }
+    }
+    return arguments;
+}
+
 double parseNumber(const QString& text, bool* ok) {
     const double v = text.trimmed().toDouble(ok);
     if (*ok && !std::isfinite(v)) {

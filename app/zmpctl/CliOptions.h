@@ -36,6 +36,12 @@ private:
     QCommandLineParser parser_;
 };
 
+/// "--h" is the help option's long form for QCommandLineParser, so a parameter named "h" (the
+/// constant H of eqs. 7-8) is parsed under this name: renameConstantH turns "--h V" and
+/// "--h=V" into it first.
+inline const QString kConstantHOption = QStringLiteral("h-constant");
+QStringList renameConstantH(QStringList arguments);
+
 /// Parses a number as given on a command line or in a CSV cell; nullopt-like `ok` flag.
 double parseNumber(const QString& text, bool* ok);
 

@@ -5,6 +5,7 @@
 namespace zmp::cli {
 
 int runInfo(const QStringList& arguments);
+int runWalk(const QStringList& arguments);
 int runReference(const QStringList& arguments);
 int runEstimate(const QStringList& arguments);
 int runHlaw(const QStringList& arguments);
@@ -23,6 +24,8 @@ std::span<const Command> commands() {
         Command{"filter", "Butterworth low-pass of the columns of a CSV table.", &runFilter},
         Command{"cop", "Foot forces and centres of pressure from raw force-sensor readings.",
                 &runCop},
+        Command{"walk", "Stand the robot up, walk N steps, report XN_RMS, NM_RMS, link, latency.",
+                &runWalk},
         Command{"session", "A recorded session: info, export (CSV), metrics (eqs. 12-13).",
                 &runSession},
     };

@@ -17,20 +17,7 @@ QString key(const ParameterRange& range) {
     return QString::fromUtf8(range.key.data(), static_cast<qsizetype>(range.key.size()));
 }
 
-// "--h" is the help option's long form for QCommandLineParser, so the constant H is parsed under
-// this name and "--h H" / "--h=H" are renamed to it first.
-const QString kConstantH = QStringLiteral("h-constant");
-
-QStringList withConstantHRenamed(QStringList arguments) {
-    for (QString& a : arguments) {
-        if (a == QLatin1String("--h")) {
-            a = QLatin1String("--") + kConstantH;
-        } else if (a.startsWith(QLatin1String("--h="))) {
-            a = QLatin1String("--") + kConstantH + a.mid(3);
-        }
-    }
-    return arguments;
-}
+const QString& kConstantH = kConstantHOption;
 
 QCommandLineOption numberOption(const ParameterRange& range, const QString& what,
                                 const QString& fallback) {
@@ -147,7 +134,7 @@ int runReference(const QStringList& arguments) {
                      QStringLiteral("The X_ZMP and X_CoM references sampled from t = 0, as CSV "
                                     "t_s,x_zmp_m,x_com_m,step,phase (docs/reference.md)."));
     addOptions(parser);
-    if (!parser.parse(withConstantHRenamed(arguments))) {
+    if (!parser.parse(renameConstantH(arguments))) {
         return Ok;
     }
     const double duration = parser.number(QStringLiteral("duration"), 3.0, 0.0, 3600.0);

@@ -19,7 +19,9 @@ double smootherstep(double u) {
     return u * u * u * (u * (6 * u - 15) + 10);
 }
 
-Side supportOf(long long step) { return step % 2 == 0 ? Side::Left : Side::Right; }
+Side supportOf(long long step) {
+    return step % 2 == 0 ? Side::Left : Side::Right;
+}
 
 } // namespace
 
@@ -54,7 +56,9 @@ void WalkingGait::start(double t, const StepPlan& plan, int steps, double x0) {
     stepBegan_ = true;
 }
 
-void WalkingGait::stop() { stopRequested_ = true; }
+void WalkingGait::stop() {
+    stopRequested_ = true;
+}
 
 void WalkingGait::reset() {
     state_ = StepState{};
@@ -74,8 +78,8 @@ void WalkingGait::beginStep(double t) {
     const Side support = supportOf(k);
     const Side swing = robot::other(support);
     swingFrom_ = feetX_[robot::index(swing)];
-    swingTo_ = closing ? feetX_[robot::index(support)]
-                       : feetX_[robot::index(support)] + plan.stepLength;
+    swingTo_ =
+        closing ? feetX_[robot::index(support)] : feetX_[robot::index(support)] + plan.stepLength;
     state_ = StepState{k, true, support, t, 0.0, closing, plan};
     lateralFrom_ = lateralTo_;
     lateralTo_ = support == Side::Left ? design_.lateralAmplitude : -design_.lateralAmplitude;
@@ -160,7 +164,8 @@ robot::JointAngles WalkingGait::solvePosture(double comX, const std::array<doubl
         bool allReached = true;
         for (Side side : {Side::Left, Side::Right}) {
             const double height = side == swing ? swingHeight : 0.0;
-            const Eigen::Vector2d soleFromHip(soleX[robot::index(side)] - hipX, height - hipHeight_);
+            const Eigen::Vector2d soleFromHip(soleX[robot::index(side)] - hipX,
+                                              height - hipHeight_);
             const robot::LegSolution leg = ik_.solve(side, soleFromHip);
             allReached = allReached && leg.reached();
             const robot::Leg joints = robot::leg(side);
@@ -186,7 +191,8 @@ double WalkingGait::lateralAt(double t) const {
     const StepPlan& p = state_.plan;
     const double inStep = t - state_.stepStartTime;
     if (inStep < p.doubleSupportTime) {
-        return lateralFrom_ + (lateralTo_ - lateralFrom_) * smootherstep(inStep / p.doubleSupportTime);
+        return lateralFrom_ +
+               (lateralTo_ - lateralFrom_) * smootherstep(inStep / p.doubleSupportTime);
     }
     if (state_.closing) {
         // Back to the middle over the closing swing, as the feet come together.

@@ -14,8 +14,8 @@ namespace zmp::gait {
 /// The shape of the designed walk, independent of the reference the controller tracks (the
 /// paper compares references on one gait). Timing and step length come per step (StepPlan).
 struct WalkingGaitDesign {
-    double clearance = 0.015;       ///< m: the swing foot's highest point above the ground
-    double lateralAmplitude = 0.5;  ///< rad: the pendulum's extreme positions are ±this
+    double clearance = 0.015;      ///< m: the swing foot's highest point above the ground
+    double lateralAmplitude = 0.5; ///< rad: the pendulum's extreme positions are ±this
     /// Hip height above the ankle's, as a fraction of thigh + shank: the knees stay bent so the
     /// feet can reach B/2 and more ahead of and behind the hips (0.90: ±0.087 m on the paper's
     /// robot, whose home posture, nearly straight-legged, reaches only ±0.03 m).
@@ -41,12 +41,12 @@ struct GaitTargets {
 
 /// Where the walk is.
 struct StepState {
-    long long step = -1;             ///< k, from 0; -1 before the walk
+    long long step = -1; ///< k, from 0; -1 before the walk
     bool doubleSupport = true;
     robot::Side support = robot::Side::Left;
-    double stepStartTime = 0;        ///< s
-    double timeInStep = 0;           ///< s
-    bool closing = false;            ///< the last step: the swing foot lands beside the support
+    double stepStartTime = 0; ///< s
+    double timeInStep = 0;    ///< s
+    bool closing = false;     ///< the last step: the swing foot lands beside the support
     StepPlan plan;
 };
 
@@ -113,7 +113,7 @@ private:
     bool stopRequested_ = false;
     bool stepBegan_ = false;
     bool finished_ = false;
-    std::array<double, 2> feetX_{};     ///< where each foot stands (its last footprint)
+    std::array<double, 2> feetX_{}; ///< where each foot stands (its last footprint)
     double swingFrom_ = 0;
     double swingTo_ = 0;
     Quintic com_;

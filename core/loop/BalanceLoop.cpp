@@ -35,6 +35,7 @@ BalanceLoop::BalanceLoop(const robot::RobotDescription& description,
     , active_(parameters_->latest())
     , pipeline_(description, period_s)
     , ring_(kGuiRingCapacity)
+    , metrics_(description.normalisation.xZmpM)
     , lastMeasured_(description.homePosture()) {
     qRegisterMetaType<zmp::session::LoopState>();
     qRegisterMetaType<zmp::session::SessionEvent>();
@@ -90,8 +91,8 @@ void BalanceLoop::take(const std::optional<Transition>& t, const char* what) {
         emit refused(QString::fromUtf8(what), QString::fromStdString(machine_.refusal()));
         return;
     }
-    emitEvent(session::SessionEvent::Kind::State, std::string(toString(t->from)) + " -> " +
-                                                      toString(t->to) + ": " + t->reason);
+    emitEvent(session::SessionEvent::Kind::State,
+              std::string(toString(t->from)) + " -> " + toString(t->to) + ": " + t->reason);
     emit stateChanged(t->from, t->to, QString::fromStdString(t->reason));
 }
 
@@ -110,7 +111,8 @@ void BalanceLoop::disconnectLink() {
     if (!link_) {
         return;
     }
-    const bool wasWalking = machine_.state() == LoopState::Walking || machine_.state() == LoopState::Stopping;
+    const bool wasWalking =
+        machine_.state() == LoopState::Walking || machine_.state() == LoopState::Stopping;
     link_->close();
     statisticsTimer_.stop();
     take(machine_.linkClosed("closed by the operator"), "disconnect");
@@ -137,7 +139,8 @@ void BalanceLoop::onLinkState(link::Link::State state, const QString& reason) {
 }
 
 void BalanceLoop::onLinkLost(const QString& reason) {
-    const bool wasWalking = machine_.state() == LoopState::Walking || machine_.state() == LoopState::Stopping;
+    const bool wasWalking =
+        machine_.state() == LoopState::Walking || machine_.state() == LoopState::Stopping;
     if (machine_.state() == LoopState::Connected) {
         take(machine_.linkClosed(reason.toStdString()), "link lost");
         return;
@@ -158,15 +161,15 @@ void BalanceLoop::stand() {
 
 void BalanceLoop::walk(int steps) {
     if (machine_.state() == LoopState::Standing && !pipeline_.settled(lastRobotTime_)) {
-        emit refused(QStringLiteral("walk"), QStringLiteral("still moving to the standing posture"));
+        walkPending_ = steps; // begins in the first period the posture is reached
         return;
     }
+    walkPending_.reset();
     const auto t = machine_.walk();
     take(t, "walk");
     if (t) {
         applyParameters(true);
         stepsWanted_ = std::max(steps, 0);
-        lastStep_ = 0;
         pipeline_.startWalk(lastRobotTime_, stepsWanted_);
     }
 }
@@ -180,7 +183,8 @@ void BalanceLoop::stop() {
 }
 
 void BalanceLoop::emergencyStop() {
-    const bool wasWalking = machine_.state() == LoopState::Walking || machine_.state() == LoopState::Stopping;
+    const bool wasWalking =
+        machine_.state() == LoopState::Walking || machine_.state() == LoopState::Stopping;
     emitEvent(session::SessionEvent::Kind::Operator, "emergency stop");
     take(machine_.emergencyStop(), "emergency stop");
     if (link_) {
@@ -244,7 +248,8 @@ void BalanceLoop::onSensorFrame(const link::ReceivedSensorFrame& frame) {
     std::copy(frame.frame.forces.begin(), frame.frame.forces.end(), in.forceCounts.begin());
     if (frame.frame.servoPositions) {
         robot::JointAngles q;
-        std::copy(frame.frame.servoPositions->begin(), frame.frame.servoPositions->end(), q.begin());
+        std::copy(frame.frame.servoPositions->begin(), frame.frame.servoPositions->end(),
+                  q.begin());
         in.servoPositions = q;
         lastMeasured_ = q;
     }
@@ -273,6 +278,7 @@ void BalanceLoop::onSensorFrame(const link::ReceivedSensorFrame& frame) {
     sample.state = state;
     sample.latency_s = static_cast<double>(link::monotonicNs() - frame.arrivalNs) * 1e-9;
 
+    bool walkFinishedNow = false;
     if (frame.frame.has(link::StatusBit::Fallen) && state != LoopState::Holding &&
         state != LoopState::Disconnected) {
         emitEvent(session::SessionEvent::Kind::Robot, "the robot reports a fall");
@@ -284,23 +290,33 @@ void BalanceLoop::onSensorFrame(const link::ReceivedSensorFrame& frame) {
             emit walkEnded(QStringLiteral("fell"));
         }
     } else if (walking) {
-        if (pipeline_.stepBegan() && sample.step > lastStep_) {
-            emit stepFinished(lastStep_);
-            lastStep_ = sample.step;
-        }
         if (state == LoopState::Walking && pipeline_.closingStep()) {
-            take(machine_.stop(stepsWanted_ > 0 ? "the last step began" : "stop requested"), "stop");
+            take(machine_.stop(stepsWanted_ > 0 ? "the last step began" : "stop requested"),
+                 "stop");
         }
         if (pipeline_.walkFinished()) {
-            emit stepFinished(lastStep_);
             take(machine_.stepFinished(), "walk finished");
-            emit walkEnded(QStringLiteral("walked"));
+            sample.state = machine_.state(); // standing: this sample closes the last step
+            walkFinishedNow = true;
         }
+    }
+
+    if (const auto finished = metrics_.add(sample)) {
+        emit stepFinished(finished->step, finished->xnRms, finished->nmRms_deg, finished->samples);
+    }
+    if (walkPending_ && machine_.state() == LoopState::Standing &&
+        pipeline_.settled(lastRobotTime_)) {
+        walk(*walkPending_);
+    } else if (walkPending_ && machine_.state() != LoopState::Standing) {
+        walkPending_.reset(); // held or disconnected meanwhile: the walk is off
     }
 
     ring_.push(sample);
     if (sink_) {
         sink_->record(sample);
+    }
+    if (walkFinishedNow) {
+        emit walkEnded(QStringLiteral("walked"));
     }
 }
 

@@ -7,6 +7,7 @@
 #include "loop/ParameterExchange.h"
 #include "loop/SampleRing.h"
 #include "session/LoopSample.h"
+#include "session/PerformanceIndexes.h"
 #include "session/SessionEvent.h"
 
 #include <QObject>
@@ -61,17 +62,20 @@ public slots:
     void connectLink();
     void disconnectLink();
     void stand();
-    /// Walks `steps` steps (0: until stop()).
+    /// Walks `steps` steps (0: until stop()). Asked while the robot is still moving into its
+    /// standing posture, the walk starts as soon as it is there.
     void walk(int steps);
     void stop();
     void emergencyStop();
     void resume();
 
 signals:
-    void stateChanged(zmp::session::LoopState from, zmp::session::LoopState to, const QString& reason);
+    void stateChanged(zmp::session::LoopState from, zmp::session::LoopState to,
+                      const QString& reason);
     void eventOccurred(const zmp::session::SessionEvent& event);
-    /// A step ended during a walk (the metrics of eqs. 12-13 follow from the samples).
-    void stepFinished(int step);
+    /// A step of the walk ended, with its performance indexes (eqs. 12-13 before the mean
+    /// over steps): XN_RMS (no unit) and NM_RMS (degrees) of its `samples` samples.
+    void stepFinished(int step, double xnRms, double nmRmsDeg, qulonglong samples);
     /// Walking ended: finished its steps, stopped, fell, or lost the link (then holding).
     void walkEnded(const QString& how);
     /// A command was refused (e.g. walk while not standing), with the reason.
@@ -101,8 +105,8 @@ private:
     LoopSink* sink_ = nullptr;
     std::uint64_t period_ = 0;
     int stepsWanted_ = 0;
-    bool walkPending_ = false;
-    int lastStep_ = -1;
+    std::optional<int> walkPending_;
+    session::PerformanceAccumulator metrics_;
     QTimer statisticsTimer_;
     double lastRobotTime_ = 0;
     robot::JointAngles lastMeasured_{};

@@ -90,12 +90,13 @@ void BalancePipeline::configure(const ActiveParameters& p) {
     } else if (!dynamic_cast<control::NoController*>(ownController_.get())) {
         ownController_ = std::make_unique<control::NoController>();
     }
-    controller_ = wantsSvr_ && svr_ ? static_cast<control::Controller*>(svr_.get()) : ownController_.get();
+    controller_ =
+        wantsSvr_ && svr_ ? static_cast<control::Controller*>(svr_.get()) : ownController_.get();
 
     if (!output_) {
         control::OutputStageConfig config;
-        config.maxCorrection_rad = 0.35;  // ±20°: beyond it the robot is falling, not balancing
-        config.maxRate_rad_per_s = 2.0;   // within the servos' 5 rad/s, with room for the gait
+        config.maxCorrection_rad = 0.35; // ±20°: beyond it the robot is falling, not balancing
+        config.maxRate_rad_per_s = 2.0;  // within the servos' 5 rad/s, with room for the gait
         config.split.torsoFraction = description_.controlSplit.torsoShare;
         config.split.ankleFraction = description_.controlSplit.ankleShare;
         config.split.ankleDivisor = description_.controlSplit.ankleDivisor;
@@ -143,7 +144,9 @@ void BalancePipeline::startWalk(double t, int steps) {
     output_->reset();
 }
 
-void BalancePipeline::stopWalk() { gait_.stop(); }
+void BalancePipeline::stopWalk() {
+    gait_.stop();
+}
 
 void BalancePipeline::reset() {
     filterPrimed_ = false;
@@ -205,7 +208,8 @@ void BalancePipeline::step(const PeriodInput& in, bool walking, session::LoopSam
     }
     const Side support = step ? step->support : Side::Left;
     s.step = step ? static_cast<int>(step->step) : 0;
-    s.phase = !step || step->doubleSupport ? session::SupportPhase::Double : session::SupportPhase::Single;
+    s.phase = !step || step->doubleSupport ? session::SupportPhase::Double
+                                           : session::SupportPhase::Single;
     s.supportFoot = support == Side::Left ? session::Foot::Left : session::Foot::Right;
 
     // CoP in the support foot's frame (section V); the feet's relative place from the gait.

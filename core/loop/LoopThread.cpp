@@ -24,7 +24,8 @@ void LoopThread::setTransport(const TransportFactory& factory, link::LinkSetting
 }
 
 void LoopThread::invoke(std::function<void(BalanceLoop&)> f) {
-    QMetaObject::invokeMethod(loop_, [this, f = std::move(f)] { f(*loop_); }, Qt::QueuedConnection);
+    QMetaObject::invokeMethod(
+        loop_, [this, f = std::move(f)] { f(*loop_); }, Qt::QueuedConnection);
 }
 
 void LoopThread::invokeAndWait(std::function<void(BalanceLoop&)> f) {
@@ -32,7 +33,8 @@ void LoopThread::invokeAndWait(std::function<void(BalanceLoop&)> f) {
         f(*loop_);
         return;
     }
-    QMetaObject::invokeMethod(loop_, [this, &f] { f(*loop_); }, Qt::BlockingQueuedConnection);
+    QMetaObject::invokeMethod(
+        loop_, [this, &f] { f(*loop_); }, Qt::BlockingQueuedConnection);
 }
 
 } // namespace zmp::loop

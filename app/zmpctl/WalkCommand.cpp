@@ -1,0 +1,357 @@
+// zmpctl walk: connect, stand, walk N steps with a reference and a controller, and report how
+// it went (docs/cli.md). The same loop, pipeline and link as the console, without a window.
+#include "CliOptions.h"
+#include "Command.h"
+#include "ConnectionTarget.h"
+
+#include "control/Errors.h"
+#include "control/SvrController.h"
+#include "control/SvrFiles.h"
+#include "core/Version.h"
+#include "loop/BalanceParameters.h"
+#include "loop/LoopThread.h"
+#include "loop/RecorderSink.h"
+#include "robot/DescriptionLoader.h"
+#include "session/Recorder.h"
+
+#include <QCoreApplication>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QTimer>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace zmp::cli {
+
+namespace {
+
+QString optionName(const loop::ParameterSpec& spec) {
+    return spec.name == "h" ? kConstantHOption : QString::fromStdString(spec.name);
+}
+
+void addParameterOptions(CliParser& parser, const loop::ParameterModel& model) {
+    for (const auto& spec : model.specs()) {
+        QString help = QString::fromStdString(spec.description);
+        if (spec.isChoice()) {
+            QStringList names;
+            for (const auto& c : spec.choices)
+                names << QString::fromStdString(c);
+            help += QStringLiteral(" One of %1 (default %2).")
+                        .arg(names.join(QStringLiteral(", ")),
+                             names.at(static_cast<int>(spec.defaultValue)));
+        } else {
+            help += QStringLiteral(" [%1, %2] %3 (default %4).")
+                        .arg(spec.min)
+                        .arg(spec.max)
+                        .arg(QString::fromStdString(spec.unit))
+                        .arg(spec.defaultValue);
+        }
+        parser.addOption({optionName(spec), help, QStringLiteral("value")});
+    }
+}
+
+loop::ParameterSet parametersFrom(const CliParser& parser,
+                                  std::shared_ptr<const loop::ParameterModel> model) {
+    auto set = loop::ParameterSet::defaults(model);
+    try {
+        for (const auto& spec : model->specs()) {
+            const QString name = optionName(spec);
+            if (!parser.isSet(name))
+                continue;
+            if (spec.isChoice()) {
+                set = set.withChoice(spec.name, parser.value(name).toStdString());
+            } else {
+                set = set.with(spec.name, parser.number(name, spec.defaultValue, -1e300, 1e300));
+            }
+        }
+        if (parser.isSet(kConstantHOption)) {
+            set = set.withChoice(loop::param::kHMode, "constant");
+        }
+    } catch (const loop::ParameterError& e) {
+        throw UsageError(std::string("--") + e.what());
+    }
+    return set;
+}
+
+app::ConnectionTarget targetFrom(const CliParser& parser) {
+    const int given =
+        int(parser.isSet("port")) + int(parser.isSet("tcp")) + int(parser.isSet("simulate"));
+    if (given != 1) {
+        throw UsageError(
+            "say where the robot is: exactly one of --port DEV, --tcp HOST:PORT, --simulate");
+    }
+    app::ConnectionTarget t;
+    if (parser.isSet("port")) {
+        t.kind = app::ConnectionTarget::Kind::Serial;
+        t.port = parser.value("port");
+        t.baud = static_cast<qint32>(parser.integer("baud", 115200, 50, 4000000));
+    } else if (parser.isSet("tcp")) {
+        try {
+            t = app::tcpTarget(parser.value("tcp"));
+        } catch (const app::TargetError& e) {
+            throw UsageError(std::string("--tcp: ") + e.what());
+        }
+    } else {
+        t.kind = app::ConnectionTarget::Kind::Simulator;
+        t.realTime = parser.isSet("realtime");
+        t.seed = static_cast<std::uint64_t>(parser.integer("seed", 1, 0, 1LL << 53));
+        try {
+            for (const QString& p : parser.values("push"))
+                t.disturbances.push_back(sim::parsePush(p.toStdString()));
+            for (const QString& p : parser.values("slope"))
+                t.disturbances.push_back(sim::parseSlope(p.toStdString()));
+            for (const QString& p : parser.values("noise"))
+                t.disturbances.push_back(sim::parseSensorNoise(p.toStdString()));
+            for (const QString& p : parser.values("drop-link"))
+                t.disturbances.push_back(sim::parseLinkDrop(p.toStdString()));
+        } catch (const std::invalid_argument& e) {
+            throw UsageError(e.what());
+        }
+    }
+    if (!t.disturbances.empty() && t.kind != app::ConnectionTarget::Kind::Simulator) {
+        throw UsageError("--push, --slope, --noise and --drop-link need --simulate");
+    }
+    return t;
+}
+
+double percentile(std::vector<double> v, double p) {
+    if (v.empty())
+        return std::nan("");
+    const auto k = static_cast<std::size_t>(std::ceil(p * static_cast<double>(v.size()))) - 1;
+    std::nth_element(v.begin(), v.begin() + static_cast<long>(std::min(k, v.size() - 1)), v.end());
+    return v[std::min(k, v.size() - 1)];
+}
+
+QJsonValue number(double v) {
+    return std::isfinite(v) ? QJsonValue(v) : QJsonValue();
+}
+
+} // namespace
+
+int runWalk(const QStringList& arguments) {
+    auto model = loop::makeBalanceParameterModel();
+    CliParser parser(
+        QStringLiteral("walk"),
+        QStringLiteral("Stands the robot up, walks it and prints how it went. Exit codes: "
+                       "0 walked, 3 fell, 4 link lost, 2 usage or bad input."));
+    parser.addOption(
+        {"port", "Serial port of the robot (name or path; pseudo-terminals by path).", "dev"});
+    parser.addOption({"baud", "Serial baud rate (default 115200).", "rate"});
+    parser.addOption({"tcp", "TCP serial bridge of the robot.", "host:port"});
+    parser.addOption(
+        {"simulate", "The built-in simulated robot, as fast as possible in lock-step."});
+    parser.addOption({"realtime", "With --simulate: pace the simulator like the real robot."});
+    parser.addOption(
+        {"seed", "With --simulate: seed of the sensor and servo noise (default 1).", "n"});
+    parser.addOption(
+        {"push", "With --simulate: a push at the torso, IMPULSE_Ns[@T] or FORCE_N:DURATION_s[@T].",
+         "push"});
+    parser.addOption({"slope", "With --simulate: ground slope DEG[@T].", "slope"});
+    parser.addOption({"noise", "With --simulate: added sensor noise SIGMA_N[@T].", "noise"});
+    parser.addOption({"drop-link", "With --simulate: drop the link MS[@T].", "drop"});
+    parser.addOption({"steps", "Steps to walk (default 4).", "n"});
+    parser.addOption({"model", "SVR model (libsvm format) for --controller svr.", "file"});
+    parser.addOption({"scaling", "svm-scale -s file of the model's features.", "file"});
+    parser.addOption({"robot", "Robot description (default: the paper's robot).", "file.json"});
+    parser.addOption({"record", "Record the session into this SQLite file.", "file.db"});
+    parser.addOption(
+        {"timeout", "Give up after this many seconds of wall time (default 300).", "s"});
+    parser.addOption({"json", "The summary as one JSON object."});
+    addParameterOptions(parser, *model);
+    if (!parser.parse(renameConstantH(arguments))) {
+        return Ok;
+    }
+    const app::ConnectionTarget target = targetFrom(parser);
+    const int steps = static_cast<int>(parser.integer("steps", 4, 1, 10000));
+    const double timeout_s = parser.number("timeout", 300, 1, 86400);
+    const loop::ParameterSet parameters = parametersFrom(parser, model);
+
+    robot::RobotDescription robot;
+    try {
+        robot = parser.isSet("robot")
+                    ? robot::loadRobotDescription(parser.value("robot").toStdString())
+                    : robot::paperRobot();
+    } catch (const robot::DescriptionFileError& e) {
+        throw IoFailure(e.what());
+    } catch (const std::exception& e) {
+        throw UsageError(std::string("--robot: ") + e.what());
+    }
+
+    std::shared_ptr<control::SvrController> svr;
+    if (parameters.choice(loop::param::kController) == "svr") {
+        if (!parser.isSet("model")) {
+            throw UsageError(
+                "--controller svr needs --model FILE (an SVR trained with zmpctl svr train)");
+        }
+        try {
+            auto loaded = control::loadSvr(
+                parser.value("model").toStdString(),
+                parser.isSet("scaling")
+                    ? std::optional<std::filesystem::path>(parser.value("scaling").toStdString())
+                    : std::nullopt);
+            svr = std::make_shared<control::SvrController>(std::move(loaded.model),
+                                                           std::move(loaded.scaling));
+        } catch (const control::FileError& e) {
+            throw IoFailure(e.what());
+        } catch (const std::exception& e) {
+            throw UsageError(std::string("--model: ") + e.what());
+        }
+    }
+
+    session::Recorder recorder;
+    std::unique_ptr<loop::RecorderSink> sink;
+    if (parser.isSet("record")) {
+        session::SessionMetadata metadata;
+        metadata.robotId = robot.name;
+        metadata.values[session::metadata_key::kSensorX_m] =
+            std::to_string(robot.normalisation.xZmpM);
+        metadata.values["parameters"] = parameters.toJson();
+        metadata.values["target"] = target.describe().toStdString();
+        metadata.values["steps"] = std::to_string(steps);
+        try {
+            recorder.open(parser.value("record").toStdString(), metadata);
+        } catch (const std::exception& e) {
+            throw IoFailure(std::string("--record: ") + e.what());
+        }
+        sink = std::make_unique<loop::RecorderSink>(recorder);
+    }
+
+    auto exchange = std::make_shared<loop::ParameterExchange>(parameters);
+    QString ended = QStringLiteral("timed out");
+    QJsonArray perStep;
+    std::vector<double> xn;
+    std::vector<double> nm;
+    std::vector<double> latencies;
+    link::LinkStatistics linkStats;
+    quint64 drops = 0;
+    int exitCode = Failure;
+    {
+        loop::LoopThread thread(robot, exchange);
+        loop::BalanceLoop* balance = thread.loop();
+        thread.setTransport([&] { return app::makeTransport(target, robot); });
+        thread.invokeAndWait([&](loop::BalanceLoop& l) {
+            l.setSink(sink.get());
+            l.setSvr(svr);
+        });
+        QTimer drain;
+        QObject::connect(&drain, &QTimer::timeout, [&] {
+            balance->ring().drain([&](const session::LoopSample& s) {
+                if (s.state == session::LoopState::Walking ||
+                    s.state == session::LoopState::Stopping) {
+                    latencies.push_back(s.latency_s);
+                }
+            });
+        });
+        drain.start(10);
+        QObject::connect(balance, &loop::BalanceLoop::stateChanged, &drain,
+                         [&](session::LoopState, session::LoopState to, const QString&) {
+                             if (to == session::LoopState::Connected) {
+                                 thread.invoke([steps](loop::BalanceLoop& l) {
+                                     l.stand();
+                                     l.walk(steps);
+                                 });
+                             }
+                         });
+        QObject::connect(balance, &loop::BalanceLoop::stepFinished, &drain,
+                         [&](int step, double x, double n, qulonglong samples) {
+                             xn.push_back(x);
+                             nm.push_back(n);
+                             perStep.append(QJsonObject{{"step", step},
+                                                        {"xn_rms", number(x)},
+                                                        {"nm_rms", number(n)},
+                                                        {"samples", qint64(samples)}});
+                         });
+        QObject::connect(balance, &loop::BalanceLoop::walkEnded, &drain, [&](const QString& how) {
+            ended = how;
+            // Let the metrics of the last step arrive (the next sample closes it), then stop.
+            QTimer::singleShot(200, QCoreApplication::instance(), &QCoreApplication::quit);
+        });
+        QTimer::singleShot(static_cast<int>(timeout_s * 1000), QCoreApplication::instance(),
+                           &QCoreApplication::quit);
+        thread.invoke([](loop::BalanceLoop& l) { l.connectLink(); });
+        QCoreApplication::exec();
+        thread.invokeAndWait([&](loop::BalanceLoop& l) {
+            if (l.link())
+                linkStats = l.link()->statistics();
+            drops = l.ring().dropped();
+            l.setSink(nullptr);
+        });
+        drain.stop();
+        balance->ring().drain([&](const session::LoopSample& s) {
+            if (s.state == session::LoopState::Walking || s.state == session::LoopState::Stopping) {
+                latencies.push_back(s.latency_s);
+            }
+        });
+    }
+    const bool recorded = recorder.isOpen();
+    const bool recordOk = recorder.close();
+
+    if (ended == QLatin1String("walked"))
+        exitCode = Ok;
+    else if (ended == QLatin1String("fell"))
+        exitCode = Fell;
+    else if (ended == QLatin1String("link lost") || ended == QLatin1String("timed out"))
+        exitCode = LinkLost;
+
+    const auto mean = [](const std::vector<double>& v) {
+        if (v.empty())
+            return std::nan("");
+        double s = 0;
+        for (double x : v)
+            s += x;
+        return s / static_cast<double>(v.size());
+    };
+    const QJsonObject summary{
+        {"steps_done", static_cast<int>(xn.size())},
+        {"steps_wanted", steps},
+        {"ended", ended},
+        {"reference", QString::fromStdString(parameters.choice(loop::param::kReference))},
+        {"controller", QString::fromStdString(parameters.choice(loop::param::kController))},
+        {"xn_rms", number(mean(xn))},
+        {"nm_rms", number(mean(nm))},
+        {"per_step", perStep},
+        {"link", QJsonObject{{"frames_in", qint64(linkStats.received.frames)},
+                             {"frames_out", qint64(linkStats.framesSent)},
+                             {"crc_errors", qint64(linkStats.received.crcFailures)},
+                             {"seq_gaps", qint64(linkStats.received.seqGaps)},
+                             {"resyncs", qint64(linkStats.received.resyncs)},
+                             {"losses", qint64(linkStats.linkLosses)}}},
+        {"latency_us", QJsonObject{{"p50", number(percentile(latencies, 0.5) * 1e6)},
+                                   {"p99", number(percentile(latencies, 0.99) * 1e6)},
+                                   {"max", number(percentile(latencies, 1.0) * 1e6)},
+                                   {"samples", static_cast<qint64>(latencies.size())}}},
+        {"gui_ring_drops", qint64(drops)},
+        {"recorded", recorded ? QJsonValue(recordOk) : QJsonValue()},
+    };
+    if (parser.isSet("json")) {
+        std::printf("%s\n", QJsonDocument(summary).toJson(QJsonDocument::Compact).constData());
+    } else {
+        std::printf(
+            "ended        %s\nsteps        %d of %d\nXN_RMS       %.4f\nNM_RMS       %.3f deg\n",
+            qPrintable(ended), static_cast<int>(xn.size()), steps, mean(xn), mean(nm));
+        for (const auto& s : perStep) {
+            const auto o = s.toObject();
+            std::printf("  step %d     XN_RMS %.4f  NM_RMS %.3f deg  (%lld samples)\n",
+                        o["step"].toInt(), o["xn_rms"].toDouble(std::nan("")),
+                        o["nm_rms"].toDouble(std::nan("")),
+                        static_cast<long long>(o["samples"].toInteger()));
+        }
+        std::printf("link         %llu frames in, %llu out, %u CRC errors, %u sequence gaps\n",
+                    static_cast<unsigned long long>(linkStats.received.frames),
+                    static_cast<unsigned long long>(linkStats.framesSent),
+                    linkStats.received.crcFailures, linkStats.received.seqGaps);
+        std::printf("latency      p50 %.1f us, p99 %.1f us, max %.1f us\n",
+                    percentile(latencies, 0.5) * 1e6, percentile(latencies, 0.99) * 1e6,
+                    percentile(latencies, 1.0) * 1e6);
+    }
+    if (recorded && !recordOk) {
+        std::fprintf(stderr, "zmpctl walk: recording failed: %s\n", recorder.errorString().c_str());
+        return IoError;
+    }
+    return exitCode;
+}
+
+} // namespace zmp::cli

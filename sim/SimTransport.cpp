@@ -1,0 +1,87 @@
+#include "sim/SimTransport.h"
+
+#include "link/MonotonicClock.h"
+
+#include <QByteArray>
+
+namespace zmp::sim {
+
+SimTransport::SimTransport(const robot::RobotDescription& robot, const SimulatorConfig& config,
+                           Pacing pacing, QObject* parent)
+    : link::Transport(parent)
+    , description_(robot)
+    , config_(config)
+    , pacing_(pacing) {
+    realTime_.setParent(this);
+    realTime_.setTimerType(Qt::PreciseTimer);
+    connect(&realTime_, &QTimer::timeout, this, &SimTransport::tick);
+}
+
+SimTransport::~SimTransport() = default;
+
+QString SimTransport::describe() const {
+    return pacing_ == Pacing::LockStep
+               ? tr("built-in simulated robot (lock-step, as fast as possible)")
+               : tr("built-in simulated robot (real time)");
+}
+
+link::Transport::Attempt SimTransport::attemptOpen(QString& error) {
+    try {
+        simulator_ = std::make_unique<Simulator>(
+            description_, config_, [this](std::span<const std::uint8_t> bytes) {
+                deliver(QByteArray(reinterpret_cast<const char*>(bytes.data()),
+                                   static_cast<qsizetype>(bytes.size())),
+                        link::monotonicNs());
+            });
+    } catch (const std::exception& e) {
+        error = tr("the simulator could not start: %1").arg(QString::fromUtf8(e.what()));
+        return Attempt::Failed;
+    }
+    for (const auto& d : disturbances_) {
+        simulator_->schedule(d);
+    }
+    realTime_.start(static_cast<int>(config_.endpoint.periodUs / 1000));
+    return Attempt::Opened;
+}
+
+void SimTransport::release() {
+    realTime_.stop();
+    simulator_.reset();
+}
+
+bool SimTransport::write(std::span<const std::uint8_t> bytes) {
+    if (!simulator_) {
+        return false;
+    }
+    simulator_->write(bytes);
+    if (pacing_ == Pacing::LockStep && !simulator_->awaitingAnswer()) {
+        schedule();
+    }
+    return true;
+}
+
+void SimTransport::schedule() {
+    // Queued, not called here: the console's loop finishes the period it is in first.
+    if (pumpQueued_) {
+        return;
+    }
+    pumpQueued_ = true;
+    QMetaObject::invokeMethod(
+        this,
+        [this] {
+            pumpQueued_ = false;
+            if (simulator_ && !simulator_->awaitingAnswer()) {
+                simulator_->runPeriod();
+                realTime_.start(); // the real-time fallback counts from the last period
+            }
+        },
+        Qt::QueuedConnection);
+}
+
+void SimTransport::tick() {
+    if (simulator_) {
+        simulator_->runPeriod();
+    }
+}
+
+} // namespace zmp::sim

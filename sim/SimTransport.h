@@ -1,0 +1,55 @@
+#pragma once
+
+#include "link/Transport.h"
+#include "sim/Simulator.h"
+
+#include <QTimer>
+
+#include <memory>
+
+namespace zmp::sim {
+
+/// The built-in simulated robot as a link transport: the console's loop talks to it exactly as
+/// to a serial port (the same codec, handshake, watchdog), in the loop's own thread.
+///  - RealTime: one control period of physics every period of wall time (the GUI's default).
+///  - LockStep: the next period is simulated as soon as the command answering the last sensor
+///    frame arrives, so a walk runs as fast as the machine allows and the controller is never
+///    late; while the console sends no commands (connected, holding) it falls back to real time.
+class SimTransport : public link::Transport {
+    Q_OBJECT
+public:
+    enum class Pacing { RealTime, LockStep };
+
+    SimTransport(const robot::RobotDescription& robot, const SimulatorConfig& config, Pacing pacing,
+                 QObject* parent = nullptr);
+    ~SimTransport() override;
+
+    bool write(std::span<const std::uint8_t> bytes) override;
+    QString describe() const override;
+
+    /// Disturbances scheduled when the simulator starts (and again after each reopening).
+    void setDisturbances(std::vector<Disturbance> disturbances) {
+        disturbances_ = std::move(disturbances);
+    }
+    /// The running simulator; null while closed. Loop thread only.
+    Simulator* simulator() { return simulator_.get(); }
+    Pacing pacing() const { return pacing_; }
+
+protected:
+    Attempt attemptOpen(QString& error) override;
+    void release() override;
+
+private:
+    void tick();
+    void schedule();
+
+    robot::RobotDescription description_;
+    SimulatorConfig config_;
+    Pacing pacing_;
+    std::unique_ptr<Simulator> simulator_;
+    QTimer realTime_;
+    bool pumpQueued_ = false;
+    std::vector<Disturbance> disturbances_;
+};
+
+} // namespace zmp::sim
