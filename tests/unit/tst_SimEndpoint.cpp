@@ -223,7 +223,9 @@ private slots:
         for (int i = 0; i < 150; ++i) {
             c.answer(t);
         }
-        const auto errors = c.take<link::ErrorReport>();
+        auto errors = c.take<link::ErrorReport>();
+        // Only the range reports count here (a knee driven to its limit may also fell the robot).
+        std::erase_if(errors, [](const auto& e) { return e.second.code != link::ErrorCode::OutOfRange; });
         QCOMPARE(errors.size(), std::size_t{2}); // at 0 s and at 1 s
         QCOMPARE(errors[0].second.code, link::ErrorCode::OutOfRange);
         QCOMPARE(int(errors[0].second.detail), 1);
