@@ -1,7 +1,10 @@
 # The window lives in a library so the GUI tests can open it; main.cpp only starts it.
 zmp_add_library(zmp_console_app
-  SOURCES MainWindow.cpp MainWindow.h ConsoleOptions.cpp ConsoleOptions.h
-  PUBLIC_LIBS zmp_widgets Qt6::Widgets zmp_version)
+  SOURCES
+    ConsoleOptions.cpp ConsoleOptions.h
+    ConsoleSession.cpp ConsoleSession.h
+    MainWindow.cpp MainWindow.h
+  PUBLIC_LIBS zmp_widgets zmp_balance zmp_app_common zmp_session Qt6::Widgets zmp_version)
 target_include_directories(zmp_console_app PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 
 add_executable(zmp-console main.cpp)

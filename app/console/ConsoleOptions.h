@@ -1,5 +1,7 @@
 #pragma once
 
+#include "ConnectionTarget.h"
+
 #include <QString>
 #include <QStringList>
 
@@ -11,6 +13,10 @@ namespace zmp::app {
 struct ConsoleOptions {
     bool showHelp = false;
     bool showVersion = false;
+    ConnectionTarget target; ///< the simulated robot unless --port or --tcp
+    bool connectAtStart = true;
+    QString robotFile;  ///< empty: the paper's robot
+    bool record = true; ///< every session is recorded unless --no-record
 };
 
 /// Parses zmp-console's command line. On a usage error, returns nullopt and sets *error.

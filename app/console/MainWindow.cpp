@@ -1,26 +1,55 @@
 #include "MainWindow.h"
 
+#include "ConsoleSession.h"
+
 #include "core/Version.h"
+#include "loop/LoopStateMachine.h"
 #include "widgets/AboutDialog.h"
+#include "widgets/EventLog.h"
+#include "widgets/LinkStatusPanel.h"
+#include "widgets/LivePlots.h"
+#include "widgets/ParameterPanel.h"
+#include "widgets/WalkControls.h"
 
 #include <QAction>
 #include <QApplication>
+#include <QDockWidget>
 #include <QLabel>
 #include <QMenuBar>
+#include <QScrollArea>
 #include <QStatusBar>
+#include <QVBoxLayout>
 
 namespace zmp::app {
 
-MainWindow::MainWindow(QWidget* parent)
-    : QMainWindow(parent) {
+namespace {
+
+widgets::Normalisation normalisationOf(const robot::RobotDescription& r) {
+    return {r.normalisation.torsoRad, r.normalisation.ankleRad, r.normalisation.lateralRad,
+            r.normalisation.xZmpM};
+}
+
+} // namespace
+
+MainWindow::MainWindow(ConsoleSession& session, QWidget* parent)
+    : QMainWindow(parent)
+    , session_(session) {
     setObjectName("mainWindow");
-    setWindowTitle(QStringLiteral("%1 %2").arg(QString::fromUtf8(kApplicationName),
-                                               QString::fromUtf8(kVersion)));
-    resize(1280, 800);
+    setWindowTitle(QStringLiteral("%1 %2 — %3")
+                       .arg(QString::fromUtf8(kApplicationName), QString::fromUtf8(kVersion),
+                            session.target().describe()));
+    resize(1400, 900);
+    plots_ = new widgets::LivePlots(session.history(), normalisationOf(session.robot()), this);
+    setCentralWidget(plots_);
     createMenus();
-    auto* linkState = new QLabel(tr("Not connected"), this);
-    linkState->setObjectName("linkStateLabel");
-    statusBar()->addPermanentWidget(linkState);
+    createDocks();
+    linkState_ = new QLabel(tr("Not connected"), this);
+    linkState_->setObjectName("linkStateLabel");
+    statusBar()->addPermanentWidget(linkState_);
+    statusBar()->showMessage(session.recordingPath().isEmpty()
+                                 ? tr("Not recording")
+                                 : tr("Recording to %1").arg(session.recordingPath()));
+    connectSession();
 }
 
 void MainWindow::createMenus() {
@@ -34,6 +63,77 @@ void MainWindow::createMenus() {
                                   &MainWindow::showAbout);
     about->setObjectName("actionAbout");
     help->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt);
+}
+
+void MainWindow::createDocks() {
+    auto* side = new QWidget(this);
+    auto* sideLayout = new QVBoxLayout(side);
+    controls_ = new widgets::WalkControls(side);
+    parameters_ = new widgets::ParameterPanel(session_.initialParameters(), side);
+    auto* scroll = new QScrollArea(side);
+    scroll->setWidget(parameters_);
+    scroll->setWidgetResizable(true);
+    sideLayout->addWidget(controls_);
+    sideLayout->addWidget(scroll, 1);
+    auto* sideDock = new QDockWidget(tr("Walk and parameters"), this);
+    sideDock->setObjectName("walkDock");
+    sideDock->setWidget(side);
+    addDockWidget(Qt::RightDockWidgetArea, sideDock);
+
+    link_ = new widgets::LinkStatusPanel(this);
+    link_->setDescription(session_.target().describe());
+    auto* linkDock = new QDockWidget(tr("Link"), this);
+    linkDock->setObjectName("linkDock");
+    linkDock->setWidget(link_);
+    addDockWidget(Qt::BottomDockWidgetArea, linkDock);
+
+    events_ = new widgets::EventLog(this);
+    auto* eventDock = new QDockWidget(tr("Events"), this);
+    eventDock->setObjectName("eventDock");
+    eventDock->setWidget(events_);
+    addDockWidget(Qt::BottomDockWidgetArea, eventDock);
+}
+
+void MainWindow::connectSession() {
+    using widgets::WalkControls;
+    connect(controls_, &WalkControls::connectRequested, &session_, &ConsoleSession::connectLink);
+    connect(controls_, &WalkControls::disconnectRequested, &session_,
+            &ConsoleSession::disconnectLink);
+    connect(controls_, &WalkControls::standRequested, &session_, &ConsoleSession::stand);
+    connect(controls_, &WalkControls::walkRequested, &session_, &ConsoleSession::walk);
+    connect(controls_, &WalkControls::stopRequested, &session_, &ConsoleSession::stop);
+    connect(controls_, &WalkControls::emergencyStopRequested, &session_,
+            &ConsoleSession::emergencyStop);
+    connect(controls_, &WalkControls::resumeRequested, &session_, &ConsoleSession::resume);
+    connect(parameters_, &widgets::ParameterPanel::edited, &session_, &ConsoleSession::publish);
+
+    loop::BalanceLoop* loop = session_.loop();
+    connect(loop, &loop::BalanceLoop::stateChanged, this,
+            [this](session::LoopState, session::LoopState to, const QString& reason) {
+                controls_->setState(to, reason);
+                linkState_->setText(QString::fromLatin1(loop::toString(to)));
+            });
+    connect(loop, &loop::BalanceLoop::eventOccurred, events_, &widgets::EventLog::addEvent);
+    connect(loop, &loop::BalanceLoop::refused, this,
+            [this](const QString& what, const QString& why) {
+                events_->addText(QStringLiteral("refused"), what + QStringLiteral(": ") + why);
+            });
+    connect(loop, &loop::BalanceLoop::statisticsUpdated, link_,
+            &widgets::LinkStatusPanel::setStatistics);
+    connect(loop, &loop::BalanceLoop::parametersApplied, parameters_,
+            &widgets::ParameterPanel::setAppliedVersion);
+    connect(loop, &loop::BalanceLoop::stepFinished, this,
+            [this](int step, double xn, double nm, qulonglong samples) {
+                events_->addText(QStringLiteral("metrics"),
+                                 tr("step %1: XN_RMS %2, NM_RMS %3° (%4 samples)")
+                                     .arg(step)
+                                     .arg(xn, 0, 'f', 3)
+                                     .arg(nm, 0, 'f', 2)
+                                     .arg(samples));
+            });
+    connect(loop, &loop::BalanceLoop::walkEnded, this, [this](const QString& how) {
+        events_->addText(QStringLiteral("walk"), tr("walk ended: %1").arg(how));
+    });
 }
 
 void MainWindow::showAbout() {

@@ -2,19 +2,43 @@
 
 #include <QMainWindow>
 
+class QLabel;
+
+namespace zmp::widgets {
+class EventLog;
+class LinkStatusPanel;
+class LivePlots;
+class ParameterPanel;
+class WalkControls;
+} // namespace zmp::widgets
+
 namespace zmp::app {
 
-/// The console's main window: menus and status bar; it wires widgets to core, nothing more.
+class ConsoleSession;
+
+/// The console's main window: the live plots in the middle, the walk controls and parameter
+/// editors on the right, the link's health and the event log below. It only wires the session's
+/// signals to the widgets and the widgets' requests to the session.
 class MainWindow : public QMainWindow {
     Q_OBJECT
 public:
-    explicit MainWindow(QWidget* parent = nullptr);
+    explicit MainWindow(ConsoleSession& session, QWidget* parent = nullptr);
 
 public slots:
     void showAbout();
 
 private:
     void createMenus();
+    void createDocks();
+    void connectSession();
+
+    ConsoleSession& session_;
+    widgets::LivePlots* plots_ = nullptr;
+    widgets::WalkControls* controls_ = nullptr;
+    widgets::ParameterPanel* parameters_ = nullptr;
+    widgets::LinkStatusPanel* link_ = nullptr;
+    widgets::EventLog* events_ = nullptr;
+    QLabel* linkState_ = nullptr;
 };
 
 } // namespace zmp::app

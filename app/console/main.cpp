@@ -1,7 +1,9 @@
 #include "ConsoleOptions.h"
+#include "ConsoleSession.h"
 #include "MainWindow.h"
 
 #include "core/Version.h"
+#include "robot/DescriptionLoader.h"
 
 #include <QApplication>
 
@@ -30,7 +32,23 @@ int main(int argc, char** argv) {
         std::printf("zmp-console %s\n", zmp::kVersion);
         return 0;
     }
-    zmp::app::MainWindow window;
+    zmp::robot::RobotDescription robot;
+    try {
+        robot = options->robotFile.isEmpty()
+                    ? zmp::robot::paperRobot()
+                    : zmp::robot::loadRobotDescription(options->robotFile.toStdString());
+    } catch (const zmp::robot::DescriptionFileError& e) {
+        std::fprintf(stderr, "zmp-console: %s\n", e.what());
+        return 5;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "zmp-console: --robot: %s\n", e.what());
+        return 2;
+    }
+    zmp::app::ConsoleSession session(robot, *options);
+    zmp::app::MainWindow window(session);
     window.show();
+    if (options->connectAtStart) {
+        session.connectLink();
+    }
     return QApplication::exec();
 }

@@ -1,4 +1,4 @@
 # GUI tests: offscreen (QT_QPA_PLATFORM=offscreen), each in its own process.
-zmp_add_test(tst_main_window SOURCES tst_MainWindow.cpp LABEL gui LIBS zmp_console_app)
+zmp_add_test(tst_main_window SOURCES tst_MainWindow.cpp LABEL gui LIBS zmp_console_app TIMEOUT 120)
 zmp_add_test(tst_live_plots SOURCES tst_LivePlots.cpp LABEL gui LIBS zmp_widgets)
 zmp_add_test(tst_parameter_panel SOURCES tst_ParameterPanel.cpp LABEL gui LIBS zmp_widgets)

@@ -1,49 +1,115 @@
+// The console's window on the real built-in simulator (lock-step), offscreen: it opens, shows
+// what it is, and its controls drive the balance loop through connect, stand and emergency stop.
+#include "ConsoleSession.h"
 #include "MainWindow.h"
 
 #include "core/Version.h"
+#include "robot/DescriptionLoader.h"
 #include "widgets/AboutDialog.h"
+#include "widgets/LinkStatusPanel.h"
+#include "widgets/LivePlots.h"
+#include "widgets/ParameterPanel.h"
 
 #include <QAction>
+#include <QComboBox>
 #include <QLabel>
+#include <QPlainTextEdit>
+#include <QPushButton>
 #include <QStandardPaths>
 #include <QtTest>
+
+using namespace zmp;
+
+namespace {
+
+app::ConsoleOptions simulated(bool record) {
+    app::ConsoleOptions o;
+    o.target.kind = app::ConnectionTarget::Kind::Simulator;
+    o.target.realTime = false;
+    o.connectAtStart = false;
+    o.record = record;
+    return o;
+}
+
+QPushButton* button(QWidget& w, const char* name) {
+    return w.findChild<QPushButton*>(QString::fromLatin1(name));
+}
+
+QString stateText(QWidget& w) {
+    return w.findChild<QLabel*>(QStringLiteral("stateLabel"))->text();
+}
+
+} // namespace
 
 class TestMainWindow : public QObject {
     Q_OBJECT
 private slots:
     void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
 
-    void titleNamesTheApplicationAndVersion() {
-        zmp::app::MainWindow window;
+    void titleNamesTheApplicationVersionAndRobot() {
+        app::ConsoleSession session(robot::paperRobot(), simulated(false));
+        app::MainWindow window(session);
         window.show();
         QVERIFY(QTest::qWaitForWindowExposed(&window));
         QVERIFY(window.windowTitle().contains(QStringLiteral("ZMP Console")));
-        QVERIFY(window.windowTitle().contains(QString::fromUtf8(zmp::kVersion)));
+        QVERIFY(window.windowTitle().contains(QString::fromUtf8(kVersion)));
+        QVERIFY(window.windowTitle().contains(QStringLiteral("simulated robot")));
+        QCOMPARE(stateText(window), QStringLiteral("Disconnected"));
+        QVERIFY(!button(window, "walkButton")->isEnabled());
     }
 
     void aboutBoxShowsTheVersion() {
-        zmp::app::MainWindow window;
+        app::ConsoleSession session(robot::paperRobot(), simulated(false));
+        app::MainWindow window(session);
         window.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&window));
         auto* about = window.findChild<QAction*>(QStringLiteral("actionAbout"));
         QVERIFY(about);
         about->trigger();
         QDialog* dialog = nullptr;
-        QTRY_VERIFY((dialog = window.findChild<zmp::widgets::AboutDialog*>()) != nullptr &&
+        QTRY_VERIFY((dialog = window.findChild<widgets::AboutDialog*>()) != nullptr &&
                     dialog->isVisible());
         auto* text = dialog->findChild<QLabel*>(QStringLiteral("aboutText"));
-        QVERIFY(text);
-        QVERIFY(text->text().contains(QString::fromUtf8(zmp::kVersion)));
+        QVERIFY(text && text->text().contains(QString::fromUtf8(kVersion)));
         QVERIFY(text->text().contains(QStringLiteral("Qwt 6.")));
         dialog->reject();
-        QTRY_VERIFY(window.findChild<zmp::widgets::AboutDialog*>() == nullptr);
+        QTRY_VERIFY(window.findChild<widgets::AboutDialog*>() == nullptr);
     }
 
-    void statusBarShowsTheLinkState() {
-        zmp::app::MainWindow window;
-        auto* label = window.findChild<QLabel*>(QStringLiteral("linkStateLabel"));
-        QVERIFY(label);
-        QCOMPARE(label->text(), QStringLiteral("Not connected"));
+    void controlsDriveTheLoopOnTheSimulator() {
+        app::ConsoleSession session(robot::paperRobot(), simulated(true));
+        QVERIFY(!session.recordingPath().isEmpty()); // every session is recorded
+        app::MainWindow window(session);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+
+        QTest::mouseClick(button(window, "connectButton"), Qt::LeftButton);
+        QTRY_COMPARE_WITH_TIMEOUT(stateText(window), QStringLiteral("Connected"), 5000);
+        QTRY_VERIFY(button(window, "standButton")->isEnabled());
+        QTest::mouseClick(button(window, "standButton"), Qt::LeftButton);
+        QTRY_COMPARE_WITH_TIMEOUT(stateText(window), QStringLiteral("Standing"), 5000);
+
+        // Samples reach the plots, and the link panel counts frames.
+        auto* plots = window.findChild<widgets::LivePlots*>();
+        QTRY_VERIFY_WITH_TIMEOUT(session.history().size() > 50, 5000);
+        QTRY_VERIFY_WITH_TIMEOUT(plots->replots() > 0, 5000);
+        auto* link = window.findChild<widgets::LinkStatusPanel*>();
+        QTRY_VERIFY_WITH_TIMEOUT(link->value(QStringLiteral("framesIn")) != QStringLiteral("–"),
+                                 5000);
+        QCOMPARE(link->value(QStringLiteral("crc")), QStringLiteral("0"));
+
+        // A parameter edit is applied and logged.
+        auto* reference = qobject_cast<QComboBox*>(
+            window.findChild<widgets::ParameterPanel*>()->editor("reference"));
+        reference->setCurrentIndex(1); // kurt
+        auto* log = window.findChild<QPlainTextEdit*>(QStringLiteral("eventLog"));
+        QTRY_VERIFY_WITH_TIMEOUT(log->toPlainText().contains(QStringLiteral("reference = kurt")),
+                                 5000);
+
+        // The emergency stop holds.
+        QTest::mouseClick(button(window, "emergencyButton"), Qt::LeftButton);
+        QTRY_COMPARE_WITH_TIMEOUT(stateText(window), QStringLiteral("Holding"), 5000);
+        QVERIFY(button(window, "resumeButton")->isEnabled());
+        QVERIFY(log->toPlainText().contains(QStringLiteral("emergency stop")));
     }
 };
 

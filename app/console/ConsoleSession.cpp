@@ -1,0 +1,93 @@
+#include "ConsoleSession.h"
+
+#include "core/Version.h"
+#include "loop/BalanceParameters.h"
+
+#include <QDateTime>
+#include <QDir>
+#include <QStandardPaths>
+
+namespace zmp::app {
+
+ConsoleSession::ConsoleSession(const robot::RobotDescription& robot, const ConsoleOptions& options,
+                               QObject* parent)
+    : QObject(parent)
+    , robot_(robot)
+    , options_(options)
+    , exchange_(std::make_shared<loop::ParameterExchange>(
+          loop::ParameterSet::defaults(loop::makeBalanceParameterModel()))) {
+    if (options_.record) {
+        startRecording();
+    }
+    thread_ = std::make_unique<loop::LoopThread>(robot_, exchange_);
+    const ConnectionTarget target = options_.target;
+    const robot::RobotDescription description = robot_;
+    thread_->setTransport([target, description] { return makeTransport(target, description); });
+    loop::LoopSink* sink = sink_.get();
+    thread_->invokeAndWait([sink](loop::BalanceLoop& l) { l.setSink(sink); });
+    connect(&drainTimer_, &QTimer::timeout, this, &ConsoleSession::drain);
+    drainTimer_.start(20);
+}
+
+ConsoleSession::~ConsoleSession() {
+    drainTimer_.stop();
+    thread_.reset(); // the loop stops and its thread joins before the recorder closes
+    recorder_.close();
+}
+
+void ConsoleSession::startRecording() {
+    // Every session is recorded (the brief): one file per console run, in the data folder.
+    const QString folder = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) +
+                           QStringLiteral("/sessions");
+    QDir().mkpath(folder);
+    recordingPath_ =
+        folder +
+        QStringLiteral("/session-%1.db")
+            .arg(QDateTime::currentDateTimeUtc().toString(QStringLiteral("yyyyMMdd-HHmmss-zzz")));
+    session::SessionMetadata metadata;
+    metadata.robotId = robot_.name;
+    metadata.values[session::metadata_key::kSensorX_m] = std::to_string(robot_.normalisation.xZmpM);
+    metadata.values["target"] = options_.target.describe().toStdString();
+    metadata.values["parameters"] = exchange_->latest()->toJson();
+    try {
+        recorder_.open(recordingPath_.toStdString(), metadata);
+        sink_ = std::make_unique<loop::RecorderSink>(recorder_);
+    } catch (const std::exception& e) {
+        qWarning("zmp-console: not recording: %s", e.what());
+        recordingPath_.clear();
+    }
+}
+
+void ConsoleSession::drain() {
+    thread_->loop()->ring().drain([this](const session::LoopSample& s) { history_.append(s); });
+}
+
+void ConsoleSession::connectLink() {
+    thread_->invoke([](loop::BalanceLoop& l) { l.connectLink(); });
+}
+void ConsoleSession::disconnectLink() {
+    thread_->invoke([](loop::BalanceLoop& l) { l.disconnectLink(); });
+}
+void ConsoleSession::stand() {
+    thread_->invoke([](loop::BalanceLoop& l) { l.stand(); });
+}
+void ConsoleSession::walk(int steps) {
+    thread_->invoke([steps](loop::BalanceLoop& l) { l.walk(steps); });
+}
+void ConsoleSession::stop() {
+    thread_->invoke([](loop::BalanceLoop& l) { l.stop(); });
+}
+void ConsoleSession::emergencyStop() {
+    thread_->invoke([](loop::BalanceLoop& l) { l.emergencyStop(); });
+}
+void ConsoleSession::resume() {
+    thread_->invoke([](loop::BalanceLoop& l) { l.resume(); });
+}
+
+void ConsoleSession::publish(loop::ParameterSetPtr set) {
+    if (set) {
+        exchange_->publish(*set);
+    }
+}
+
+} // namespace zmp::app

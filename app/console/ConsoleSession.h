@@ -1,0 +1,60 @@
+#pragma once
+
+#include "ConsoleOptions.h"
+
+#include "loop/LoopThread.h"
+#include "loop/RecorderSink.h"
+#include "session/Recorder.h"
+#include "widgets/SampleHistory.h"
+
+#include <QObject>
+#include <QTimer>
+
+#include <memory>
+
+namespace zmp::app {
+
+/// One run of the console: the balance loop on its thread with its link, the parameters the
+/// editors publish to it, the recorder, and the sample history the plots read (filled from the
+/// loop's ring at 50 Hz on the GUI thread). The window only shows it.
+class ConsoleSession : public QObject {
+    Q_OBJECT
+public:
+    ConsoleSession(const robot::RobotDescription& robot, const ConsoleOptions& options,
+                   QObject* parent = nullptr);
+    ~ConsoleSession() override;
+
+    const robot::RobotDescription& robot() const { return robot_; }
+    const ConnectionTarget& target() const { return options_.target; }
+    widgets::SampleHistory& history() { return history_; }
+    loop::ParameterSet initialParameters() const { return *exchange_->latest(); }
+    loop::BalanceLoop* loop() const { return thread_->loop(); }
+    /// The file this session records into; empty when not recording.
+    QString recordingPath() const { return recordingPath_; }
+
+public slots:
+    void connectLink();
+    void disconnectLink();
+    void stand();
+    void walk(int steps);
+    void stop();
+    void emergencyStop();
+    void resume();
+    void publish(zmp::loop::ParameterSetPtr set);
+
+private:
+    void drain();
+    void startRecording();
+
+    robot::RobotDescription robot_;
+    ConsoleOptions options_;
+    std::shared_ptr<loop::ParameterExchange> exchange_;
+    session::Recorder recorder_;
+    std::unique_ptr<loop::RecorderSink> sink_;
+    QString recordingPath_;
+    std::unique_ptr<loop::LoopThread> thread_;
+    widgets::SampleHistory history_;
+    QTimer drainTimer_;
+};
+
+} // namespace zmp::app
