@@ -258,9 +258,7 @@ void RobotEndpoint::engageHold(bool byWatchdog) {
 }
 
 void RobotEndpoint::runPeriod() {
-    for (long i = 0; i < stepsPerPeriod_; ++i) {
-        robot_.step();
-    }
+    robot_.advance(periodS());
     if (dropAnnounced_ && !linkDropped()) {
         dropAnnounced_ = false;
         notify(EndpointEvent::Kind::LinkRestored);

@@ -118,7 +118,13 @@ void SimulatedRobot::step() {
 
 void SimulatedRobot::advance(double seconds) {
     const long steps = std::lround(seconds / model_->opt.timestep);
-    for (long i = 0; i < steps; ++i) {
+    // Only the last step's touch sensors are read: the others skip MuJoCo's sensor stage.
+    model_->opt.disableflags |= mjDSBL_SENSOR;
+    for (long i = 0; i + 1 < steps; ++i) {
+        step();
+    }
+    model_->opt.disableflags &= ~mjDSBL_SENSOR;
+    if (steps > 0) {
         step();
     }
 }

@@ -162,17 +162,24 @@ private slots:
         QTest::addColumn<bool>("forward");
         QTest::addColumn<double>("factor");
         QTest::addColumn<bool>("falls");
-        QTest::newRow("half, forward") << true << 0.5 << false;
-        QTest::newRow("half, backward") << false << 0.5 << false;
-        QTest::newRow("twice, forward") << true << 2.0 << true;
-        QTest::newRow("twice, backward") << false << 2.0 << true;
+        QTest::addColumn<double>("timestep");
+        for (const double dt : {0.001, 0.002}) {
+            const QByteArray step = dt < 0.0015 ? "1 ms" : "2 ms";
+            QTest::newRow("half, forward, " + step) << true << 0.5 << false << dt;
+            QTest::newRow("half, backward, " + step) << false << 0.5 << false << dt;
+            QTest::newRow("twice, forward, " + step) << true << 2.0 << true << dt;
+            QTest::newRow("twice, backward, " + step) << false << 2.0 << true << dt;
+        }
     }
     void aPushIsSurvivedUpToTheCapturePoint() {
         QFETCH(bool, forward);
         QFETCH(double, factor);
         QFETCH(bool, falls);
+        QFETCH(double, timestep);
         const auto d = robot::paperRobot();
-        sim::SimulatedRobot r(d);
+        sim::SimulatedRobotConfig config;
+        config.model.timestepS = timestep;
+        sim::SimulatedRobot r(d, config);
         r.advance(1.0);
         const Standing s = averageStanding(r, 20, false);
         const double impulse = factor * captureImpulse(d, s, forward);
@@ -211,9 +218,17 @@ private slots:
         QVERIFY(!fallsWithin(r, 1.0));
     }
 
+    void servoLimitsAreHonoured_data() {
+        QTest::addColumn<double>("timestep");
+        QTest::newRow("1 ms") << 0.001;
+        QTest::newRow("2 ms") << 0.002;
+    }
     void servoLimitsAreHonoured() {
+        QFETCH(double, timestep);
         const auto d = robot::paperRobot();
-        sim::SimulatedRobot r(d);
+        sim::SimulatedRobotConfig config;
+        config.model.timestepS = timestep;
+        sim::SimulatedRobot r(d, config);
         r.advance(0.5);
         const sim::JointVector start = r.jointPositions();
         // A crouch and a swing of the pendulum, as fast as the servos go.
@@ -224,7 +239,7 @@ private slots:
         std::array<double, robot::kJointCount> arrival{};
         arrival.fill(-1);
         const double t0 = r.timeS();
-        for (int i = 0; i < 2000; ++i) {
+        while (r.timeS() - t0 < 2.0) {
             r.step();
             const auto torque = r.servoTorques();
             const auto speed = r.jointVelocities();
