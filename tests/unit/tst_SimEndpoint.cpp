@@ -334,6 +334,30 @@ private slots:
         QVERIFY(c.sim.endpoint().stats().bytesLostToDrops > 0);
     }
 
+    void aSeedGivesTheSameRunByteForByte() {
+        // Physics, servo and sensor models, protocol: the same seed, the same bytes on the wire.
+        const auto run = [](std::uint64_t seed) {
+            sim::SimulatorConfig config;
+            config.robot.seed = seed;
+            std::vector<std::uint8_t> wire;
+            sim::Simulator s(robot::paperRobot(), config, [&wire](std::span<const std::uint8_t> b) {
+                wire.insert(wire.end(), b.begin(), b.end());
+            });
+            link::Encoder console;
+            s.write(console.encode(link::Hello{}).bytes());
+            s.schedule(sim::parsePush("0.3@0.2"));
+            for (int i = 0; i < 100; ++i) {
+                s.runPeriod();
+                s.write(console.encode(link::Heartbeat{}).bytes());
+            }
+            return wire;
+        };
+        const auto first = run(5);
+        QVERIFY(first.size() > 100 * 45);
+        QVERIFY(first == run(5));
+        QVERIFY(first != run(6));
+    }
+
     void scheduledDisturbancesActAtTheirTime() {
         Console c;
         c.hello();
