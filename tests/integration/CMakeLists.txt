@@ -18,6 +18,4 @@ zmp_add_test(tst_sim_robot_process SOURCES tst_SimRobotProcess.cpp LABEL integra
   LIBS zmp_robot zmp_link_codec mujoco::mujoco Qt6::SerialPort Qt6::Network)
 target_compile_definitions(tst_sim_robot_process PRIVATE
   ZMP_ROBOT_SIM_PATH="$<TARGET_FILE:zmp-robot-sim>")
-zmp_add_test(tst_sim_robot_process SOURCES tst_SimRobotProcess.cpp LABEL integration LIBS zmp_robot zmp_link_codec mujoco::mujoco Qt6::SerialPort Qt6::Network)
-target_compile_definitions(tst_sim_robot_process PRIVATE ZMP_ROBOT_SIM_PATH="$<TARGET_FILE:zmp-robot-sim>")
 add_dependencies(tst_sim_robot_process zmp-robot-sim)

@@ -87,17 +87,21 @@ private slots:
         ParameterExchange exchange(ParameterSet::defaults(model));
         std::atomic<bool> done{false};
         std::atomic<int> torn{0};
+        auto set = ParameterSet::defaults(model);
+        const double kp0 = set.value(param::kKp);
+        const double alpha0 = set.value(param::kAlpha);
+        const auto coupled = [&](double alpha) { return kp0 + 10.0 * (alpha - alpha0); };
         std::thread reader([&] {
             while (!done) {
                 const auto s = exchange.latest();
-                if (s->value(param::kKp) != 2.0 + 10.0 * s->value(param::kAlpha) - 1.25)
+                if (s->value(param::kKp) != coupled(s->value(param::kAlpha))) {
                     ++torn;
+                }
             }
         });
-        auto set = ParameterSet::defaults(model);
         for (int i = 0; i < 2000; ++i) {
-            const double alpha = (i % 100) / 100.0;
-            set = set.with(param::kAlpha, alpha).with(param::kKp, 2.0 + 10.0 * alpha - 1.25);
+            const double alpha = 0.1 + (i % 100) / 1000.0;
+            set = set.with(param::kAlpha, alpha).with(param::kKp, coupled(alpha));
             QVERIFY(exchange.publish(set));
         }
         done = true;
