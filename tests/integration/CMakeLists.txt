@@ -19,3 +19,5 @@ zmp_add_test(tst_sim_robot_process SOURCES tst_SimRobotProcess.cpp LABEL integra
 target_compile_definitions(tst_sim_robot_process PRIVATE
   ZMP_ROBOT_SIM_PATH="$<TARGET_FILE:zmp-robot-sim>")
 add_dependencies(tst_sim_robot_process zmp-robot-sim)
+zmp_add_test(tst_balance_loop_sim SOURCES tst_BalanceLoopSim.cpp LABEL integration
+  LIBS zmp_balance zmp_sim_transport TIMEOUT 180)
