@@ -256,8 +256,8 @@ private slots:
         for (const auto& e : rig.events) {
             if (e.kind != session::SessionEvent::Kind::Parameter)
                 continue;
-            deferred = deferred || e.text.find("at the next step") != std::string::npos &&
-                                       e.text.find("step-length") != std::string::npos;
+            deferred = deferred || (e.text.find("at the next step") != std::string::npos &&
+                                    e.text.find("step-length") != std::string::npos);
             applied = applied || e.text.find("kp = 0.7") != std::string::npos;
         }
         QVERIFY(deferred);
