@@ -6,6 +6,8 @@
 #include "link/MonotonicClock.h"
 #include "link/RobotEndpoint.h"
 
+#include <QElapsedTimer>
+#include <QEventLoop>
 #include <QTimer>
 
 #include <chrono>
@@ -39,6 +41,25 @@ inline SensorFrame frameAt(std::uint32_t timeUs) {
 inline bool isIntact(const SensorFrame& s) {
     const SensorFrame expected = frameAt(s.robotTimeUs);
     return s.forces == expected.forces && s.servoPositions == expected.servoPositions;
+}
+
+/// Runs the event loop until `done()` or the timeout; unlike QTRY_* (which sleeps 10 ms between
+/// turns of the loop) timers keep their rate meanwhile. Checked every millisecond.
+template <class Done> bool runUntil(Done&& done, int timeoutMs) {
+    QEventLoop loop;
+    QTimer check;
+    QElapsedTimer clock;
+    clock.start();
+    QObject::connect(&check, &QTimer::timeout, &loop, [&] {
+        if (done() || clock.elapsed() > timeoutMs) {
+            loop.quit();
+        }
+    });
+    check.start(1);
+    if (!done()) {
+        loop.exec();
+    }
+    return done();
 }
 
 class RobotSide {
