@@ -3,6 +3,7 @@
 // the robot through core/link's RobotEndpoint. Round trips, random garbage and bit flips, a
 // dropped byte, the far end closing and coming back, and the CPU not spinning meanwhile (the
 // Qt 6.4 ReadError loop, dependencies.md).
+#include "tst_LinkOutage.h"
 #include "tst_LinkRobotSide.h"
 
 #include "link/Link.h"
@@ -19,7 +20,6 @@
 #include <fcntl.h>
 #include <pty.h>
 #include <termios.h>
-#include <time.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -29,12 +29,6 @@ using namespace zmp::link;
 using zmp::link::test::RobotSide;
 
 namespace {
-
-double processCpuS() {
-    timespec ts{};
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-    return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
-}
 
 /// The far end: a pseudo-terminal's master with `linkPath` pointing at its slave, or (open())
 /// a terminal some other process made, such as one of socat's.
@@ -299,32 +293,21 @@ private slots:
         rig.robot.startStreaming(std::chrono::milliseconds(10));
         QTRY_VERIFY(rig.link->statistics().sensorFrames >= 5);
         QSignalSpy lost(rig.link.get(), &Link::linkLost);
-        int attempts = 0;
-        QString reason;
-        connect(rig.serial, &Transport::stateChanged, this,
-                [&](Transport::State s, const QString& why) {
-                    if (s == Transport::State::Reconnecting) {
-                        ++attempts;
-                        reason = why;
-                    }
-                });
+        test::OutageMeter outage(*rig.serial);
         connect(rig.serial, &Transport::lost, this,
                 [](const QString& why) { qInfo("transport lost: %s", qPrintable(why)); });
 
         rig.robot.stopStreaming();
         rig.far->close();
         QVERIFY(lost.wait(3000));
-        const double cpu0 = processCpuS();
-        const qint64 wall0 = monotonicNs();
         // Outage: wait for retries (20, 40, 80, 160, 200 ms ...), the event loop running.
-        QTRY_VERIFY_WITH_TIMEOUT(attempts >= 6, 10000);
-        const double cpu = processCpuS() - cpu0;
-        const double wall = static_cast<double>(monotonicNs() - wall0) * 1e-9;
-        qInfo("outage: %.3f s of wall time, %.4f s of CPU, %d attempts, last: %s", wall, cpu,
-              attempts, qPrintable(reason));
-        QVERIFY(wall > 0.4);
-        QVERIFY2(cpu < 0.1 * wall, qPrintable(QString("%1 s of CPU in %2 s").arg(cpu).arg(wall)));
-        QVERIFY(reason.contains(rig.path)); // the failed attempts name the port
+        outage.start();
+        QTRY_VERIFY_WITH_TIMEOUT(outage.attempts >= 6, 10000);
+        outage.stop();
+        qInfo("%s", qPrintable(outage.summary()));
+        QVERIFY(outage.wallS > 0.4);
+        QVERIFY2(outage.quiet(), qPrintable(outage.summary()));
+        QVERIFY(outage.lastReason.contains(rig.path)); // the failed attempts name the port
 
         QSignalSpy established(rig.link.get(), &Link::established);
         rig.startFarEnd(); // a new pseudo-terminal behind the same path
@@ -354,21 +337,16 @@ private slots:
         serial.open();
         QVERIFY(serial.isOpen());
         QSignalSpy lost(&serial, &Transport::lost);
-        int attempts = 0;
-        connect(&serial, &Transport::stateChanged, this, [&](Transport::State s, const QString&) {
-            attempts += s == Transport::State::Reconnecting ? 1 : 0;
-        });
-        const double cpu0 = processCpuS();
-        const qint64 wall0 = monotonicNs();
+        test::OutageMeter outage(serial);
+        outage.start();
         socat.kill();
         QVERIFY(socat.waitForFinished(5000));
         QVERIFY(lost.wait(3000));
         qInfo("transport lost: %s", qPrintable(lost.at(0).at(0).toString()));
-        QTRY_VERIFY_WITH_TIMEOUT(attempts >= 6, 10000);
-        const double cpu = processCpuS() - cpu0;
-        const double wall = static_cast<double>(monotonicNs() - wall0) * 1e-9;
-        qInfo("outage: %.3f s of wall time, %.4f s of CPU, %d attempts", wall, cpu, attempts);
-        QVERIFY2(cpu < 0.1 * wall, qPrintable(QString("%1 s of CPU in %2 s").arg(cpu).arg(wall)));
+        QTRY_VERIFY_WITH_TIMEOUT(outage.attempts >= 6, 10000);
+        outage.stop();
+        qInfo("%s", qPrintable(outage.summary()));
+        QVERIFY2(outage.quiet(), qPrintable(outage.summary()));
         serial.close();
     }
 
@@ -413,10 +391,7 @@ private slots:
         robot.startStreaming(std::chrono::milliseconds(10));
         QVERIFY(test::runUntil([&] { return link.statistics().sensorFrames >= 5; }, 5000));
 
-        int attempts = 0;
-        connect(serial, &Transport::stateChanged, this, [&](Transport::State s, const QString&) {
-            attempts += s == Transport::State::Reconnecting ? 1 : 0;
-        });
+        test::OutageMeter outage(*serial);
         QString lostReason;
         connect(serial, &Transport::lost, this, [&](const QString& why) { lostReason = why; });
         QSignalSpy lost(&link, &Link::linkLost);
@@ -425,15 +400,13 @@ private slots:
         QVERIFY(socat.waitForFinished(5000));
         far.reset();
         QVERIFY(lost.wait(3000));
+        outage.start();
         qInfo("link lost: %s; transport: %s", qPrintable(lost.at(0).at(0).toString()),
               qPrintable(lostReason));
-        const double cpu0 = processCpuS();
-        const qint64 wall0 = monotonicNs();
-        QTRY_VERIFY_WITH_TIMEOUT(attempts >= 6, 10000);
-        const double cpu = processCpuS() - cpu0;
-        const double wall = static_cast<double>(monotonicNs() - wall0) * 1e-9;
-        qInfo("outage: %.3f s of wall time, %.4f s of CPU, %d attempts", wall, cpu, attempts);
-        QVERIFY2(cpu < 0.1 * wall, qPrintable(QString("%1 s of CPU in %2 s").arg(cpu).arg(wall)));
+        QTRY_VERIFY_WITH_TIMEOUT(outage.attempts >= 6, 10000);
+        outage.stop();
+        qInfo("%s", qPrintable(outage.summary()));
+        QVERIFY2(outage.quiet(), qPrintable(outage.summary()));
 
         QVERIFY(startSocat());
         QVERIFY(attach());

@@ -2,6 +2,7 @@
 // bridge with the robot behind it (core/link's RobotEndpoint): round trips, the bridge dropping
 // the connection and taking it again, the bridge gone entirely (retries on a timer, no spinning),
 // a manual close cancelling reconnection.
+#include "tst_LinkOutage.h"
 #include "tst_LinkRobotSide.h"
 
 #include "link/Link.h"
@@ -12,18 +13,10 @@
 #include <QTcpSocket>
 #include <QtTest>
 
-#include <time.h>
-
 using namespace zmp::link;
 using zmp::link::test::RobotSide;
 
 namespace {
-
-double processCpuS() {
-    timespec ts{};
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-    return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
-}
 
 /// A bridge: one client at a time, its bytes to the robot and the robot's bytes to it.
 struct Bridge {
@@ -60,6 +53,31 @@ std::unique_ptr<Link> linkTo(quint16 port, TcpTransport** transport = nullptr) {
     }
     return std::make_unique<Link>(std::move(tcp));
 }
+
+/// A bridge and a console Link connected to it.
+struct Session {
+    Bridge bridge;
+    quint16 port = 0;
+    TcpTransport* tcp = nullptr;
+    std::unique_ptr<Link> link;
+
+    bool connect() {
+        if (!bridge.listen()) {
+            return false;
+        }
+        port = bridge.server.serverPort();
+        link = linkTo(port, &tcp);
+        QSignalSpy established(link.get(), &Link::established);
+        link->open();
+        return established.wait(5000);
+    }
+
+    /// The bridge goes away entirely: no listener, the connection cut.
+    void bridgeGone() {
+        bridge.server.close();
+        bridge.client->abort();
+    }
+};
 
 } // namespace
 
@@ -101,56 +119,33 @@ private slots:
     }
 
     void bridgeGoneRetriesOnATimerWithoutSpinning() {
-        Bridge bridge;
-        QVERIFY(bridge.listen());
-        const quint16 port = bridge.server.serverPort();
-        TcpTransport* tcp = nullptr;
-        auto link = linkTo(port, &tcp);
-        QSignalSpy established(link.get(), &Link::established);
-        link->open();
-        QVERIFY(established.wait(5000));
-        int attempts = 0;
-        QString reason;
-        connect(tcp, &Transport::stateChanged, this, [&](Transport::State s, const QString& why) {
-            if (s == Transport::State::Reconnecting) {
-                ++attempts;
-                reason = why;
-            }
-        });
-        bridge.server.close();
-        bridge.client->abort();
-        const double cpu0 = processCpuS();
-        const qint64 wall0 = monotonicNs();
-        QTRY_VERIFY_WITH_TIMEOUT(attempts >= 6, 10000);
-        const double cpu = processCpuS() - cpu0;
-        const double wall = static_cast<double>(monotonicNs() - wall0) * 1e-9;
-        qInfo("outage: %.3f s of wall time, %.4f s of CPU, %d attempts, last: %s", wall, cpu,
-              attempts, qPrintable(reason));
-        QVERIFY2(cpu < 0.1 * wall, qPrintable(QString("%1 s of CPU in %2 s").arg(cpu).arg(wall)));
-        QVERIFY(reason.contains(QString::number(port)));
-        QCOMPARE(link->state(), Link::State::Connecting);
+        Session session;
+        QVERIFY(session.connect());
+        test::OutageMeter outage(*session.tcp);
+        session.bridgeGone();
+        outage.start();
+        QTRY_VERIFY_WITH_TIMEOUT(outage.attempts >= 6, 10000);
+        outage.stop();
+        qInfo("%s", qPrintable(outage.summary()));
+        QVERIFY2(outage.quiet(), qPrintable(outage.summary()));
+        QVERIFY(outage.lastReason.contains(QString::number(session.port)));
+        QCOMPARE(session.link->state(), Link::State::Connecting);
 
-        QVERIFY(bridge.listen(port));
+        QSignalSpy established(session.link.get(), &Link::established);
+        QVERIFY(session.bridge.listen(session.port));
         QVERIFY(established.wait(5000));
     }
 
     void manualCloseCancelsReconnection() {
-        Bridge bridge;
-        QVERIFY(bridge.listen());
-        const quint16 port = bridge.server.serverPort();
-        TcpTransport* tcp = nullptr;
-        auto link = linkTo(port, &tcp);
-        QSignalSpy established(link.get(), &Link::established);
-        link->open();
-        QVERIFY(established.wait(5000));
-        bridge.server.close();
-        bridge.client->abort();
-        QTRY_COMPARE(tcp->state(), Transport::State::Reconnecting);
-        link->close();
-        QVERIFY(bridge.listen(port));
-        QSignalSpy connections(&bridge.server, &QTcpServer::newConnection);
+        Session session;
+        QVERIFY(session.connect());
+        session.bridgeGone();
+        QTRY_COMPARE(session.tcp->state(), Transport::State::Reconnecting);
+        session.link->close();
+        QVERIFY(session.bridge.listen(session.port));
+        QSignalSpy connections(&session.bridge.server, &QTcpServer::newConnection);
         QVERIFY(!connections.wait(500));
-        QCOMPARE(tcp->state(), Transport::State::Closed);
+        QCOMPARE(session.tcp->state(), Transport::State::Closed);
     }
 };
 
