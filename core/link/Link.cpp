@@ -64,6 +64,12 @@ LinkStatistics Link::statistics() const {
 }
 
 std::optional<std::uint16_t> Link::send(const Message& message) {
+    if (!transport_->isOpen()) {
+        // Not encoded: a frame never sent must not take a sequence number (the robot would
+        // count it as lost).
+        tracker_.sendFailed();
+        return std::nullopt;
+    }
     const EncodedFrame frame = encoder_.encode(message);
     if (!transport_->write(frame.bytes())) {
         tracker_.sendFailed();

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -13,10 +14,27 @@ namespace {
 template <class... Ts> struct Overloaded : Ts... { using Ts::operator()...; };
 template <class... Ts> Overloaded(Ts...) -> Overloaded<Ts...>;
 
+std::optional<std::int16_t> checkedAngle(double radians) {
+    const double units = radians * ZMP_ANGLE_UNITS_PER_RAD;
+    if (!std::isfinite(radians) || std::fabs(units) > 32767.0) {
+        return std::nullopt;
+    }
+    return static_cast<std::int16_t>(std::lround(units));
+}
+
+[[noreturn]] void outOfRange(double radians, std::string_view what) {
+    throw std::invalid_argument(std::string(what) + " is " + std::to_string(radians) +
+                                " rad, outside the wire range of +-3.2767 rad");
+}
+
+// The message is built only when an angle is refused: this runs for every command.
 void anglesToWire(const JointAngles& angles, std::int16_t* out, std::string_view what) {
-    for (int j = 0; j < kJointCount; ++j) {
-        const std::string name = std::string(what) + " of the " + std::string(kJointNames[j]);
-        out[j] = angleToWire(angles[static_cast<std::size_t>(j)], name);
+    for (std::size_t j = 0; j < angles.size(); ++j) {
+        const auto units = checkedAngle(angles[j]);
+        if (!units) {
+            outOfRange(angles[j], std::string(what) + " of the " + std::string(kJointNames[j]));
+        }
+        out[j] = *units;
     }
 }
 
@@ -31,12 +49,11 @@ JointAngles anglesFromWire(const std::int16_t* in) {
 } // namespace
 
 std::int16_t angleToWire(double radians, std::string_view what) {
-    const double units = radians * ZMP_ANGLE_UNITS_PER_RAD;
-    if (!std::isfinite(radians) || std::fabs(units) > 32767.0) {
-        throw std::invalid_argument(std::string(what) + " is " + std::to_string(radians) +
-                                    " rad, outside the wire range of +-3.2767 rad");
+    const auto units = checkedAngle(radians);
+    if (!units) {
+        outOfRange(radians, what);
     }
-    return static_cast<std::int16_t>(std::lround(units));
+    return *units;
 }
 
 double angleFromWire(std::int16_t units) {
