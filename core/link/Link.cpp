@@ -35,7 +35,12 @@ Link::Link(std::unique_ptr<Transport> transport, LinkSettings settings, QObject*
     connect(&heartbeatTimer_, &QTimer::timeout, this, &Link::sendHeartbeat);
 }
 
-Link::~Link() = default;
+Link::~Link() {
+    // The transport goes first, while the timers still exist: closing its device may report a
+    // loss, which must not reach a half-destroyed link.
+    QObject::disconnect(transport_.get(), nullptr, this, nullptr);
+    transport_.reset();
+}
 
 void Link::open() {
     if (state_ == State::Closed) {

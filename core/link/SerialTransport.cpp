@@ -4,6 +4,7 @@
 #include "link/LowLatency.h"
 
 #include <QSerialPortInfo>
+#include <QSignalBlocker>
 
 namespace zmp::link {
 
@@ -15,6 +16,7 @@ SerialTransport::SerialTransport(SerialSettings settings, QObject* parent)
 }
 
 SerialTransport::~SerialTransport() {
+    const QSignalBlocker blocker(port_); // no loss to report from a destructor
     port_.close();
 }
 

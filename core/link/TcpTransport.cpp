@@ -2,6 +2,8 @@
 
 #include "link/DeviceIo.h"
 
+#include <QSignalBlocker>
+
 namespace zmp::link {
 
 TcpTransport::TcpTransport(QString host, quint16 port, QObject* parent)
@@ -19,6 +21,7 @@ TcpTransport::TcpTransport(QString host, quint16 port, QObject* parent)
 }
 
 TcpTransport::~TcpTransport() {
+    const QSignalBlocker blocker(socket_); // no loss to report from a destructor
     socket_.abort();
 }
 
