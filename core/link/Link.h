@@ -107,9 +107,10 @@ private:
     std::chrono::microseconds period_;
     std::optional<HoldMode> pendingHold_;
     bool everOpened_ = false;
-    QTimer watchdog_;
-    QTimer helloTimer_;
-    QTimer heartbeatTimer_;
+    // Children (parent `this`), so that moveToThread() takes them along.
+    QTimer watchdog_{this};
+    QTimer helloTimer_{this};
+    QTimer heartbeatTimer_{this};
     /// Heartbeats awaiting their reply: sequence and the time sent.
     std::array<std::pair<std::uint16_t, qint64>, 4> heartbeatsSent_{};
     std::size_t nextHeartbeatSlot_ = 0;

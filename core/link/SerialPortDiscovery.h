@@ -38,7 +38,7 @@ signals:
     void portsChanged(const QList<zmp::link::SerialPortEntry>& ports);
 
 private:
-    QTimer timer_;
+    QTimer timer_{this}; // a child: moves with the object
     QList<SerialPortEntry> ports_;
 };
 

@@ -42,7 +42,7 @@ private:
     void onError(QSerialPort::SerialPortError error);
 
     SerialSettings settings_;
-    QSerialPort port_;
+    QSerialPort port_{this}; // a child: moves with the transport to the loop's thread
     QString serialNumber_;
     QString lowLatencyNote_;
 };

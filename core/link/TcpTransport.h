@@ -28,7 +28,7 @@ private:
 
     QString host_;
     quint16 port_;
-    QTcpSocket socket_;
+    QTcpSocket socket_{this}; // a child: moves with the transport to the loop's thread
 };
 
 } // namespace zmp::link

@@ -75,7 +75,7 @@ private:
     void setState(State state, const QString& reason);
 
     State state_ = State::Closed;
-    QTimer retry_;
+    QTimer retry_{this}; // a child: moves with the transport to the loop's thread
     std::chrono::milliseconds firstDelay_{100};
     std::chrono::milliseconds longestDelay_{1000};
     std::chrono::milliseconds nextDelay_{100};

@@ -12,9 +12,11 @@
 #include <QDir>
 #include <QFile>
 #include <QProcess>
+#include <QRegularExpression>
 #include <QSignalSpy>
 #include <QSocketNotifier>
 #include <QTemporaryDir>
+#include <QThread>
 #include <QtTest>
 
 #include <fcntl.h>
@@ -187,6 +189,36 @@ private slots:
         QCOMPARE(st.received.crcFailures + st.received.framingErrors, std::uint32_t{0});
         QCOMPARE(st.received.seqGaps, std::uint32_t{0});
         QCOMPARE(rig.robot.endpoint.stats().seqGaps, std::uint32_t{0});
+    }
+
+    // As the loop runs it: the link and its serial port on a worker thread.
+    void serialLinkOnAWorkerThread() {
+        QTest::failOnWarning(QRegularExpression(QStringLiteral(".*")));
+        Rig rig;
+        QThread worker;
+        rig.link->moveToThread(&worker);
+        worker.start();
+        QSignalSpy established(rig.link.get(), &Link::established);
+        int frames = 0;
+        connect(rig.link.get(), &Link::sensorFrameReceived, this,
+                [&](const ReceivedSensorFrame& f) {
+                    QVERIFY(test::isIntact(f.frame));
+                    ++frames;
+                });
+        QMetaObject::invokeMethod(rig.link.get(), [&] { rig.link->open(); });
+        QVERIFY(established.wait(5000));
+        rig.robot.startStreaming(std::chrono::milliseconds(2));
+        QVERIFY(test::runUntil([&] { return frames >= 100; }, 10000));
+        rig.robot.stopStreaming();
+        QMetaObject::invokeMethod(
+            rig.link.get(),
+            [&] {
+                rig.link->close();
+                rig.link->moveToThread(QCoreApplication::instance()->thread());
+            },
+            Qt::BlockingQueuedConnection);
+        worker.quit();
+        worker.wait();
     }
 
     void anyBaudRateOpens() {

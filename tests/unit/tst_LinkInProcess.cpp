@@ -6,7 +6,9 @@
 #include "link/InProcessTransport.h"
 #include "link/Link.h"
 
+#include <QRegularExpression>
 #include <QSignalSpy>
+#include <QThread>
 #include <QtTest>
 
 using namespace zmp::link;
@@ -196,6 +198,41 @@ private slots:
         QVERIFY2(refused.at(0).at(0).toString().contains("protocol 2.0"),
                  qPrintable(refused.at(0).at(0).toString()));
         QCOMPARE(link.state(), Link::State::Handshaking);
+    }
+
+    // The loop's arrangement: the link (and its transport, its child) on a worker thread, the
+    // robot's end here; frames cross threads both ways, signals reach this thread queued.
+    void linkOnAWorkerThread() {
+        // Qt warns (and timers do not run) when a timer or device stayed behind in this thread.
+        QTest::failOnWarning(QRegularExpression(QStringLiteral(".*")));
+        Rig rig;
+        QThread worker;
+        rig.link->moveToThread(&worker);
+        QCOMPARE(rig.link->transport().thread(), &worker);
+        worker.start();
+        QSignalSpy established(rig.link.get(), &Link::established);
+        std::vector<std::uint16_t> seqs;
+        connect(rig.link.get(), &Link::sensorFrameReceived, this,
+                [&](const ReceivedSensorFrame& f) {
+                    QCOMPARE(QThread::currentThread(), thread());
+                    QVERIFY(test::isIntact(f.frame));
+                    seqs.push_back(f.seq);
+                });
+        QMetaObject::invokeMethod(rig.link.get(), [&] { rig.link->open(); });
+        QVERIFY(established.wait(2000));
+        for (int i = 0; i < 20; ++i) {
+            rig.robot->sendOne();
+        }
+        QTRY_COMPARE(seqs.size(), std::size_t{20});
+        QMetaObject::invokeMethod(
+            rig.link.get(),
+            [&] {
+                rig.link->close();
+                rig.link->moveToThread(QCoreApplication::instance()->thread());
+            },
+            Qt::BlockingQueuedConnection);
+        worker.quit();
+        worker.wait();
     }
 
     void robotTimeIsUnwrappedAcrossItsWrap() {
