@@ -5,6 +5,7 @@
 // Qt 6.4 ReadError loop, dependencies.md).
 #include "tst_LinkOutage.h"
 #include "tst_LinkRobotSide.h"
+#include "tst_LinkWorker.h"
 
 #include "link/Link.h"
 #include "link/SerialTransport.h"
@@ -16,7 +17,6 @@
 #include <QSignalSpy>
 #include <QSocketNotifier>
 #include <QTemporaryDir>
-#include <QThread>
 #include <QtTest>
 
 #include <fcntl.h>
@@ -195,9 +195,7 @@ private slots:
     void serialLinkOnAWorkerThread() {
         QTest::failOnWarning(QRegularExpression(QStringLiteral(".*")));
         Rig rig;
-        QThread worker;
-        rig.link->moveToThread(&worker);
-        worker.start();
+        test::LinkOnWorker worker(*rig.link);
         QSignalSpy established(rig.link.get(), &Link::established);
         int frames = 0;
         connect(rig.link.get(), &Link::sensorFrameReceived, this,
@@ -205,20 +203,11 @@ private slots:
                     QVERIFY(test::isIntact(f.frame));
                     ++frames;
                 });
-        QMetaObject::invokeMethod(rig.link.get(), [&] { rig.link->open(); });
+        worker.open();
         QVERIFY(established.wait(5000));
         rig.robot.startStreaming(std::chrono::milliseconds(2));
         QVERIFY(test::runUntil([&] { return frames >= 100; }, 10000));
         rig.robot.stopStreaming();
-        QMetaObject::invokeMethod(
-            rig.link.get(),
-            [&] {
-                rig.link->close();
-                rig.link->moveToThread(QCoreApplication::instance()->thread());
-            },
-            Qt::BlockingQueuedConnection);
-        worker.quit();
-        worker.wait();
     }
 
     void anyBaudRateOpens() {

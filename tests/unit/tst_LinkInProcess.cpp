@@ -2,6 +2,7 @@
 // RobotEndpoint: handshake, commands answering frames, the watchdog's timing, the hold, the
 // heartbeat's round trip, the far end going away and coming back, a manual close.
 #include "tst_LinkRobotSide.h"
+#include "tst_LinkWorker.h"
 
 #include "link/InProcessTransport.h"
 #include "link/Link.h"
@@ -206,10 +207,8 @@ private slots:
         // Qt warns (and timers do not run) when a timer or device stayed behind in this thread.
         QTest::failOnWarning(QRegularExpression(QStringLiteral(".*")));
         Rig rig;
-        QThread worker;
-        rig.link->moveToThread(&worker);
-        QCOMPARE(rig.link->transport().thread(), &worker);
-        worker.start();
+        test::LinkOnWorker worker(*rig.link);
+        QCOMPARE(rig.link->transport().thread(), worker.thread());
         QSignalSpy established(rig.link.get(), &Link::established);
         std::vector<std::uint16_t> seqs;
         connect(rig.link.get(), &Link::sensorFrameReceived, this,
@@ -218,21 +217,12 @@ private slots:
                     QVERIFY(test::isIntact(f.frame));
                     seqs.push_back(f.seq);
                 });
-        QMetaObject::invokeMethod(rig.link.get(), [&] { rig.link->open(); });
+        worker.open();
         QVERIFY(established.wait(2000));
         for (int i = 0; i < 20; ++i) {
             rig.robot->sendOne();
         }
         QTRY_COMPARE(seqs.size(), std::size_t{20});
-        QMetaObject::invokeMethod(
-            rig.link.get(),
-            [&] {
-                rig.link->close();
-                rig.link->moveToThread(QCoreApplication::instance()->thread());
-            },
-            Qt::BlockingQueuedConnection);
-        worker.quit();
-        worker.wait();
     }
 
     void robotTimeIsUnwrappedAcrossItsWrap() {
