@@ -100,6 +100,7 @@ private slots:
         QVERIFY(lost.wait(2000));
         const double afterS = static_cast<double>(monotonicNs() - lastArrival) * 1e-9;
         // Raised once the timeout has passed, and not much later (timer and scheduling).
+        qInfo("link loss raised %.1f ms after the last frame (timeout 60 ms)", afterS * 1e3);
         QVERIFY2(afterS >= 0.059, qPrintable(QString::number(afterS)));
         QVERIFY2(afterS < 0.060 + 0.040, qPrintable(QString::number(afterS)));
         QCOMPARE(rig.link->state(), Link::State::Lost);
