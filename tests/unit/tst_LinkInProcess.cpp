@@ -10,6 +10,7 @@
 #include <QRegularExpression>
 #include <QSignalSpy>
 #include <QThread>
+#include <QTimer>
 #include <QtTest>
 
 using namespace zmp::link;
@@ -90,19 +91,35 @@ private slots:
         rig.link->open();
         QVERIFY(established.wait(2000));
         QCOMPARE(rig.link->watchdogTimeout(), std::chrono::microseconds(60000));
+        // The oracle is a second 60 ms timer started when each frame reaches the test, after
+        // the watchdog was restarted for it: the loss must come first, however loaded the
+        // machine (both timers are late alike), and not before 60 ms.
+        QTimer reference;
+        reference.setSingleShot(true);
+        reference.setTimerType(Qt::PreciseTimer);
+        bool referenceFired = false;
+        connect(&reference, &QTimer::timeout, this, [&] { referenceFired = true; });
         qint64 lastArrival = 0;
         connect(rig.link.get(), &Link::sensorFrameReceived, this,
-                [&](const ReceivedSensorFrame& f) { lastArrival = f.arrivalNs; });
+                [&](const ReceivedSensorFrame& f) {
+                    lastArrival = f.arrivalNs;
+                    reference.start(60);
+                });
         rig.robot->startStreaming(std::chrono::milliseconds(20));
         QTRY_VERIFY(rig.link->statistics().sensorFrames >= 10);
+        qint64 lossNs = 0;
+        bool referenceFirst = false;
+        connect(rig.link.get(), &Link::linkLost, this, [&] {
+            lossNs = monotonicNs();
+            referenceFirst = referenceFired;
+        });
         QSignalSpy lost(rig.link.get(), &Link::linkLost);
         rig.robot->stopStreaming();
         QVERIFY(lost.wait(2000));
-        const double afterS = static_cast<double>(monotonicNs() - lastArrival) * 1e-9;
-        // Raised once the timeout has passed, and not much later (timer and scheduling).
+        const double afterS = static_cast<double>(lossNs - lastArrival) * 1e-9;
         qInfo("link loss raised %.1f ms after the last frame (timeout 60 ms)", afterS * 1e3);
         QVERIFY2(afterS >= 0.059, qPrintable(QString::number(afterS)));
-        QVERIFY2(afterS < 0.060 + 0.040, qPrintable(QString::number(afterS)));
+        QVERIFY(!referenceFirst);
         QCOMPARE(rig.link->state(), Link::State::Lost);
         QVERIFY(lost.at(0).at(0).toString().contains("no valid sensor frame for 60 ms"));
 
