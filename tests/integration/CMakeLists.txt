@@ -21,3 +21,7 @@ target_compile_definitions(tst_sim_robot_process PRIVATE
 add_dependencies(tst_sim_robot_process zmp-robot-sim)
 zmp_add_test(tst_balance_loop_sim SOURCES tst_BalanceLoopSim.cpp LABEL integration
   LIBS zmp_balance zmp_sim_transport TIMEOUT 180)
+zmp_add_test(tst_pty_link SOURCES tst_PtyLink.cpp LABEL integration LIBS zmp_link TIMEOUT 120)
+target_include_directories(tst_pty_link PRIVATE "${PROJECT_SOURCE_DIR}/tests/unit")
+zmp_add_test(tst_tcp_link SOURCES tst_TcpLink.cpp LABEL integration LIBS zmp_link)
+target_include_directories(tst_tcp_link PRIVATE "${PROJECT_SOURCE_DIR}/tests/unit")

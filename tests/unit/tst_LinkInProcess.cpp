@@ -2,11 +2,15 @@
 // RobotEndpoint: handshake, commands answering frames, the watchdog's timing, the hold, the
 // heartbeat's round trip, the far end going away and coming back, a manual close.
 #include "tst_LinkRobotSide.h"
+#include "tst_LinkWorker.h"
 
 #include "link/InProcessTransport.h"
 #include "link/Link.h"
 
+#include <QRegularExpression>
 #include <QSignalSpy>
+#include <QThread>
+#include <QTimer>
 #include <QtTest>
 
 using namespace zmp::link;
@@ -87,18 +91,35 @@ private slots:
         rig.link->open();
         QVERIFY(established.wait(2000));
         QCOMPARE(rig.link->watchdogTimeout(), std::chrono::microseconds(60000));
+        // The oracle is a second 60 ms timer started when each frame reaches the test, after
+        // the watchdog was restarted for it: the loss must come first, however loaded the
+        // machine (both timers are late alike), and not before 60 ms.
+        QTimer reference;
+        reference.setSingleShot(true);
+        reference.setTimerType(Qt::PreciseTimer);
+        bool referenceFired = false;
+        connect(&reference, &QTimer::timeout, this, [&] { referenceFired = true; });
         qint64 lastArrival = 0;
         connect(rig.link.get(), &Link::sensorFrameReceived, this,
-                [&](const ReceivedSensorFrame& f) { lastArrival = f.arrivalNs; });
+                [&](const ReceivedSensorFrame& f) {
+                    lastArrival = f.arrivalNs;
+                    reference.start(60);
+                });
         rig.robot->startStreaming(std::chrono::milliseconds(20));
         QTRY_VERIFY(rig.link->statistics().sensorFrames >= 10);
+        qint64 lossNs = 0;
+        bool referenceFirst = false;
+        connect(rig.link.get(), &Link::linkLost, this, [&] {
+            lossNs = monotonicNs();
+            referenceFirst = referenceFired;
+        });
         QSignalSpy lost(rig.link.get(), &Link::linkLost);
         rig.robot->stopStreaming();
         QVERIFY(lost.wait(2000));
-        const double afterS = static_cast<double>(monotonicNs() - lastArrival) * 1e-9;
-        // Raised once the timeout has passed, and not much later (timer and scheduling).
+        const double afterS = static_cast<double>(lossNs - lastArrival) * 1e-9;
+        qInfo("link loss raised %.1f ms after the last frame (timeout 60 ms)", afterS * 1e3);
         QVERIFY2(afterS >= 0.059, qPrintable(QString::number(afterS)));
-        QVERIFY2(afterS < 0.060 + 0.040, qPrintable(QString::number(afterS)));
+        QVERIFY(!referenceFirst);
         QCOMPARE(rig.link->state(), Link::State::Lost);
         QVERIFY(lost.at(0).at(0).toString().contains("no valid sensor frame for 60 ms"));
 
@@ -196,6 +217,30 @@ private slots:
         QVERIFY2(refused.at(0).at(0).toString().contains("protocol 2.0"),
                  qPrintable(refused.at(0).at(0).toString()));
         QCOMPARE(link.state(), Link::State::Handshaking);
+    }
+
+    // The loop's arrangement: the link (and its transport, its child) on a worker thread, the
+    // robot's end here; frames cross threads both ways, signals reach this thread queued.
+    void linkOnAWorkerThread() {
+        // Qt warns (and timers do not run) when a timer or device stayed behind in this thread.
+        QTest::failOnWarning(QRegularExpression(QStringLiteral(".*")));
+        Rig rig;
+        test::LinkOnWorker worker(*rig.link);
+        QCOMPARE(rig.link->transport().thread(), worker.thread());
+        QSignalSpy established(rig.link.get(), &Link::established);
+        std::vector<std::uint16_t> seqs;
+        connect(rig.link.get(), &Link::sensorFrameReceived, this,
+                [&](const ReceivedSensorFrame& f) {
+                    QCOMPARE(QThread::currentThread(), thread());
+                    QVERIFY(test::isIntact(f.frame));
+                    seqs.push_back(f.seq);
+                });
+        worker.open();
+        QVERIFY(established.wait(2000));
+        for (int i = 0; i < 20; ++i) {
+            rig.robot->sendOne();
+        }
+        QTRY_COMPARE(seqs.size(), std::size_t{20});
     }
 
     void robotTimeIsUnwrappedAcrossItsWrap() {
