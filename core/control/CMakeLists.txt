@@ -10,6 +10,7 @@ zmp_add_library(zmp_control
     OutputStage.cpp OutputStage.h
     PdController.cpp PdController.h
     Sha256.cpp Sha256.h
+    SimdKernels.cpp SimdKernels.h
     Sidecar.cpp Sidecar.h
     SvrController.cpp SvrController.h
     SvrFiles.cpp SvrFiles.h
@@ -19,6 +20,5 @@ zmp_add_library(zmp_control
     SvrTrainer.cpp SvrTrainer.h
     TextFile.cpp TextFile.h
     TextInput.cpp TextInput.h
-    VectorExp.cpp VectorExp.h
   PUBLIC_LIBS Eigen3::Eigen
   PRIVATE_LIBS LibSVM::LibSVM)

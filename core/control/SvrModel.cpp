@@ -1,6 +1,6 @@
 #include "control/SvrModel.h"
 
-#include "control/VectorExp.h"
+#include "control/SimdKernels.h"
 
 #include <algorithm>
 #include <array>
@@ -101,52 +101,52 @@ SvrModel::SvrModel(SvmType type, Kernel kernel, Eigen::MatrixXd supportVectors,
     if (kernel_.degree < 0) {
         throw std::invalid_argument("SvrModel: negative polynomial degree");
     }
+    // Slightly enlarged so that rounding cannot make it fall short of a norm.
+    maxNorm_ =
+        supportVectors_.rows() == 0 ? 0.0 : supportVectors_.rowwise().norm().maxCoeff() * 1.000001;
 }
 
 double SvrModel::predict(std::span<const double> x) const {
     const Eigen::Index count = supportVectors_.rows();
     const Eigen::Index width = supportVectors_.cols();
-    const auto given = static_cast<Eigen::Index>(x.size());
-    const Eigen::Index shared = std::min(width, given);
-    // RBF: features beyond the model's width add x^2 to every squared distance.
-    double beyond = 0.0;
-    for (Eigen::Index j = shared; j < given; ++j) {
-        beyond += x[static_cast<std::size_t>(j)] * x[static_cast<std::size_t>(j)];
+    const Eigen::Index shared = std::min(width, static_cast<Eigen::Index>(x.size()));
+    if (kernel_.type == KernelType::Rbf) {
+        // Features beyond the model's width add x^2 to every squared distance.
+        double beyond = 0.0;
+        for (std::size_t j = static_cast<std::size_t>(shared); j < x.size(); ++j) {
+            beyond += x[j] * x[j];
+        }
+        const RbfTerms terms{supportVectors_.data(),
+                             static_cast<std::size_t>(count),
+                             static_cast<std::size_t>(width),
+                             coefficients_.data(),
+                             kernel_.gamma,
+                             maxNorm_};
+        return rbfWeightedSum(terms, x.first(static_cast<std::size_t>(shared)), beyond) - rho_;
     }
-    const bool rbf = kernel_.type == KernelType::Rbf;
     double sum = 0.0;
     Block values;
     for (Eigen::Index begin = 0; begin < count; begin += kBlock) {
         const Eigen::Index size = std::min(kBlock, count - begin);
+        // Dot products summed in feature order, as libsvm sums them; features x does not give
+        // contribute nothing.
         auto k = values.head(size);
-        // Column by column, in feature order as libsvm sums: squared distances for RBF, dot
-        // products otherwise. Features x does not give are 0: (s - 0)^2 for RBF, nothing for
-        // the dot product.
         k.setZero();
-        for (Eigen::Index j = 0; j < width; ++j) {
-            const auto column = supportVectors_.col(j).segment(begin, size).array();
-            const double xj = j < given ? x[static_cast<std::size_t>(j)] : 0.0;
-            if (rbf) {
-                k += (column - xj).square();
-            } else if (j < given) {
-                k += column * xj;
-            }
+        for (Eigen::Index j = 0; j < shared; ++j) {
+            k += supportVectors_.col(j).segment(begin, size).array() *
+                 x[static_cast<std::size_t>(j)];
         }
         switch (kernel_.type) {
-        case KernelType::Linear:
-            break;
         case KernelType::Polynomial:
             k = kernel_.gamma * k + kernel_.coef0;
             raiseToPower(k, kernel_.degree);
-            break;
-        case KernelType::Rbf:
-            k = (k + beyond) * -kernel_.gamma;
-            expInPlace(std::span<double>(k.data(), static_cast<std::size_t>(size)));
             break;
         case KernelType::Sigmoid:
             k = (kernel_.gamma * k + kernel_.coef0).unaryExpr([](double v) {
                 return std::tanh(v);
             });
+            break;
+        default: // linear: the dot product itself
             break;
         }
         sum += (coefficients_.segment(begin, size).array() * k).sum();

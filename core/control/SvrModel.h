@@ -29,10 +29,12 @@ struct Kernel {
 };
 
 /// A trained support vector regression: f(x) = sum_i coef_i K(x, s_i) - rho.
-/// Dense: feature j of every support vector in one contiguous column, so that each step of the
-/// evaluation is a vectorised operation over all support vectors (Eigen arrays, and the
-/// vectorised exp of VectorExp.h for the RBF kernel). Immutable; predict() is thread-safe and
-/// allocates nothing.
+/// Dense: feature j of every support vector in one contiguous column (an Eigen column-major
+/// matrix), so that each step of the evaluation is a vectorised operation over all support
+/// vectors: Eigen array expressions for the dot-product kernels, and for the RBF kernel one
+/// fused pass (distance, exp, weighted sum) of SimdKernels.h, compiled for the widest vectors
+/// the processor has. Immutable; predict() is thread-safe and allocates nothing (for models of
+/// up to 64 features).
 class SvrModel {
 public:
     /// supportVectors: one row per support vector; feature j (0-based) is libsvm's index j + 1,
@@ -63,6 +65,7 @@ private:
     Eigen::VectorXd coefficients_;
     double rho_;
     std::optional<double> probA_;
+    double maxNorm_ = 0.0; ///< the largest support vector norm (bounds the RBF's arguments)
 };
 
 } // namespace zmp::control

@@ -5,5 +5,5 @@ zmp_add_test(tst_svr_scaling SOURCES tst_SvrScaling.cpp LABEL unit LIBS zmp_cont
 zmp_add_test(tst_pd_controller SOURCES tst_PdController.cpp LABEL unit LIBS zmp_control)
 zmp_add_test(tst_control_output_stage SOURCES tst_ControlOutputStage.cpp LABEL unit LIBS zmp_control)
 zmp_add_test(tst_control_inputs SOURCES tst_ControlInputs.cpp LABEL unit LIBS zmp_control)
-zmp_add_test(tst_control_vector_exp SOURCES tst_ControlVectorExp.cpp LABEL unit LIBS zmp_control)
+zmp_add_test(tst_control_simd_kernels SOURCES tst_ControlSimdKernels.cpp LABEL unit LIBS zmp_control)
 zmp_add_test(tst_svr_trainer SOURCES tst_SvrTrainer.cpp LABEL unit LIBS zmp_control LibSVM::LibSVM)
