@@ -20,7 +20,7 @@ std::filesystem::path withSuffix(const std::filesystem::path& path, const char* 
 std::string joined(const std::vector<double>& values) {
     std::string text;
     for (const double v : values) {
-        text += (text.empty() ? "" : ",") + formatExact(v);
+        text += (text.empty() ? "" : ",") + formatShortest(v);
     }
     return text;
 }
@@ -78,12 +78,12 @@ Sidecar trainingSidecar(const TrainingResult& result, const ControlSamples& samp
     }
     if (options.kernel.type == KernelType::Polynomial ||
         options.kernel.type == KernelType::Sigmoid) {
-        s.set("coef0", formatExact(options.kernel.coef0));
+        s.set("coef0", formatShortest(options.kernel.coef0));
     }
-    s.set("c", formatExact(result.chosen.c));
-    s.set("epsilon_rad", formatExact(result.chosen.epsilon));
+    s.set("c", formatShortest(result.chosen.c));
+    s.set("epsilon_rad", formatShortest(result.chosen.epsilon));
     if (options.kernel.type != KernelType::Linear) {
-        s.set("gamma", formatExact(result.chosen.gamma));
+        s.set("gamma", formatShortest(result.chosen.gamma));
     }
     s.set("selection", options.grid ? "cross-validation" : "given");
     if (options.grid) {
@@ -98,13 +98,13 @@ Sidecar trainingSidecar(const TrainingResult& result, const ControlSamples& samp
             if (p.parameters.c == result.chosen.c &&
                 p.parameters.epsilon == result.chosen.epsilon &&
                 p.parameters.gamma == result.chosen.gamma) {
-                s.set("cv.mse_rad2", formatExact(p.cvMse_rad2));
+                s.set("cv.mse_rad2", formatShortest(p.cvMse_rad2));
             }
         }
     }
-    s.set("training.rmse_rad", formatExact(result.trainingRmse_rad));
+    s.set("training.rmse_rad", formatShortest(result.trainingRmse_rad));
     s.set("support_vectors", std::to_string(result.model.supportVectorCount()));
-    s.set("libsvm.tolerance_rad", formatExact(result.tolerance_rad));
+    s.set("libsvm.tolerance_rad", formatShortest(result.tolerance_rad));
     s.set("libsvm.shrinking", options.shrinking ? "1" : "0");
     s.set("libsvm.version",
           std::to_string(libsvm_version / 100) + "." + std::to_string(libsvm_version % 100));

@@ -124,4 +124,10 @@ std::string formatExact(double value) {
     return std::string(buffer, result.ptr);
 }
 
+std::string formatShortest(double value) {
+    char buffer[40];
+    const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+    return std::string(buffer, result.ptr);
+}
+
 } // namespace zmp::control

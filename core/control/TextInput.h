@@ -47,7 +47,9 @@ std::optional<long long> parseInteger(std::string_view token);
 /// to `limit` characters (a hostile file must not write control codes to a terminal).
 std::string printable(std::string_view text, std::size_t limit = 40);
 
-/// A number with all the digits needed to read it back exactly ("%.17g").
+/// A number with 17 significant digits, as printf's "%.17g" and libsvm's files write it.
 std::string formatExact(double value);
+/// The shortest text that reads back as exactly `value` (for people and CSV).
+std::string formatShortest(double value);
 
 } // namespace zmp::control

@@ -163,6 +163,8 @@ private slots:
         QCOMPARE(parseInteger("42"), std::optional<long long>(42));
         QVERIFY(!parseInteger("4.2"));
         QCOMPARE(formatExact(0.1), std::string("0.10000000000000001"));
+        QCOMPARE(formatShortest(0.1), std::string("0.1"));
+        QCOMPARE(parseFinite(formatShortest(2.0 / 3.0)), std::optional<double>(2.0 / 3.0));
         QCOMPARE(parseFinite(formatExact(1.0 / 3.0)), std::optional<double>(1.0 / 3.0));
         QCOMPARE(printable(std::string("a\x01\xff", 3)), std::string("a\\x01\\xff"));
         QCOMPARE(printable(std::string(50, 'z'), 10), std::string(10, 'z') + "...");
