@@ -4,6 +4,7 @@
 // of Lanes doubles and instantiated per instruction set.
 #include "control/SimdKernels.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -331,11 +332,11 @@ template <typename Use> double withPaddedX(const RbfTerms& t, std::span<const do
     }
     if (t.width <= kOnStack) {
         double padded[kOnStack] = {};
-        std::memcpy(padded, x.data(), x.size() * sizeof(double));
+        std::copy(x.begin(), x.end(), padded);
         return use(padded);
     }
     std::vector<double> padded(t.width, 0.0);
-    std::memcpy(padded.data(), x.data(), x.size() * sizeof(double));
+    std::copy(x.begin(), x.end(), padded.begin());
     return use(padded.data());
 }
 
