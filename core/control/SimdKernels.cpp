@@ -1,5 +1,5 @@
 // The exp: Cody-Waite range reduction x = n ln2 + r (|r| <= ln2/2), the Taylor series of exp(r)
-// to degree 13 evaluated by Estrin's scheme (short dependency chains keep the vector units
+// to degree 12 evaluated by Estrin's scheme (short dependency chains keep the vector units
 // busy), and 2^n built directly in the exponent bits. Each kernel is written once for a vector
 // of Lanes doubles and instantiated per instruction set.
 #include "control/SimdKernels.h"
@@ -33,12 +33,13 @@ template <int Lanes> struct Vec {
     using U __attribute__((vector_size(Lanes * sizeof(double)))) = std::uint64_t;
 };
 
+// What the caller knows of the arguments. Any: nothing; NotPositive: x <= 0 (only the
+// underflow to flag); Unchecked: every x is in [-708, 0] (nothing to flag).
+enum class Arguments { Any, NotPositive, Unchecked };
+
 // y[0..Lanes) = exp(x[0..Lanes)). Pointers rather than vectors as arguments: passing wide
 // vectors by value between functions would depend on the caller's instruction set. Lanes
 // where the result would be wrong (n outside [-1022, 1023], NaN) are flagged in `outside`.
-// Any: every double; NotPositive: x <= 0 (flag only the underflow); Unchecked: the caller
-// knows every x is in [-708, 0].
-enum class Arguments { Any, NotPositive, Unchecked };
 
 template <int Lanes, Arguments Kind = Arguments::Any>
 __attribute__((always_inline)) inline void expPacket(const double* in, double* out,
@@ -122,17 +123,17 @@ __attribute__((always_inline)) inline void expSpan(const double* x, double* y, s
     }
 }
 
-// Lanes support vectors from `first`: coefficients . exp(-gamma (|s - x|^2 + extra)), added
-// to `sum`. `x` has `width` entries (zeros past the caller's features). Width is a template
-// argument for the controller's two features (the column loop unrolled), 0 for any width.
-// What a call of the RBF sum can leave out: the add of `extra` when it is 0, the range check
-// when no argument can fall below -708.
+// What a call of the RBF sum can be compiled without: a run-time width (the controller's two
+// features unroll the column loop), the add of `extra` when it is 0, the range check when no
+// argument can fall below -708.
 struct RbfShape {
     std::size_t width; ///< 0: any width, read from the terms
     bool extra;
     bool checked;
 };
 
+// Lanes support vectors from `first`: coefficients . exp(-gamma (|s - x|^2 + extra)), added
+// to `sum`. `x` has `width` entries (zeros past the caller's features).
 template <int Lanes, RbfShape Shape>
 __attribute__((always_inline)) inline void
 rbfPacket(const RbfTerms& t, std::size_t first, const double* x, double extra,
