@@ -26,3 +26,6 @@ target_link_libraries(zmpctl PRIVATE zmp_session)
 # walk (issue 8)
 target_sources(zmpctl PRIVATE WalkCommand.cpp)
 target_link_libraries(zmpctl PRIVATE zmp_balance zmp_app_common zmp_session)
+# svr: SVR controller models (core/control).
+target_sources(zmpctl PRIVATE SvrCommand.cpp SvrCommand.h SvrInfoCommand.cpp SvrPredictCommand.cpp SvrTrainCommand.cpp)
+target_link_libraries(zmpctl PRIVATE zmp_control)

@@ -12,6 +12,7 @@ int runHlaw(const QStringList& arguments);
 int runFilter(const QStringList& arguments);
 int runCop(const QStringList& arguments);
 int runSession(const QStringList& arguments);
+int runSvr(const QStringList& arguments);
 
 std::span<const Command> commands() {
     static const std::array table{
@@ -28,6 +29,7 @@ std::span<const Command> commands() {
                 &runWalk},
         Command{"session", "A recorded session: info, export (CSV), metrics (eqs. 12-13).",
                 &runSession},
+        Command{"svr", "SVR controller models: train, predict, info.", &runSvr},
     };
     return table;
 }

@@ -25,3 +25,6 @@ zmp_add_test(tst_pty_link SOURCES tst_PtyLink.cpp LABEL integration LIBS zmp_lin
 target_include_directories(tst_pty_link PRIVATE "${PROJECT_SOURCE_DIR}/tests/unit")
 zmp_add_test(tst_tcp_link SOURCES tst_TcpLink.cpp LABEL integration LIBS zmp_link)
 target_include_directories(tst_tcp_link PRIVATE "${PROJECT_SOURCE_DIR}/tests/unit")
+zmp_add_test(tst_svr_cli SOURCES tst_SvrCli.cpp LABEL integration)
+target_compile_definitions(tst_svr_cli PRIVATE ZMPCTL_PATH="$<TARGET_FILE:zmpctl>")
+add_dependencies(tst_svr_cli zmpctl)

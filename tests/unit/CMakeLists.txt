@@ -15,7 +15,6 @@ zmp_add_test(tst_gait_parameters SOURCES tst_GaitParameters.cpp LABEL unit LIBS 
 zmp_add_test(tst_estimation SOURCES tst_Estimation.cpp tst_ReferenceOracle.h LABEL unit
   LIBS zmp_estimation Eigen3::Eigen)
 zmp_add_test(tst_link_statistics SOURCES tst_LinkStatistics.cpp LABEL unit LIBS zmp_link)
-zmp_add_test(tst_link_in_process SOURCES tst_LinkInProcess.cpp tst_LinkRobotSide.h LABEL unit LIBS zmp_link)
 zmp_add_test(tst_walking_gait SOURCES tst_WalkingGait.cpp LABEL unit LIBS zmp_gait zmp_robot)
 zmp_add_test(tst_svr_model SOURCES tst_SvrModel.cpp LABEL unit LIBS zmp_control LibSVM::LibSVM)
 zmp_add_test(tst_svr_model_reader SOURCES tst_SvrModelReader.cpp LABEL unit LIBS zmp_control)
@@ -23,7 +22,7 @@ zmp_add_test(tst_svr_scaling SOURCES tst_SvrScaling.cpp LABEL unit LIBS zmp_cont
 zmp_add_test(tst_pd_controller SOURCES tst_PdController.cpp LABEL unit LIBS zmp_control)
 zmp_add_test(tst_control_output_stage SOURCES tst_ControlOutputStage.cpp LABEL unit LIBS zmp_control)
 zmp_add_test(tst_control_inputs SOURCES tst_ControlInputs.cpp LABEL unit LIBS zmp_control)
-zmp_add_test(tst_control_vector_exp SOURCES tst_ControlVectorExp.cpp LABEL unit LIBS zmp_control)
+zmp_add_test(tst_control_simd_kernels SOURCES tst_ControlSimdKernels.cpp LABEL unit LIBS zmp_control)
 zmp_add_test(tst_svr_trainer SOURCES tst_SvrTrainer.cpp LABEL unit LIBS zmp_control LibSVM::LibSVM)
 zmp_add_test(tst_robot_sensing_period SOURCES tst_RobotSensingPeriod.cpp LABEL unit
   LIBS zmp_robot zmp_signal)
