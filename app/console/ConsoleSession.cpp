@@ -1,5 +1,7 @@
 #include "ConsoleSession.h"
 
+#include "DefaultSvr.h"
+
 #include "core/Version.h"
 #include "loop/BalanceParameters.h"
 
@@ -24,7 +26,18 @@ ConsoleSession::ConsoleSession(const robot::RobotDescription& robot, const Conso
     const robot::RobotDescription description = robot_;
     thread_->setTransport([target, description] { return makeTransport(target, description); });
     loop::LoopSink* sink = sink_.get();
-    thread_->invokeAndWait([sink](loop::BalanceLoop& l) { l.setSink(sink); });
+    std::shared_ptr<control::SvrController> svr;
+    if (const auto model = defaultSvrModelPath()) {
+        try {
+            svr = loadSvrController(*model); // the "svr" controller choice uses it
+        } catch (const std::exception& e) {
+            qWarning("zmp-console: the default SVR model was refused: %s", e.what());
+        }
+    }
+    thread_->invokeAndWait([sink, svr](loop::BalanceLoop& l) {
+        l.setSink(sink);
+        l.setSvr(svr);
+    });
     connect(&drainTimer_, &QTimer::timeout, this, &ConsoleSession::drain);
     drainTimer_.start(20);
 }

@@ -3,10 +3,10 @@
 #include "CliOptions.h"
 #include "Command.h"
 #include "ConnectionTarget.h"
+#include "DefaultSvr.h"
 
 #include "control/Errors.h"
 #include "control/SvrController.h"
-#include "control/SvrFiles.h"
 #include "core/Version.h"
 #include "loop/BalanceParameters.h"
 #include "loop/LoopThread.h"
@@ -182,18 +182,22 @@ int runWalk(const QStringList& arguments) {
 
     std::shared_ptr<control::SvrController> svr;
     if (parameters.choice(loop::param::kController) == "svr") {
-        if (!parser.isSet("model")) {
+        std::optional<std::filesystem::path> modelPath;
+        if (parser.isSet("model")) {
+            modelPath = parser.value("model").toStdString();
+        } else {
+            modelPath = app::defaultSvrModelPath();
+        }
+        if (!modelPath) {
             throw UsageError(
-                "--controller svr needs --model FILE (an SVR trained with zmpctl svr train)");
+                "--controller svr needs --model FILE: no default model in resources/control "
+                "(scripts/train-default-svr makes it)");
         }
         try {
-            auto loaded = control::loadSvr(
-                parser.value("model").toStdString(),
-                parser.isSet("scaling")
-                    ? std::optional<std::filesystem::path>(parser.value("scaling").toStdString())
-                    : std::nullopt);
-            svr = std::make_shared<control::SvrController>(std::move(loaded.model),
-                                                           std::move(loaded.scaling));
+            svr = app::loadSvrController(
+                *modelPath, parser.isSet("scaling") ? std::optional<std::filesystem::path>(
+                                                          parser.value("scaling").toStdString())
+                                                    : std::nullopt);
         } catch (const control::FileError& e) {
             throw IoFailure(e.what());
         } catch (const std::exception& e) {

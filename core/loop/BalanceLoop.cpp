@@ -2,6 +2,7 @@
 
 #include "control/SvrController.h"
 #include "link/MonotonicClock.h"
+#include "loop/BalanceParameters.h"
 
 #include <QMetaType>
 
@@ -228,6 +229,10 @@ void BalanceLoop::applyParameters(bool atBoundary) {
         emitEvent(session::SessionEvent::Kind::Parameter,
                   "applied v" + std::to_string(active_.target().version()) + ": " +
                       describe(active_.target(), applied));
+        if (active_.choice(param::kController) == "svr" && pipeline_.controllerKind() != "svr") {
+            emitEvent(session::SessionEvent::Kind::Parameter,
+                      "no SVR model is loaded: the loop runs without a controller");
+        }
     }
     if (!change.deferred.empty()) {
         emitEvent(session::SessionEvent::Kind::Parameter,
