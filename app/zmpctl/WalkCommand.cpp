@@ -111,7 +111,9 @@ app::ConnectionTarget targetFrom(const CliParser& parser) {
             throw UsageError(e.what());
         }
     }
-    if (!t.disturbances.empty() && t.kind != app::ConnectionTarget::Kind::Simulator) {
+    const bool disturbed = parser.isSet("push") || parser.isSet("slope") || parser.isSet("noise") ||
+                           parser.isSet("drop-link");
+    if (disturbed && t.kind != app::ConnectionTarget::Kind::Simulator) {
         throw UsageError("--push, --slope, --noise and --drop-link need --simulate");
     }
     return t;
@@ -159,6 +161,9 @@ int runWalk(const QStringList& arguments) {
     parser.addOption({"record", "Record the session into this SQLite file.", "file.db"});
     parser.addOption(
         {"timeout", "Give up after this many seconds of wall time (default 300).", "s"});
+    parser.addOption({"connect-timeout",
+                      "Give up when no robot answered within this many seconds (default 10).",
+                      "s"});
     parser.addOption({"json", "The summary as one JSON object."});
     addParameterOptions(parser, *model);
     if (!parser.parse(renameConstantH(arguments))) {
@@ -167,6 +172,7 @@ int runWalk(const QStringList& arguments) {
     const app::ConnectionTarget target = targetFrom(parser);
     const int steps = static_cast<int>(parser.integer("steps", 4, 1, 10000));
     const double timeout_s = parser.number("timeout", 300, 1, 86400);
+    const double connectTimeout_s = parser.number("connect-timeout", 10, 0.1, 3600);
     const loop::ParameterSet parameters = parametersFrom(parser, model);
 
     robot::RobotDescription robot;
@@ -225,6 +231,7 @@ int runWalk(const QStringList& arguments) {
 
     auto exchange = std::make_shared<loop::ParameterExchange>(parameters);
     QString ended = QStringLiteral("timed out");
+    bool connected = false;
     QJsonArray perStep;
     std::vector<double> xn;
     std::vector<double> nm;
@@ -253,6 +260,7 @@ int runWalk(const QStringList& arguments) {
         QObject::connect(balance, &loop::BalanceLoop::stateChanged, &drain,
                          [&](session::LoopState, session::LoopState to, const QString&) {
                              if (to == session::LoopState::Connected) {
+                                 connected = true;
                                  thread.invoke([steps](loop::BalanceLoop& l) {
                                      l.stand();
                                      l.walk(steps);
@@ -275,6 +283,12 @@ int runWalk(const QStringList& arguments) {
         });
         QTimer::singleShot(static_cast<int>(timeout_s * 1000), QCoreApplication::instance(),
                            &QCoreApplication::quit);
+        QTimer::singleShot(static_cast<int>(connectTimeout_s * 1000), &drain, [&] {
+            if (!connected) {
+                ended = QStringLiteral("no robot answered");
+                QCoreApplication::quit();
+            }
+        });
         thread.invoke([](loop::BalanceLoop& l) { l.connectLink(); });
         QCoreApplication::exec();
         thread.invokeAndWait([&](loop::BalanceLoop& l) {
@@ -297,7 +311,8 @@ int runWalk(const QStringList& arguments) {
         exitCode = Ok;
     else if (ended == QLatin1String("fell"))
         exitCode = Fell;
-    else if (ended == QLatin1String("link lost") || ended == QLatin1String("timed out"))
+    else if (ended == QLatin1String("link lost") || ended == QLatin1String("timed out") ||
+             ended == QLatin1String("no robot answered"))
         exitCode = LinkLost;
 
     const auto mean = [](const std::vector<double>& v) {

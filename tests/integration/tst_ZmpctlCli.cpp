@@ -75,6 +75,43 @@ private slots:
         QVERIFY(o.value(QStringLiteral("mujoco")).toString().startsWith(QStringLiteral("2.")));
     }
 
+    void walkNeedsExactlyOneRobot() {
+        Run r = zmpctl({"walk"});
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY2(r.err.contains(QStringLiteral("--simulate")), qPrintable(r.err));
+        r = zmpctl({"walk", "--simulate", "--tcp", "localhost:1"});
+        QCOMPARE(r.exitCode, 2);
+        r = zmpctl({"walk", "--simulate", "--step-length", "0.5"});
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY2(r.err.contains(QStringLiteral("step-length")), qPrintable(r.err));
+        r = zmpctl({"walk", "--port", "/dev/null", "--push", "1"});
+        QCOMPARE(r.exitCode, 2); // disturbances are the simulator's
+    }
+
+    void walkWithNoRobotIsALinkLoss() {
+        const Run r =
+            zmpctl({"walk", "--port", "/nonexistent/tty", "--connect-timeout", "0.5", "--json"});
+        QCOMPARE(r.exitCode, 4);
+        const QJsonObject o = QJsonDocument::fromJson(r.out.toUtf8()).object();
+        QCOMPARE(o.value(QStringLiteral("ended")).toString(), QStringLiteral("no robot answered"));
+        QCOMPARE(o.value(QStringLiteral("steps_done")).toInt(), 0);
+    }
+
+    void walkOnTheSimulatorReportsItsSummary() {
+        const Run r = zmpctl({"walk", "--simulate", "--steps", "2", "--json"});
+        QCOMPARE(r.exitCode, 0);
+        const QJsonObject o = QJsonDocument::fromJson(r.out.toUtf8()).object();
+        QCOMPARE(o.value(QStringLiteral("ended")).toString(), QStringLiteral("walked"));
+        QCOMPARE(o.value(QStringLiteral("steps_done")).toInt(), 2);
+        QCOMPARE(o.value(QStringLiteral("per_step")).toArray().size(), 2);
+        for (const char* key : {"xn_rms", "nm_rms", "link", "latency_us"}) {
+            QVERIFY2(o.contains(QLatin1String(key)), key);
+        }
+        QCOMPARE(
+            o.value(QStringLiteral("link")).toObject().value(QStringLiteral("crc_errors")).toInt(),
+            0);
+    }
+
     void subcommandHelpExitsZero() {
         const Run r = zmpctl({"info", "--help"});
         QCOMPARE(r.exitCode, 0);
