@@ -90,8 +90,7 @@ void BalancePipeline::configure(const ActiveParameters& p) {
     } else if (!dynamic_cast<control::NoController*>(ownController_.get())) {
         ownController_ = std::make_unique<control::NoController>();
     }
-    controller_ =
-        wantsSvr_ && svr_ ? static_cast<control::Controller*>(svr_.get()) : ownController_.get();
+    selectController();
 
     if (!output_) {
         control::OutputStageConfig config;
@@ -106,13 +105,13 @@ void BalancePipeline::configure(const ActiveParameters& p) {
 
 void BalancePipeline::setSvr(std::shared_ptr<control::SvrController> svr) {
     svr_ = std::move(svr);
-    if (wantsSvr_ && svr_) {
-        controller_ = svr_.get();
-    } else if (!wantsSvr_) {
-        controller_ = ownController_.get();
-    } else {
-        controller_ = ownController_.get();
-    }
+    selectController();
+}
+
+void BalancePipeline::selectController() {
+    // "svr" with no model loaded runs without control (the loop says so in an event).
+    controller_ =
+        wantsSvr_ && svr_ ? static_cast<control::Controller*>(svr_.get()) : ownController_.get();
 }
 
 std::string BalancePipeline::controllerKind() const {

@@ -81,6 +81,8 @@ public:
     std::string controllerKind() const;
 
 private:
+    void selectController();
+
     robot::RobotDescription description_;
     double period_s_;
     robot::ForceCalibration calibration_;
