@@ -88,6 +88,11 @@ void SimServer::run(const std::atomic<bool>& stop) {
         if (now >= due && !(lockStep && simulator_.awaitingAnswer())) {
             simulator_.runPeriod();
             ++stats_.periods;
+            // Where a late period's time went: in the simulation, or waiting to be scheduled.
+            stats_.slowestPeriodS = std::max(stats_.slowestPeriodS, wallNow() - now);
+            if (!fast) {
+                stats_.latestStartS = std::max(stats_.latestStartS, now - nextTick);
+            }
             if (fast) {
                 stallDeadline = now + config_.stallTimeoutS;
                 nextTick = now + period;

@@ -38,6 +38,8 @@ struct ServerStats {
     std::uint64_t overruns = 0;        ///< real time: periods started late by more than one period
     std::uint64_t stalls = 0;          ///< fast mode: waits that ran into the stall timeout
     std::uint64_t bytesOverflowed = 0; ///< real time: frames dropped, the line being too slow
+    double slowestPeriodS = 0;         ///< the longest wall time one period's simulation took
+    double latestStartS = 0;           ///< real time: the most a period started after it was due
     double wallS = 0;
 };
 

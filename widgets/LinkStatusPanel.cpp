@@ -30,6 +30,7 @@ LinkStatusPanel::LinkStatusPanel(QWidget* parent)
     addRow("rtt", tr("Round trip (smoothed)"));
     addRow("jitter", tr("Arrival jitter"));
     addRow("losses", tr("Losses / reconnections"));
+    addRow("stalls", tr("Console stalls"));
     addRow("drops", tr("Samples dropped (plots)"));
 }
 
@@ -66,6 +67,10 @@ void LinkStatusPanel::setStatistics(const link::LinkStatistics& s, quint64 guiDr
                             milliseconds(s.smoothedRoundTripS) + QStringLiteral(")"));
     values_["jitter"]->setText(milliseconds(s.arrivalJitterS));
     values_["losses"]->setText(QStringLiteral("%1 / %2").arg(s.linkLosses).arg(s.reconnections));
+    // The watchdog came due while this program was not running: the machine is overloaded.
+    values_["stalls"]->setText(QString::number(s.consoleStalls));
+    values_["stalls"]->setStyleSheet(s.consoleStalls ? QStringLiteral("color: #b06000")
+                                                     : QString());
     values_["drops"]->setText(QString::number(guiDrops));
     values_["drops"]->setStyleSheet(guiDrops ? QStringLiteral("color: #b06000") : QString());
 }

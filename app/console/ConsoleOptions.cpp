@@ -33,7 +33,21 @@ std::optional<ConsoleOptions> parseConsoleOptions(const QStringList& arguments, 
                                        QStringLiteral("Do not connect at start."));
     const QCommandLineOption noRecord(QStringLiteral("no-record"),
                                       QStringLiteral("Do not record the session."));
-    for (const auto& o : {help, version, simulate, port, baud, tcp, robot, noConnect, noRecord}) {
+    const QCommandLineOption recordTo(
+        QStringLiteral("record"),
+        QStringLiteral("Record the session into this file instead of the sessions folder."),
+        QStringLiteral("file.db"));
+    const QCommandLineOption walk(
+        QStringLiteral("walk"),
+        QStringLiteral("Once connected, stand the robot up and walk this many steps."),
+        QStringLiteral("steps"));
+    const QCommandLineOption exitAfterWalk(
+        QStringLiteral("exit-after-walk"),
+        QStringLiteral("With --walk: quit when the walk ends, print its summary as JSON (as "
+                       "zmpctl walk --json) and exit with zmpctl walk's status (0 walked, 3 "
+                       "fell, 4 link lost)."));
+    for (const auto& o : {help, version, simulate, port, baud, tcp, robot, noConnect, noRecord,
+                          recordTo, walk, exitAfterWalk}) {
         parser.addOption(o);
     }
     if (helpText) {
@@ -52,7 +66,30 @@ std::optional<ConsoleOptions> parseConsoleOptions(const QStringList& arguments, 
         *error = QStringLiteral("--simulate, --port and --tcp exclude each other");
         return std::nullopt;
     }
+    if (parser.isSet(noRecord) && parser.isSet(recordTo)) {
+        *error = QStringLiteral("--record and --no-record exclude each other");
+        return std::nullopt;
+    }
+    if (parser.isSet(walk) && parser.isSet(noConnect)) {
+        *error = QStringLiteral("--walk needs the connection --no-connect leaves out");
+        return std::nullopt;
+    }
+    if (parser.isSet(exitAfterWalk) && !parser.isSet(walk)) {
+        *error = QStringLiteral("--exit-after-walk needs --walk N");
+        return std::nullopt;
+    }
     ConsoleOptions options;
+    if (parser.isSet(walk)) {
+        bool ok = false;
+        options.walkSteps = parser.value(walk).toInt(&ok);
+        if (!ok || options.walkSteps < 1 || options.walkSteps > 10000) {
+            *error = QStringLiteral("--walk: '%1' is not a number of steps from 1 to 10000")
+                         .arg(parser.value(walk));
+            return std::nullopt;
+        }
+    }
+    options.exitAfterWalk = parser.isSet(exitAfterWalk);
+    options.recordPath = parser.value(recordTo);
     options.showHelp = parser.isSet(help);
     options.showVersion = parser.isSet(version);
     options.connectAtStart = !parser.isSet(noConnect);

@@ -17,6 +17,10 @@ struct ConsoleOptions {
     bool connectAtStart = true;
     QString robotFile;  ///< empty: the paper's robot
     bool record = true; ///< every session is recorded unless --no-record
+    QString recordPath; ///< --record: this file instead of one in the sessions folder
+    int walkSteps =
+        0; ///< --walk N: once connected, stand and walk N steps (0: wait for the operator)
+    bool exitAfterWalk = false; ///< --exit-after-walk: quit when that walk ends, with a summary
 };
 
 /// Parses zmp-console's command line. On a usage error, returns nullopt and sets *error.

@@ -43,9 +43,33 @@ ConsoleSession::ConsoleSession(const robot::RobotDescription& robot, const Conso
 }
 
 ConsoleSession::~ConsoleSession() {
+    finish();
+}
+
+bool ConsoleSession::finish(QString* error) {
     drainTimer_.stop();
-    thread_.reset(); // the loop stops and its thread joins before the recorder closes
-    recorder_.close();
+    if (thread_) {
+        drain(); // what the loop left in the ring still reaches the history and the observer
+    }
+    thread_
+        .reset(); // the loop stops (its last events recorded) and joins before the recorder closes
+    const bool ok = recorder_.close();
+    if (!ok && error) {
+        *error = QString::fromStdString(recorder_.errorString());
+    }
+    return ok;
+}
+
+std::pair<link::LinkStatistics, quint64> ConsoleSession::linkStatistics() const {
+    std::pair<link::LinkStatistics, quint64> result;
+    if (thread_) {
+        thread_->invokeAndWait([&result](loop::BalanceLoop& l) {
+            if (l.link())
+                result.first = l.link()->statistics();
+            result.second = l.ring().dropped();
+        });
+    }
+    return result;
 }
 
 void ConsoleSession::startRecording() {
@@ -53,10 +77,11 @@ void ConsoleSession::startRecording() {
     const QString folder = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) +
                            QStringLiteral("/sessions");
     QDir().mkpath(folder);
-    recordingPath_ =
-        folder +
-        QStringLiteral("/session-%1.db")
-            .arg(QDateTime::currentDateTimeUtc().toString(QStringLiteral("yyyyMMdd-HHmmss-zzz")));
+    recordingPath_ = !options_.recordPath.isEmpty()
+                         ? options_.recordPath
+                         : folder + QStringLiteral("/session-%1.db")
+                                        .arg(QDateTime::currentDateTimeUtc().toString(
+                                            QStringLiteral("yyyyMMdd-HHmmss-zzz")));
     session::SessionMetadata metadata;
     metadata.robotId = robot_.name;
     metadata.values[session::metadata_key::kSensorX_m] = std::to_string(robot_.normalisation.xZmpM);
@@ -72,7 +97,11 @@ void ConsoleSession::startRecording() {
 }
 
 void ConsoleSession::drain() {
-    thread_->loop()->ring().drain([this](const session::LoopSample& s) { history_.append(s); });
+    thread_->loop()->ring().drain([this](const session::LoopSample& s) {
+        history_.append(s);
+        if (observer_)
+            observer_(s);
+    });
 }
 
 void ConsoleSession::connectLink() {

@@ -10,7 +10,9 @@
 #include <QObject>
 #include <QTimer>
 
+#include <functional>
 #include <memory>
+#include <utility>
 
 namespace zmp::app {
 
@@ -31,6 +33,15 @@ public:
     loop::BalanceLoop* loop() const { return thread_->loop(); }
     /// The file this session records into; empty when not recording.
     QString recordingPath() const { return recordingPath_; }
+    /// Called on the GUI thread with every sample taken off the loop's ring, after the history.
+    void setSampleObserver(std::function<void(const session::LoopSample&)> observer) {
+        observer_ = std::move(observer);
+    }
+    /// The link's statistics and the samples the GUI ring dropped, now (asks the loop's thread).
+    std::pair<link::LinkStatistics, quint64> linkStatistics() const;
+    /// Stops the loop, then writes what is queued and closes the recording. False when writing
+    /// failed (the message in *error). Idempotent; the destructor does it otherwise.
+    bool finish(QString* error = nullptr);
 
 public slots:
     void connectLink();
@@ -55,6 +66,7 @@ private:
     std::unique_ptr<loop::LoopThread> thread_;
     widgets::SampleHistory history_;
     QTimer drainTimer_;
+    std::function<void(const session::LoopSample&)> observer_;
 };
 
 } // namespace zmp::app

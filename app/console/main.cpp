@@ -1,11 +1,16 @@
 #include "ConsoleOptions.h"
 #include "ConsoleSession.h"
 #include "MainWindow.h"
+#include "ScriptedWalk.h"
 
 #include "core/Version.h"
 #include "robot/DescriptionLoader.h"
 
 #include <QApplication>
+#include <QJsonDocument>
+#include <QJsonObject>
+
+#include <memory>
 
 #include <cstdio>
 
@@ -45,10 +50,39 @@ int main(int argc, char** argv) {
         return 2;
     }
     zmp::app::ConsoleSession session(robot, *options);
-    zmp::app::MainWindow window(session);
-    window.show();
+    if (!options->recordPath.isEmpty() && session.recordingPath().isEmpty()) {
+        std::fprintf(stderr, "zmp-console: --record: cannot record into %s\n",
+                     qPrintable(options->recordPath));
+        return 5;
+    }
+    auto window = std::make_unique<zmp::app::MainWindow>(session);
+    std::unique_ptr<zmp::app::ScriptedWalk> scripted;
+    if (options->walkSteps > 0) {
+        scripted = std::make_unique<zmp::app::ScriptedWalk>(session, options->walkSteps,
+                                                            options->exitAfterWalk);
+    }
+    window->show();
     if (options->connectAtStart) {
         session.connectLink();
     }
-    return QApplication::exec();
+    const int status = QApplication::exec();
+    if (!options->exitAfterWalk) {
+        return status;
+    }
+    // The recording is closed (every sample written) before the summary says so; the window,
+    // which watches the loop, goes first.
+    window.reset();
+    QString recordError;
+    const bool recorded = !session.recordingPath().isEmpty();
+    const bool recordOk = session.finish(&recordError);
+    const QJsonObject summary = scripted->report().toJson(QJsonObject{
+        {"recording", session.recordingPath()},
+        {"recorded", recorded ? QJsonValue(recordOk) : QJsonValue()},
+    });
+    std::printf("%s\n", QJsonDocument(summary).toJson(QJsonDocument::Compact).constData());
+    if (recorded && !recordOk) {
+        std::fprintf(stderr, "zmp-console: recording failed: %s\n", qPrintable(recordError));
+        return 5;
+    }
+    return status;
 }

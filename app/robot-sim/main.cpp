@@ -61,19 +61,23 @@ void printSummary(const zmp::sim::Simulator& sim, const zmp::sim::SimServer& ser
     const auto& s = server.stats();
     const auto& e = sim.endpoint().stats();
     const auto d = sim.endpoint().decoderStats();
-    std::fprintf(stderr,
-                 "zmp-robot-sim: %.3f s simulated in %.3f s (x%.1f), %llu periods, %llu sensor "
-                 "frames, %llu commands applied, %llu ignored; from the console %u frames, %u "
-                 "CRC failures, %u framing errors, %u sequence gaps; to the console %llu bytes "
-                 "sent, %llu lost with no console there, %llu beyond the line's rate\n",
-                 sim.timeS(), s.wallS, s.wallS > 0 ? sim.timeS() / s.wallS : 0.0,
-                 static_cast<unsigned long long>(s.periods),
-                 static_cast<unsigned long long>(e.sensorFrames),
-                 static_cast<unsigned long long>(e.commandsApplied),
-                 static_cast<unsigned long long>(e.commandsIgnored), d.frames, d.crcFailures,
-                 d.framingErrors, d.seqGaps, static_cast<unsigned long long>(e.bytesSent),
-                 static_cast<unsigned long long>(port.bytesDropped()),
-                 static_cast<unsigned long long>(s.bytesOverflowed));
+    std::fprintf(
+        stderr,
+        "zmp-robot-sim: %.3f s simulated in %.3f s (x%.1f), %llu periods (%llu started more "
+        "than a period late, at worst by %.1f ms; slowest period %.1f ms to simulate; %llu "
+        "lock-step stalls), %llu sensor "
+        "frames, %llu commands applied, %llu ignored; from the console %u frames, %u "
+        "CRC failures, %u framing errors, %u sequence gaps; to the console %llu bytes "
+        "sent, %llu lost with no console there, %llu beyond the line's rate\n",
+        sim.timeS(), s.wallS, s.wallS > 0 ? sim.timeS() / s.wallS : 0.0,
+        static_cast<unsigned long long>(s.periods), static_cast<unsigned long long>(s.overruns),
+        s.latestStartS * 1e3, s.slowestPeriodS * 1e3, static_cast<unsigned long long>(s.stalls),
+        static_cast<unsigned long long>(e.sensorFrames),
+        static_cast<unsigned long long>(e.commandsApplied),
+        static_cast<unsigned long long>(e.commandsIgnored), d.frames, d.crcFailures,
+        d.framingErrors, d.seqGaps, static_cast<unsigned long long>(e.bytesSent),
+        static_cast<unsigned long long>(port.bytesDropped()),
+        static_cast<unsigned long long>(s.bytesOverflowed));
 }
 
 int serve(const zmp::robotsim::RobotSimOptions& o) {

@@ -4,6 +4,7 @@
 #include "Command.h"
 #include "ConnectionTarget.h"
 #include "DefaultSvr.h"
+#include "WalkReport.h"
 
 #include "control/Errors.h"
 #include "control/SvrController.h"
@@ -15,13 +16,10 @@
 #include "session/Recorder.h"
 
 #include <QCoreApplication>
-#include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QTimer>
 
-#include <algorithm>
-#include <cmath>
 #include <cstdio>
 
 namespace zmp::cli {
@@ -117,18 +115,6 @@ app::ConnectionTarget targetFrom(const CliParser& parser) {
         throw UsageError("--push, --slope, --noise and --drop-link need --simulate");
     }
     return t;
-}
-
-double percentile(std::vector<double> v, double p) {
-    if (v.empty())
-        return std::nan("");
-    const auto k = static_cast<std::size_t>(std::ceil(p * static_cast<double>(v.size()))) - 1;
-    std::nth_element(v.begin(), v.begin() + static_cast<long>(std::min(k, v.size() - 1)), v.end());
-    return v[std::min(k, v.size() - 1)];
-}
-
-QJsonValue number(double v) {
-    return std::isfinite(v) ? QJsonValue(v) : QJsonValue();
 }
 
 } // namespace
@@ -230,15 +216,8 @@ int runWalk(const QStringList& arguments) {
     }
 
     auto exchange = std::make_shared<loop::ParameterExchange>(parameters);
-    QString ended = QStringLiteral("timed out");
+    app::WalkReport report(steps);
     bool connected = false;
-    QJsonArray perStep;
-    std::vector<double> xn;
-    std::vector<double> nm;
-    std::vector<double> latencies;
-    link::LinkStatistics linkStats;
-    quint64 drops = 0;
-    int exitCode = Failure;
     {
         loop::LoopThread thread(robot, exchange);
         loop::BalanceLoop* balance = thread.loop();
@@ -249,12 +228,7 @@ int runWalk(const QStringList& arguments) {
         });
         QTimer drain;
         QObject::connect(&drain, &QTimer::timeout, [&] {
-            balance->ring().drain([&](const session::LoopSample& s) {
-                if (s.state == session::LoopState::Walking ||
-                    s.state == session::LoopState::Stopping) {
-                    latencies.push_back(s.latency_s);
-                }
-            });
+            balance->ring().drain([&](const session::LoopSample& s) { report.addSample(s); });
         });
         drain.start(10);
         QObject::connect(balance, &loop::BalanceLoop::stateChanged, &drain,
@@ -269,15 +243,10 @@ int runWalk(const QStringList& arguments) {
                          });
         QObject::connect(balance, &loop::BalanceLoop::stepFinished, &drain,
                          [&](int step, double x, double n, qulonglong samples) {
-                             xn.push_back(x);
-                             nm.push_back(n);
-                             perStep.append(QJsonObject{{"step", step},
-                                                        {"xn_rms", number(x)},
-                                                        {"nm_rms", number(n)},
-                                                        {"samples", qint64(samples)}});
+                             report.addStep(step, x, n, samples);
                          });
         QObject::connect(balance, &loop::BalanceLoop::walkEnded, &drain, [&](const QString& how) {
-            ended = how;
+            report.setEnded(how);
             // Let the metrics of the last step arrive (the next sample closes it), then stop.
             QTimer::singleShot(200, QCoreApplication::instance(), &QCoreApplication::quit);
         });
@@ -285,7 +254,7 @@ int runWalk(const QStringList& arguments) {
                            &QCoreApplication::quit);
         QTimer::singleShot(static_cast<int>(connectTimeout_s * 1000), &drain, [&] {
             if (!connected) {
-                ended = QStringLiteral("no robot answered");
+                report.setEnded(QStringLiteral("no robot answered"));
                 QCoreApplication::quit();
             }
         });
@@ -293,84 +262,31 @@ int runWalk(const QStringList& arguments) {
         QCoreApplication::exec();
         thread.invokeAndWait([&](loop::BalanceLoop& l) {
             if (l.link())
-                linkStats = l.link()->statistics();
-            drops = l.ring().dropped();
+                report.setLinkStatistics(l.link()->statistics());
+            report.setRingDrops(l.ring().dropped());
             l.setSink(nullptr);
         });
         drain.stop();
-        balance->ring().drain([&](const session::LoopSample& s) {
-            if (s.state == session::LoopState::Walking || s.state == session::LoopState::Stopping) {
-                latencies.push_back(s.latency_s);
-            }
-        });
+        balance->ring().drain([&](const session::LoopSample& s) { report.addSample(s); });
     }
     const bool recorded = recorder.isOpen();
     const bool recordOk = recorder.close();
 
-    if (ended == QLatin1String("walked"))
-        exitCode = Ok;
-    else if (ended == QLatin1String("fell"))
-        exitCode = Fell;
-    else if (ended == QLatin1String("link lost") || ended == QLatin1String("timed out") ||
-             ended == QLatin1String("no robot answered"))
-        exitCode = LinkLost;
-
-    const auto mean = [](const std::vector<double>& v) {
-        if (v.empty())
-            return std::nan("");
-        double s = 0;
-        for (double x : v)
-            s += x;
-        return s / static_cast<double>(v.size());
-    };
-    const QJsonObject summary{
-        {"steps_done", static_cast<int>(xn.size())},
-        {"steps_wanted", steps},
-        {"ended", ended},
+    const QJsonObject summary = report.toJson(QJsonObject{
         {"reference", QString::fromStdString(parameters.choice(loop::param::kReference))},
         {"controller", QString::fromStdString(parameters.choice(loop::param::kController))},
-        {"xn_rms", number(mean(xn))},
-        {"nm_rms", number(mean(nm))},
-        {"per_step", perStep},
-        {"link", QJsonObject{{"frames_in", qint64(linkStats.received.frames)},
-                             {"frames_out", qint64(linkStats.framesSent)},
-                             {"crc_errors", qint64(linkStats.received.crcFailures)},
-                             {"seq_gaps", qint64(linkStats.received.seqGaps)},
-                             {"resyncs", qint64(linkStats.received.resyncs)},
-                             {"losses", qint64(linkStats.linkLosses)}}},
-        {"latency_us", QJsonObject{{"p50", number(percentile(latencies, 0.5) * 1e6)},
-                                   {"p99", number(percentile(latencies, 0.99) * 1e6)},
-                                   {"max", number(percentile(latencies, 1.0) * 1e6)},
-                                   {"samples", static_cast<qint64>(latencies.size())}}},
-        {"gui_ring_drops", qint64(drops)},
         {"recorded", recorded ? QJsonValue(recordOk) : QJsonValue()},
-    };
+    });
     if (parser.isSet("json")) {
         std::printf("%s\n", QJsonDocument(summary).toJson(QJsonDocument::Compact).constData());
     } else {
-        std::printf(
-            "ended        %s\nsteps        %d of %d\nXN_RMS       %.4f\nNM_RMS       %.3f deg\n",
-            qPrintable(ended), static_cast<int>(xn.size()), steps, mean(xn), mean(nm));
-        for (const auto& s : perStep) {
-            const auto o = s.toObject();
-            std::printf("  step %d     XN_RMS %.4f  NM_RMS %.3f deg  (%lld samples)\n",
-                        o["step"].toInt(), o["xn_rms"].toDouble(std::nan("")),
-                        o["nm_rms"].toDouble(std::nan("")),
-                        static_cast<long long>(o["samples"].toInteger()));
-        }
-        std::printf("link         %llu frames in, %llu out, %u CRC errors, %u sequence gaps\n",
-                    static_cast<unsigned long long>(linkStats.received.frames),
-                    static_cast<unsigned long long>(linkStats.framesSent),
-                    linkStats.received.crcFailures, linkStats.received.seqGaps);
-        std::printf("latency      p50 %.1f us, p99 %.1f us, max %.1f us\n",
-                    percentile(latencies, 0.5) * 1e6, percentile(latencies, 0.99) * 1e6,
-                    percentile(latencies, 1.0) * 1e6);
+        std::fputs(qPrintable(report.toText()), stdout);
     }
     if (recorded && !recordOk) {
         std::fprintf(stderr, "zmpctl walk: recording failed: %s\n", recorder.errorString().c_str());
         return IoError;
     }
-    return exitCode;
+    return report.status();
 }
 
 } // namespace zmp::cli

@@ -132,7 +132,27 @@ void Link::lose(const QString& reason) {
     }
 }
 
+void Link::armWatchdog() {
+    watchdogArmedNs_ = monotonicNs();
+    watchdog_.start(ceilMs(watchdogTimeout()));
+}
+
 void Link::onWatchdog() {
+    // A timer that fires more than a period late says the console itself was not running (a
+    // loaded or frozen machine): the robot's frames may be waiting unread, or the robot, on the
+    // same frozen machine when simulated, has not had its turn yet. That silence is not the
+    // robot's: wait one more timeout from now, once per silence, before calling the link lost.
+    const qint64 dueNs =
+        watchdogArmedNs_ +
+        std::chrono::duration_cast<std::chrono::nanoseconds>(watchdogTimeout()).count();
+    const qint64 lateNs = monotonicNs() - dueNs;
+    const qint64 periodNs = std::chrono::duration_cast<std::chrono::nanoseconds>(period_).count();
+    if (!watchdogGraceUsed_ && lateNs > periodNs) {
+        watchdogGraceUsed_ = true;
+        tracker_.consoleStalled();
+        armWatchdog();
+        return;
+    }
     lose(tr("no valid sensor frame for %1 ms")
              .arg(static_cast<double>(watchdogTimeout().count()) / 1000.0));
     // The robot may have restarted and be waiting for a HELLO.
@@ -200,7 +220,8 @@ void Link::handleHello(const Hello& hello, std::uint16_t seq) {
     }
     helloTimer_.stop();
     setState(State::Established, tr("robot %1 answered").arg(hello.robotId));
-    watchdog_.start(ceilMs(watchdogTimeout()));
+    watchdogGraceUsed_ = false;
+    armWatchdog();
     emit established(hello);
 }
 
@@ -208,7 +229,8 @@ void Link::handleSensorFrame(std::uint16_t seq, const SensorFrame& frame, qint64
     if (state_ != State::Established && state_ != State::Lost) {
         return; // before the handshake: not yet the loop's business
     }
-    watchdog_.start(ceilMs(watchdogTimeout()));
+    watchdogGraceUsed_ = false;
+    armWatchdog();
     ReceivedSensorFrame received{seq, frame, arrivalNs, robotClock_.unwrap(frame.robotTimeUs)};
     tracker_.sensorFrame(arrivalNs, received.robotTimeUs);
     if (state_ == State::Lost) {

@@ -95,6 +95,7 @@ private:
     void sendHeartbeat();
     void setState(State state, const QString& reason);
     void lose(const QString& reason);
+    void armWatchdog();
 
     std::unique_ptr<Transport> transport_;
     LinkSettings settings_;
@@ -107,6 +108,8 @@ private:
     std::chrono::microseconds period_;
     std::optional<HoldMode> pendingHold_;
     bool everOpened_ = false;
+    qint64 watchdogArmedNs_ = 0;     ///< when the watchdog was last started
+    bool watchdogGraceUsed_ = false; ///< since the last valid sensor frame
     // Children (parent `this`), so that moveToThread() takes them along.
     QTimer watchdog_{this};
     QTimer helloTimer_{this};

@@ -39,6 +39,10 @@ void LinkStatisticsTracker::linkLost() {
     ++totals_.linkLosses;
 }
 
+void LinkStatisticsTracker::consoleStalled() {
+    ++totals_.consoleStalls;
+}
+
 void LinkStatisticsTracker::reconnected() {
     ++totals_.reconnections;
 }

@@ -22,6 +22,9 @@ struct LinkStatistics {
     double arrivalJitterS = 0; ///< RFC 3550 interarrival jitter of the sensor frames
     std::uint32_t linkLosses = 0;
     std::uint32_t reconnections = 0;
+    /// The watchdog came due while the console itself was not running (it fired more than a
+    /// period late): the silence was the console's, so it waited one more timeout.
+    std::uint32_t consoleStalls = 0;
 };
 
 /// Accumulates what the link sees; snapshot() adds the decoder's counters and the ages.
@@ -34,6 +37,7 @@ public:
     void roundTrip(std::int64_t ns);
     void linkLost();
     void reconnected();
+    void consoleStalled();
     /// The robot restarted: its clock is not comparable with the one before.
     void robotRestarted();
 

@@ -42,6 +42,25 @@ struct Rig {
     }
 };
 
+LinkSettings stallSettings() {
+    LinkSettings settings;
+    settings.watchdogPeriods = 3; // of 20 ms: 60 ms
+    return settings;
+}
+
+// The link established, 5 sensor frames in, 20 ms apart; then the robot stops sending and the
+// console's thread stalls for 200 ms (the robot, on the same thread, is frozen with it: when
+// both run again the overdue watchdog comes first). The stall is the stimulus, not a wait.
+void establishStreamThenStall(Rig& rig) {
+    QSignalSpy established(rig.link.get(), &Link::established);
+    rig.link->open();
+    QVERIFY(established.wait(2000));
+    rig.robot->startStreaming(std::chrono::milliseconds(20));
+    QTRY_VERIFY(rig.link->statistics().sensorFrames >= 5);
+    rig.robot->stopStreaming();
+    QThread::msleep(200);
+}
+
 } // namespace
 
 class TestLinkInProcess : public QObject {
@@ -119,7 +138,8 @@ private slots:
         const double afterS = static_cast<double>(lossNs - lastArrival) * 1e-9;
         qInfo("link loss raised %.1f ms after the last frame (timeout 60 ms)", afterS * 1e3);
         QVERIFY2(afterS >= 0.059, qPrintable(QString::number(afterS)));
-        QVERIFY(!referenceFirst);
+        // Only a console that was itself stalled past the timeout may wait longer (see below).
+        QVERIFY(!referenceFirst || rig.link->statistics().consoleStalls > 0);
         QCOMPARE(rig.link->state(), Link::State::Lost);
         QVERIFY(lost.at(0).at(0).toString().contains("no valid sensor frame for 60 ms"));
 
@@ -128,6 +148,39 @@ private slots:
         QVERIFY(restored.wait(2000));
         QCOMPARE(rig.link->state(), Link::State::Established);
         QCOMPARE(rig.link->statistics().linkLosses, std::uint32_t{1});
+    }
+
+    // The console's own stall (its thread blocked, as a loaded or frozen machine does) is not
+    // the robot's silence: the robot's frames come as soon as it runs again.
+    void watchdogForgivesTheConsolesOwnStall() {
+        Rig rig(stallSettings(), RobotIdentity{1, 20000, false});
+        QSignalSpy lost(rig.link.get(), &Link::linkLost);
+        establishStreamThenStall(rig);
+        if (QTest::currentTestFailed())
+            return;
+        rig.robot->startStreaming(std::chrono::milliseconds(20));
+        const auto before = rig.link->statistics().sensorFrames;
+        QTRY_VERIFY(rig.link->statistics().sensorFrames >= before + 5);
+        QCOMPARE(lost.count(), 0);
+        QCOMPARE(rig.link->statistics().consoleStalls, std::uint32_t{1});
+        QCOMPARE(rig.link->state(), Link::State::Established);
+    }
+
+    // ... but a robot that stays silent after the console's stall is still lost, one timeout
+    // after the console runs again.
+    void watchdogStillCatchesASilentRobotAfterAStall() {
+        Rig rig(stallSettings(), RobotIdentity{1, 20000, false});
+        QSignalSpy lost(rig.link.get(), &Link::linkLost);
+        establishStreamThenStall(rig);
+        if (QTest::currentTestFailed())
+            return;
+        const qint64 resumedNs = monotonicNs();
+        QVERIFY(lost.wait(2000));
+        const double afterS = static_cast<double>(monotonicNs() - resumedNs) * 1e-9;
+        qInfo("link loss raised %.1f ms after the console ran again (timeout 60 ms)", afterS * 1e3);
+        QVERIFY2(afterS >= 0.059, qPrintable(QString::number(afterS)));
+        QCOMPARE(rig.link->statistics().consoleStalls, std::uint32_t{1});
+        QCOMPARE(rig.link->state(), Link::State::Lost);
     }
 
     void holdIsRepeatedUntilTheRobotReportsIt() {

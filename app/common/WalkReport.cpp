@@ -1,0 +1,121 @@
+#include "WalkReport.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace zmp::app {
+
+namespace {
+
+QJsonValue number(double v) {
+    return std::isfinite(v) ? QJsonValue(v) : QJsonValue();
+}
+
+double mean(const std::vector<double>& v) {
+    if (v.empty())
+        return std::nan("");
+    double s = 0;
+    for (double x : v)
+        s += x;
+    return s / static_cast<double>(v.size());
+}
+
+} // namespace
+
+void WalkReport::addSample(const session::LoopSample& s) {
+    if (s.state == session::LoopState::Walking || s.state == session::LoopState::Stopping) {
+        latencies_.push_back(s.latency_s);
+    }
+}
+
+void WalkReport::addStep(int step, double xnRms, double nmRmsDeg, qulonglong samples) {
+    xn_.push_back(xnRms);
+    nm_.push_back(nmRmsDeg);
+    perStep_.append(QJsonObject{{"step", step},
+                                {"xn_rms", number(xnRms)},
+                                {"nm_rms", number(nmRmsDeg)},
+                                {"samples", qint64(samples)}});
+}
+
+WalkReport::Status WalkReport::status() const {
+    if (ended_ == QLatin1String("walked"))
+        return Walked;
+    if (ended_ == QLatin1String("fell"))
+        return Fell;
+    if (ended_ == QLatin1String("link lost") || ended_ == QLatin1String("timed out") ||
+        ended_ == QLatin1String("no robot answered"))
+        return LinkLost;
+    return Failed;
+}
+
+double WalkReport::latencyPercentile(double p) const {
+    if (latencies_.empty())
+        return std::nan("");
+    // The nearest-rank percentile: the smallest sample with at least p of them at or below it.
+    std::vector<double> v = latencies_;
+    const auto n = v.size();
+    const auto rank = static_cast<std::size_t>(std::ceil(p * static_cast<double>(n)));
+    const std::size_t k = std::min(rank == 0 ? 0 : rank - 1, n - 1);
+    std::nth_element(v.begin(), v.begin() + static_cast<long>(k), v.end());
+    return v[k];
+}
+
+QJsonObject WalkReport::toJson(const QJsonObject& extra) const {
+    QJsonObject summary{
+        {"steps_done", stepsDone()},
+        {"steps_wanted", stepsWanted_},
+        {"ended", ended_},
+        {"xn_rms", number(mean(xn_))},
+        {"nm_rms", number(mean(nm_))},
+        {"per_step", perStep_},
+        {"link", QJsonObject{{"frames_in", qint64(link_.received.frames)},
+                             {"frames_out", qint64(link_.framesSent)},
+                             {"crc_errors", qint64(link_.received.crcFailures)},
+                             {"seq_gaps", qint64(link_.received.seqGaps)},
+                             {"resyncs", qint64(link_.received.resyncs)},
+                             {"losses", qint64(link_.linkLosses)},
+                             {"console_stalls", qint64(link_.consoleStalls)}}},
+        {"latency_us", QJsonObject{{"p50", number(latencyPercentile(0.5) * 1e6)},
+                                   {"p99", number(latencyPercentile(0.99) * 1e6)},
+                                   {"max", number(latencyPercentile(1.0) * 1e6)},
+                                   {"samples", static_cast<qint64>(latencies_.size())}}},
+        {"gui_ring_drops", qint64(ringDrops_)},
+    };
+    for (auto it = extra.begin(); it != extra.end(); ++it) {
+        summary.insert(it.key(), it.value());
+    }
+    return summary;
+}
+
+QString WalkReport::toText() const {
+    QString text = QStringLiteral("ended        %1\nsteps        %2 of %3\nXN_RMS       %4\n"
+                                  "NM_RMS       %5 deg\n")
+                       .arg(ended_)
+                       .arg(stepsDone())
+                       .arg(stepsWanted_)
+                       .arg(mean(xn_), 0, 'f', 4)
+                       .arg(mean(nm_), 0, 'f', 3);
+    for (const auto& s : perStep_) {
+        const auto o = s.toObject();
+        text += QStringLiteral("  step %1     XN_RMS %2  NM_RMS %3 deg  (%4 samples)\n")
+                    .arg(o["step"].toInt())
+                    .arg(o["xn_rms"].toDouble(std::nan("")), 0, 'f', 4)
+                    .arg(o["nm_rms"].toDouble(std::nan("")), 0, 'f', 3)
+                    .arg(o["samples"].toInteger());
+    }
+    text += QStringLiteral("link         %1 frames in, %2 out, %3 CRC errors, %4 sequence gaps\n")
+                .arg(link_.received.frames)
+                .arg(link_.framesSent)
+                .arg(link_.received.crcFailures)
+                .arg(link_.received.seqGaps);
+    text += QStringLiteral("latency      p50 %1 us, p99 %2 us, max %3 us\n")
+                .arg(latencyPercentile(0.5) * 1e6, 0, 'f', 1)
+                .arg(latencyPercentile(0.99) * 1e6, 0, 'f', 1)
+                .arg(latencyPercentile(1.0) * 1e6, 0, 'f', 1);
+    if (ringDrops_ > 0) {
+        text += QStringLiteral("display ring %1 samples dropped\n").arg(ringDrops_);
+    }
+    return text;
+}
+
+} // namespace zmp::app

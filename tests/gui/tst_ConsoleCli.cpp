@@ -1,0 +1,125 @@
+// zmp-console's command line as scripts use it (docs/cli.md, "zmp-console"): usage errors and
+// their exit codes, and --walk N --exit-after-walk on the built-in simulated robot, whose
+// summary is checked against the session it recorded (read back with SessionReader).
+#include "session/LoopSample.h"
+#include "session/SessionReader.h"
+
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <algorithm>
+#include <cmath>
+
+namespace {
+
+struct Run {
+    int exitCode;
+    QByteArray out;
+    QString err;
+};
+
+Run console(const QStringList& arguments, int timeout_ms = 20000) {
+    QProcess process;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
+    // Its own data folder, so that no recording lands in the user's sessions.
+    QTemporaryDir home;
+    env.insert(QStringLiteral("XDG_DATA_HOME"), home.path());
+    process.setProcessEnvironment(env);
+    process.start(QStringLiteral(ZMP_CONSOLE_PATH), arguments);
+    if (!process.waitForFinished(timeout_ms)) {
+        process.kill();
+        process.waitForFinished();
+        return {-1, {}, QStringLiteral("timed out")};
+    }
+    return {process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -2,
+            process.readAllStandardOutput(), QString::fromUtf8(process.readAllStandardError())};
+}
+
+// The nearest-rank percentile, written here independently of the console's report.
+double nearestRank(std::vector<double> v, double p) {
+    std::sort(v.begin(), v.end());
+    const auto rank = static_cast<std::size_t>(std::ceil(p * static_cast<double>(v.size())));
+    return v[std::clamp<std::size_t>(rank, 1, v.size()) - 1];
+}
+
+} // namespace
+
+class TestConsoleCli : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+
+    void usageErrorsExitWithTwo_data() {
+        QTest::addColumn<QStringList>("arguments");
+        QTest::addColumn<QString>("message");
+        QTest::newRow("exit without walk")
+            << QStringList{"--exit-after-walk"} << QStringLiteral("--exit-after-walk needs --walk");
+        QTest::newRow("steps not a number")
+            << QStringList{"--walk", "four"} << QStringLiteral("--walk: 'four'");
+        QTest::newRow("no steps") << QStringList{"--walk", "0"} << QStringLiteral("--walk: '0'");
+        QTest::newRow("walk without connection") << QStringList{"--walk", "2", "--no-connect"}
+                                                 << QStringLiteral("--walk needs the connection");
+        QTest::newRow("record and no-record")
+            << QStringList{"--record", "x.db", "--no-record"}
+            << QStringLiteral("--record and --no-record exclude each other");
+        QTest::newRow("two robots") << QStringList{"--simulate", "--tcp", "localhost:1"}
+                                    << QStringLiteral("exclude each other");
+    }
+    void usageErrorsExitWithTwo() {
+        QFETCH(QStringList, arguments);
+        QFETCH(QString, message);
+        const Run r = console(arguments);
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY2(r.err.contains(message), qPrintable(r.err));
+    }
+
+    void aRecordingThatCannotBeOpenedExitsWithFive() {
+        const Run r =
+            console({"--record", "/nonexistent-folder/x.db", "--walk", "1", "--exit-after-walk"});
+        QCOMPARE(r.exitCode, 5);
+        QVERIFY2(r.err.contains("--record: cannot record into /nonexistent-folder/x.db"),
+                 qPrintable(r.err));
+    }
+
+    void walksThenReportsWhatItRecorded() {
+        QTemporaryDir dir;
+        const QString db = dir.filePath("walk.db");
+        const Run r = console({"--walk", "1", "--exit-after-walk", "--record", db}, 60000);
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        QJsonParseError error{};
+        const QJsonObject summary = QJsonDocument::fromJson(r.out, &error).object();
+        QCOMPARE(error.error, QJsonParseError::NoError);
+        QCOMPARE(summary["ended"].toString(), QStringLiteral("walked"));
+        QCOMPARE(summary["steps_done"].toInt(), 1);
+        QCOMPARE(summary["recorded"].toBool(), true);
+        QCOMPARE(summary["recording"].toString(), db);
+        QCOMPARE(summary["link"].toObject()["losses"].toInt(), 0);
+
+        // The recording, read back: one row per loop period, none missing, and the summary's
+        // latency taken over exactly its walking samples.
+        zmp::session::SessionReader reader(db.toStdString());
+        const auto samples = reader.samples();
+        QVERIFY(!samples.empty());
+        QCOMPARE(samples.back().period - samples.front().period + 1, samples.size());
+        std::vector<double> walking;
+        for (const auto& s : samples) {
+            if (s.state == zmp::session::LoopState::Walking ||
+                s.state == zmp::session::LoopState::Stopping) {
+                walking.push_back(s.latency_s);
+            }
+        }
+        const QJsonObject latency = summary["latency_us"].toObject();
+        QCOMPARE(summary["gui_ring_drops"].toInteger(), 0);
+        QCOMPARE(latency["samples"].toInteger(), static_cast<qint64>(walking.size()));
+        QCOMPARE(latency["p50"].toDouble(), nearestRank(walking, 0.5) * 1e6);
+        QCOMPARE(latency["p99"].toDouble(), nearestRank(walking, 0.99) * 1e6);
+        QCOMPARE(latency["max"].toDouble(), nearestRank(walking, 1.0) * 1e6);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestConsoleCli)
+#include "tst_ConsoleCli.moc"
