@@ -13,9 +13,8 @@ EventLog::EventLog(QWidget* parent)
 }
 
 void EventLog::addEvent(const session::SessionEvent& event) {
-    static const char* const kinds[] = {"state", "parameter", "link", "operator", "robot"};
-    const auto k = static_cast<std::size_t>(event.kind);
-    addText(QString::fromLatin1(k < 5 ? kinds[k] : "?"), QString::fromStdString(event.text));
+    addText(QString::fromLatin1(session::eventKindName(event.kind)),
+            QString::fromStdString(event.text));
 }
 
 void EventLog::addText(const QString& kind, const QString& text) {

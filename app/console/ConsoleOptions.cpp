@@ -46,8 +46,14 @@ std::optional<ConsoleOptions> parseConsoleOptions(const QStringList& arguments, 
         QStringLiteral("With --walk: quit when the walk ends, print its summary as JSON (as "
                        "zmpctl walk --json) and exit with zmpctl walk's status (0 walked, 3 "
                        "fell, 4 link lost)."));
+    const QCommandLineOption loopPriority(
+        QStringLiteral("loop-priority"),
+        QStringLiteral("Real-time (SCHED_FIFO) priority of the balance loop's thread, 1-99, or 0 "
+                       "for normal scheduling (default 20; refused without CAP_SYS_NICE or "
+                       "'ulimit -r', then normal, as the event log says)."),
+        QStringLiteral("n"));
     for (const auto& o : {help, version, simulate, port, baud, tcp, robot, noConnect, noRecord,
-                          recordTo, walk, exitAfterWalk}) {
+                          recordTo, walk, exitAfterWalk, loopPriority}) {
         parser.addOption(o);
     }
     if (helpText) {
@@ -89,6 +95,15 @@ std::optional<ConsoleOptions> parseConsoleOptions(const QStringList& arguments, 
         }
     }
     options.exitAfterWalk = parser.isSet(exitAfterWalk);
+    if (parser.isSet(loopPriority)) {
+        bool ok = false;
+        options.loopPriority = parser.value(loopPriority).toInt(&ok);
+        if (!ok || options.loopPriority < 0 || options.loopPriority > 99) {
+            *error = QStringLiteral("--loop-priority: '%1' is not a priority from 0 to 99")
+                         .arg(parser.value(loopPriority));
+            return std::nullopt;
+        }
+    }
     options.recordPath = parser.value(recordTo);
     options.showHelp = parser.isSet(help);
     options.showVersion = parser.isSet(version);

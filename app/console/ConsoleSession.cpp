@@ -21,7 +21,8 @@ ConsoleSession::ConsoleSession(const robot::RobotDescription& robot, const Conso
     if (options_.record) {
         startRecording();
     }
-    thread_ = std::make_unique<loop::LoopThread>(robot_, exchange_);
+    thread_ = std::make_unique<loop::LoopThread>(robot_, exchange_, 0.01, options_.loopPriority);
+    scheduling_ = thread_->scheduling().description;
     const ConnectionTarget target = options_.target;
     const robot::RobotDescription description = robot_;
     thread_->setTransport([target, description] { return makeTransport(target, description); });

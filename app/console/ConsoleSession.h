@@ -33,6 +33,8 @@ public:
     loop::BalanceLoop* loop() const { return thread_->loop(); }
     /// The file this session records into; empty when not recording.
     QString recordingPath() const { return recordingPath_; }
+    /// How the loop thread is scheduled (real-time priority granted or why not).
+    std::string scheduling() const { return scheduling_; }
     /// Called on the GUI thread with every sample taken off the loop's ring, after the history.
     void setSampleObserver(std::function<void(const session::LoopSample&)> observer) {
         observer_ = std::move(observer);
@@ -66,6 +68,7 @@ private:
     std::unique_ptr<loop::LoopThread> thread_;
     widgets::SampleHistory history_;
     QTimer drainTimer_;
+    std::string scheduling_;
     std::function<void(const session::LoopSample&)> observer_;
 };
 

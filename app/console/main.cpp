@@ -77,6 +77,7 @@ int main(int argc, char** argv) {
     const bool recordOk = session.finish(&recordError);
     const QJsonObject summary = scripted->report().toJson(QJsonObject{
         {"recording", session.recordingPath()},
+        {"loop_scheduling", QString::fromStdString(session.scheduling())},
         {"recorded", recorded ? QJsonValue(recordOk) : QJsonValue()},
     });
     std::printf("%s\n", QJsonDocument(summary).toJson(QJsonDocument::Compact).constData());

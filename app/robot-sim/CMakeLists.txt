@@ -7,6 +7,6 @@ add_executable(zmp-robot-sim
   ../zmpctl/CliOptions.cpp)
 target_include_directories(zmp-robot-sim PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}"
   "${CMAKE_CURRENT_SOURCE_DIR}/../zmpctl")
-target_link_libraries(zmp-robot-sim PRIVATE zmp_sim zmp_version Qt6::Core)
+target_link_libraries(zmp-robot-sim PRIVATE zmp_sim zmp_system zmp_version Qt6::Core)
 zmp_warnings(zmp-robot-sim)
 install(TARGETS zmp-robot-sim RUNTIME DESTINATION bin)

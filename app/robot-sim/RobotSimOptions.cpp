@@ -39,6 +39,10 @@ constexpr OptionSpec kOptions[] = {
     {"robot", "FILE", "The robot description (default: the paper's robot)."},
     {"write-mjcf", "FILE", "Write the MJCF model (for mujoco-simulate) and exit."},
     {"seed", "N", "Seed of every random part of the run (default 1)."},
+    {"priority", "N",
+     "Real-time (SCHED_FIFO) priority of the simulation, 1-99, or 0 for normal scheduling "
+     "(default 30: a robot's board keeps its period; refused without CAP_SYS_NICE or "
+     "'ulimit -r', then normal, as standard error says)."},
     {"robot-id", "N", "The robot id the HELLO reports."},
     {"no-positions", "", "Do not report servo positions in the sensor frames."},
     {"command-timeout-ms", "MS",
@@ -171,6 +175,7 @@ std::optional<RobotSimOptions> parseRobotSimOptions(const QStringList& arguments
     s.baud = static_cast<int>(p.integer(QStringLiteral("baud"), 115200, 300, 4000000));
     s.stallTimeoutS = p.number(QStringLiteral("stall-ms"), 250, 1, 60000) / 1e3;
     s.durationS = p.number(QStringLiteral("duration"), 0, 0, 1e7);
+    o.priority = static_cast<int>(p.integer(QStringLiteral("priority"), 30, 0, 99));
 
     o.tcp = p.isSet(QStringLiteral("tcp"));
     o.tcpPort = static_cast<int>(p.integer(QStringLiteral("tcp"), 0, 0, 65535));

@@ -29,6 +29,7 @@ struct RobotSimOptions {
     std::filesystem::path link;
     /// Only write the MJCF model to this file and exit.
     std::filesystem::path writeMjcf;
+    int priority = 30; ///< SCHED_FIFO priority of the simulation (0: normal scheduling)
 };
 
 /// Parses the arguments (without the program's name). Throws cli::UsageError for a bad command

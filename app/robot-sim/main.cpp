@@ -14,7 +14,9 @@
 
 #include <QCoreApplication>
 
+#include "system/ThreadScheduling.h"
 #include <atomic>
+
 #include <csignal>
 #include <cstdio>
 #include <fstream>
@@ -100,6 +102,11 @@ int serve(const zmp::robotsim::RobotSimOptions& o) {
     }
     std::fflush(stdout);
     zmp::sim::SimServer server(sim, *port, o.server);
+    // Above the console's loop (20): the simulated board, like a real one, keeps its period
+    // whatever else the machine does. In fast mode it runs flat out: normal scheduling there.
+    const auto scheduling = zmp::system::requestRealtimeScheduling(
+        o.server.pace == zmp::sim::Pace::RealTime ? o.priority : 0, "the simulation");
+    std::fprintf(stderr, "zmp-robot-sim: %s\n", scheduling.description.c_str());
     sim.endpoint().announce(); // the robot boots: an unprompted HELLO
     server.run(stopRequested);
     printSummary(sim, server, *port);

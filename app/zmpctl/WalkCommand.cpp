@@ -150,6 +150,11 @@ int runWalk(const QStringList& arguments) {
     parser.addOption({"connect-timeout",
                       "Give up when no robot answered within this many seconds (default 10).",
                       "s"});
+    parser.addOption({"loop-priority",
+                      "Real-time (SCHED_FIFO) priority of the balance loop's thread, 1-99, or 0 "
+                      "for normal scheduling (default 20; refused without CAP_SYS_NICE or "
+                      "'ulimit -r', then normal).",
+                      "n"});
     parser.addOption({"json", "The summary as one JSON object."});
     addParameterOptions(parser, *model);
     if (!parser.parse(renameConstantH(arguments))) {
@@ -159,6 +164,7 @@ int runWalk(const QStringList& arguments) {
     const int steps = static_cast<int>(parser.integer("steps", 4, 1, 10000));
     const double timeout_s = parser.number("timeout", 300, 1, 86400);
     const double connectTimeout_s = parser.number("connect-timeout", 10, 0.1, 3600);
+    const int loopPriority = static_cast<int>(parser.integer("loop-priority", 20, 0, 99));
     const loop::ParameterSet parameters = parametersFrom(parser, model);
 
     robot::RobotDescription robot;
@@ -217,9 +223,11 @@ int runWalk(const QStringList& arguments) {
 
     auto exchange = std::make_shared<loop::ParameterExchange>(parameters);
     app::WalkReport report(steps);
+    std::string scheduling;
     bool connected = false;
     {
-        loop::LoopThread thread(robot, exchange);
+        loop::LoopThread thread(robot, exchange, 0.01, loopPriority);
+        scheduling = thread.scheduling().description;
         loop::BalanceLoop* balance = thread.loop();
         thread.setTransport([&] { return app::makeTransport(target, robot); });
         thread.invokeAndWait([&](loop::BalanceLoop& l) {
@@ -276,11 +284,13 @@ int runWalk(const QStringList& arguments) {
         {"reference", QString::fromStdString(parameters.choice(loop::param::kReference))},
         {"controller", QString::fromStdString(parameters.choice(loop::param::kController))},
         {"recorded", recorded ? QJsonValue(recordOk) : QJsonValue()},
+        {"loop_scheduling", QString::fromStdString(scheduling)},
     });
     if (parser.isSet("json")) {
         std::printf("%s\n", QJsonDocument(summary).toJson(QJsonDocument::Compact).constData());
     } else {
         std::fputs(qPrintable(report.toText()), stdout);
+        std::printf("loop         %s\n", scheduling.c_str());
     }
     if (recorded && !recordOk) {
         std::fprintf(stderr, "zmpctl walk: recording failed: %s\n", recorder.errorString().c_str());

@@ -2,6 +2,8 @@
 
 #include "link/MonotonicClock.h"
 
+#include <algorithm>
+
 namespace zmp::link {
 
 namespace {
@@ -11,6 +13,10 @@ template <class... Ts> Overloaded(Ts...) -> Overloaded<Ts...>;
 
 int ceilMs(std::chrono::microseconds t) {
     return static_cast<int>((t.count() + 999) / 1000);
+}
+
+qint64 nanoseconds(std::chrono::microseconds t) {
+    return std::chrono::duration_cast<std::chrono::nanoseconds>(t).count();
 }
 
 } // namespace
@@ -132,25 +138,40 @@ void Link::lose(const QString& reason) {
     }
 }
 
-void Link::armWatchdog() {
-    watchdogArmedNs_ = monotonicNs();
-    watchdog_.start(ceilMs(watchdogTimeout()));
+void Link::feedWatchdog(qint64 nowNs) {
+    // A valid frame only moves the deadline: the timer is not restarted for every frame (that
+    // was a timer unregistered and registered again each period, on the loop's latency path);
+    // when it fires it looks at the last frame and waits for the rest of the time if need be.
+    lastValidFrameNs_ = nowNs;
+    watchdogGraceUsed_ = false;
+    if (!watchdog_.isActive()) {
+        armWatchdogFor(nowNs + nanoseconds(watchdogTimeout()));
+    }
+}
+
+void Link::armWatchdogFor(qint64 dueNs) {
+    watchdogDueNs_ = dueNs;
+    const qint64 remainingNs = std::max<qint64>(dueNs - monotonicNs(), 0);
+    watchdog_.start(ceilMs(std::chrono::microseconds((remainingNs + 999) / 1000)));
 }
 
 void Link::onWatchdog() {
+    const qint64 now = monotonicNs();
+    const qint64 timeoutNs = nanoseconds(watchdogTimeout());
+    const qint64 deadline = std::max(lastValidFrameNs_ + timeoutNs, graceUntilNs_);
+    if (now < deadline) {
+        armWatchdogFor(deadline); // frames came since it was armed
+        return;
+    }
     // A timer that fires more than a period late says the console itself was not running (a
     // loaded or frozen machine): the robot's frames may be waiting unread, or the robot, on the
     // same frozen machine when simulated, has not had its turn yet. That silence is not the
     // robot's: wait one more timeout from now, once per silence, before calling the link lost.
-    const qint64 dueNs =
-        watchdogArmedNs_ +
-        std::chrono::duration_cast<std::chrono::nanoseconds>(watchdogTimeout()).count();
-    const qint64 lateNs = monotonicNs() - dueNs;
-    const qint64 periodNs = std::chrono::duration_cast<std::chrono::nanoseconds>(period_).count();
-    if (!watchdogGraceUsed_ && lateNs > periodNs) {
+    if (!watchdogGraceUsed_ && now - watchdogDueNs_ > nanoseconds(period_)) {
         watchdogGraceUsed_ = true;
         tracker_.consoleStalled();
-        armWatchdog();
+        graceUntilNs_ = now + timeoutNs;
+        armWatchdogFor(graceUntilNs_);
         return;
     }
     lose(tr("no valid sensor frame for %1 ms")
@@ -220,8 +241,8 @@ void Link::handleHello(const Hello& hello, std::uint16_t seq) {
     }
     helloTimer_.stop();
     setState(State::Established, tr("robot %1 answered").arg(hello.robotId));
-    watchdogGraceUsed_ = false;
-    armWatchdog();
+    watchdog_.stop();
+    feedWatchdog(monotonicNs());
     emit established(hello);
 }
 
@@ -229,8 +250,7 @@ void Link::handleSensorFrame(std::uint16_t seq, const SensorFrame& frame, qint64
     if (state_ != State::Established && state_ != State::Lost) {
         return; // before the handshake: not yet the loop's business
     }
-    watchdogGraceUsed_ = false;
-    armWatchdog();
+    feedWatchdog(arrivalNs);
     ReceivedSensorFrame received{seq, frame, arrivalNs, robotClock_.unwrap(frame.robotTimeUs)};
     tracker_.sensorFrame(arrivalNs, received.robotTimeUs);
     if (state_ == State::Lost) {

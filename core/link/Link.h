@@ -95,7 +95,8 @@ private:
     void sendHeartbeat();
     void setState(State state, const QString& reason);
     void lose(const QString& reason);
-    void armWatchdog();
+    void feedWatchdog(qint64 nowNs);
+    void armWatchdogFor(qint64 dueNs);
 
     std::unique_ptr<Transport> transport_;
     LinkSettings settings_;
@@ -108,7 +109,9 @@ private:
     std::chrono::microseconds period_;
     std::optional<HoldMode> pendingHold_;
     bool everOpened_ = false;
-    qint64 watchdogArmedNs_ = 0;     ///< when the watchdog was last started
+    qint64 lastValidFrameNs_ = 0;    ///< arrival of the last valid sensor frame (or the HELLO)
+    qint64 watchdogDueNs_ = 0;       ///< when the running watchdog timer is due
+    qint64 graceUntilNs_ = 0;        ///< the end of the grace after a console stall
     bool watchdogGraceUsed_ = false; ///< since the last valid sensor frame
     // Children (parent `this`), so that moveToThread() takes them along.
     QTimer watchdog_{this};

@@ -102,6 +102,9 @@ void BalanceLoop::connectLink() {
         emit refused(QStringLiteral("connect"), QStringLiteral("no transport"));
         return;
     }
+    for (const auto& note : systemNotes_) {
+        emitEvent(session::SessionEvent::Kind::System, note);
+    }
     emitEvent(session::SessionEvent::Kind::Link,
               "connecting to " + link_->transport().describe().toStdString());
     link_->open();

@@ -15,6 +15,8 @@
 
 #include <functional>
 #include <memory>
+#include <string>
+#include <vector>
 
 namespace zmp::control {
 class SvrController;
@@ -49,6 +51,9 @@ public:
     /// Before connectLink(): where samples and events go (may be null).
     void setSink(LoopSink* sink) { sink_ = sink; }
     void setSvr(std::shared_ptr<control::SvrController> svr);
+    /// A fact of the console's own conditions (e.g. the thread's scheduling), recorded as a
+    /// System event at each connection, so that every recording says it.
+    void noteSystem(std::string text) { systemNotes_.push_back(std::move(text)); }
     /// The GUI's ring (single producer: this loop; single consumer: the GUI thread).
     SampleRing<session::LoopSample>& ring() { return ring_; }
 
@@ -109,6 +114,7 @@ private:
     session::PerformanceAccumulator metrics_;
     QTimer statisticsTimer_;
     double lastRobotTime_ = 0;
+    std::vector<std::string> systemNotes_;
     robot::JointAngles lastMeasured_{};
 };
 

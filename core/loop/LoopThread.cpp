@@ -5,12 +5,19 @@
 namespace zmp::loop {
 
 LoopThread::LoopThread(const robot::RobotDescription& description,
-                       std::shared_ptr<ParameterExchange> parameters, double period_s) {
+                       std::shared_ptr<ParameterExchange> parameters, double period_s,
+                       int realtimePriority) {
     thread_.setObjectName(QStringLiteral("balance-loop"));
     loop_ = new BalanceLoop(description, std::move(parameters), period_s);
     loop_->moveToThread(&thread_);
     QObject::connect(&thread_, &QThread::finished, loop_, &QObject::deleteLater);
-    thread_.start(QThread::TimeCriticalPriority); // a hint; without privileges it stays normal
+    // Qt's priorities do nothing under Linux's normal policy: the loop asks for SCHED_FIFO
+    // itself, on its own thread, and says how that went.
+    thread_.start();
+    invokeAndWait([this, realtimePriority](BalanceLoop& loop) {
+        scheduling_ = system::requestRealtimeScheduling(realtimePriority, "the balance loop");
+        loop.noteSystem(scheduling_.description);
+    });
 }
 
 LoopThread::~LoopThread() {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "loop/BalanceLoop.h"
+#include "system/ThreadScheduling.h"
 
 #include <QThread>
 
@@ -16,8 +17,11 @@ class LoopThread {
 public:
     using TransportFactory = std::function<std::unique_ptr<link::Transport>()>;
 
+    /// `realtimePriority` > 0 asks for SCHED_FIFO at that priority for the loop's thread
+    /// (requestRealtimeScheduling); the outcome is scheduling() and an event of the loop.
     LoopThread(const robot::RobotDescription& description,
-               std::shared_ptr<ParameterExchange> parameters, double period_s = 0.01);
+               std::shared_ptr<ParameterExchange> parameters, double period_s = 0.01,
+               int realtimePriority = 0);
     /// Stops the loop (closing its link) and joins the thread.
     ~LoopThread();
     LoopThread(const LoopThread&) = delete;
@@ -32,8 +36,11 @@ public:
     void invoke(std::function<void(BalanceLoop&)> f);
     /// Runs f on the loop's thread and waits for it.
     void invokeAndWait(std::function<void(BalanceLoop&)> f);
+    /// What the loop thread's scheduling became.
+    const system::ThreadScheduling& scheduling() const { return scheduling_; }
 
 private:
+    system::ThreadScheduling scheduling_;
     QThread thread_;
     BalanceLoop* loop_ = nullptr;
 };

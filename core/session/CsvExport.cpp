@@ -47,22 +47,6 @@ void writeLine(std::ostream& out, const std::string& line, const SessionReader& 
 
 } // namespace
 
-const char* eventKindName(SessionEvent::Kind kind) {
-    switch (kind) {
-    case SessionEvent::Kind::State:
-        return "state";
-    case SessionEvent::Kind::Parameter:
-        return "parameter";
-    case SessionEvent::Kind::Link:
-        return "link";
-    case SessionEvent::Kind::Operator:
-        return "operator";
-    case SessionEvent::Kind::Robot:
-        return "robot";
-    }
-    return "unknown";
-}
-
 std::string sampleCsvHeader() {
     std::string header = "t_s";
     for (const SampleColumn& c : sampleColumns()) {

@@ -13,9 +13,6 @@ namespace zmp::session {
 class SessionReader;
 struct SampleRange;
 
-/// The name of an event kind as exports and `zmpctl` print it ("state", "parameter", ...).
-const char* eventKindName(SessionEvent::Kind kind);
-
 /// The samples' CSV header: t_s (session time), then every column of the samples table in its
 /// order, angles renamed from _rad to _deg. Every column names its unit (docs/session-format.md).
 std::string sampleCsvHeader();

@@ -145,7 +145,7 @@ SessionEvent readEvent(const SqliteStatement& row, const std::string& path) {
     e.period =
         static_cast<std::uint64_t>(checkedInteger(row, 2, path, "events", "period", 0, kAny));
     e.kind = static_cast<SessionEvent::Kind>(checkedInteger(
-        row, 3, path, "events", "kind", 0, static_cast<std::int64_t>(SessionEvent::Kind::Robot)));
+        row, 3, path, "events", "kind", 0, static_cast<std::int64_t>(SessionEvent::Kind::System)));
     if (row.type(4) != SqliteStatement::Type::Text) {
         invalidRow(path, "events", row.integer(0), "text", "is not text");
     }

@@ -110,9 +110,10 @@ private slots:
         rig.link->open();
         QVERIFY(established.wait(2000));
         QCOMPARE(rig.link->watchdogTimeout(), std::chrono::microseconds(60000));
-        // The oracle is a second 60 ms timer started when each frame reaches the test, after
-        // the watchdog was restarted for it: the loss must come first, however loaded the
-        // machine (both timers are late alike), and not before 60 ms.
+        // The oracle is a second timer started when each frame reaches the test: the loss must
+        // come first, however loaded the machine (both timers are late alike), and not before
+        // 60 ms. It runs 61 ms: the watchdog, moved on by each frame rather than restarted,
+        // waits out the rest of its time in whole milliseconds (Qt's timer resolution).
         QTimer reference;
         reference.setSingleShot(true);
         reference.setTimerType(Qt::PreciseTimer);
@@ -122,7 +123,7 @@ private slots:
         connect(rig.link.get(), &Link::sensorFrameReceived, this,
                 [&](const ReceivedSensorFrame& f) {
                     lastArrival = f.arrivalNs;
-                    reference.start(60);
+                    reference.start(61);
                 });
         rig.robot->startStreaming(std::chrono::milliseconds(20));
         QTRY_VERIFY(rig.link->statistics().sensorFrames >= 10);
