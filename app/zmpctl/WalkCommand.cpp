@@ -8,7 +8,9 @@
 #include "control/Errors.h"
 #include "control/SvrController.h"
 #include "core/Version.h"
+#include "gait/RecordedGait.h"
 #include "loop/BalanceParameters.h"
+#include "loop/GaitFile.h"
 #include "loop/LoopThread.h"
 #include "loop/RecorderSink.h"
 #include "robot/DescriptionLoader.h"
@@ -164,6 +166,10 @@ int runWalk(const QStringList& arguments) {
     parser.addOption({"connect-timeout",
                       "Give up when no robot answered within this many seconds (default 10).",
                       "s"});
+    parser.addOption({"gait-file",
+                      "Walk the gait cycle of this CSV file (docs/gait.md) instead of the "
+                      "designed gait.",
+                      "file.csv"});
     parser.addOption({"json", "The summary as one JSON object."});
     addParameterOptions(parser, *model);
     if (!parser.parse(renameConstantH(arguments))) {
@@ -184,6 +190,20 @@ int runWalk(const QStringList& arguments) {
         throw IoFailure(e.what());
     } catch (const std::exception& e) {
         throw UsageError(std::string("--robot: ") + e.what());
+    }
+
+    // The gait from file, checked against this walk's step length before anything connects.
+    loop::GaitFile gaitFile;
+    if (parser.isSet("gait-file")) {
+        try {
+            gaitFile = loop::loadGaitFile(parser.value("gait-file"));
+            gait::RecordedGait(robot, gaitFile.cycle)
+                .scaleFor(parameters.value(loop::param::kStepLength));
+        } catch (const gait::GaitFileIoError& e) {
+            throw IoFailure(e.what());
+        } catch (const std::invalid_argument& e) {
+            throw UsageError(std::string("--gait-file: ") + e.what());
+        }
     }
 
     std::shared_ptr<control::SvrController> svr;
@@ -221,6 +241,7 @@ int runWalk(const QStringList& arguments) {
         metadata.values["parameters"] = parameters.toJson();
         metadata.values["target"] = target.describe().toStdString();
         metadata.values["steps"] = std::to_string(steps);
+        metadata.values["gait"] = gaitFile.cycle ? gaitFile.label() : std::string("designed");
         try {
             recorder.open(parser.value("record").toStdString(), metadata);
         } catch (const std::exception& e) {
@@ -246,6 +267,9 @@ int runWalk(const QStringList& arguments) {
         thread.invokeAndWait([&](loop::BalanceLoop& l) {
             l.setSink(sink.get());
             l.setSvr(svr);
+            if (gaitFile.cycle) {
+                l.setGait(gaitFile); // checked above; its event goes into the recording
+            }
         });
         QTimer drain;
         QObject::connect(&drain, &QTimer::timeout, [&] {
@@ -329,6 +353,8 @@ int runWalk(const QStringList& arguments) {
         {"ended", ended},
         {"reference", QString::fromStdString(parameters.choice(loop::param::kReference))},
         {"controller", QString::fromStdString(parameters.choice(loop::param::kController))},
+        {"gait",
+         gaitFile.cycle ? QString::fromStdString(gaitFile.path) : QStringLiteral("designed")},
         {"xn_rms", number(mean(xn))},
         {"nm_rms", number(mean(nm))},
         {"per_step", perStep},

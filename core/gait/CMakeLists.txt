@@ -14,5 +14,9 @@ zmp_add_library(zmp_gait SOURCES
 set_target_properties(zmp_gait PROPERTIES AUTOMOC OFF)
 
 # The designed walking gait (issue 8): joint trajectories by the legs' inverse kinematics.
-target_sources(zmp_gait PRIVATE Quintic.cpp Quintic.h WalkingGait.cpp WalkingGait.h)
+target_sources(zmp_gait PRIVATE ComPath.cpp ComPath.h FlatFeet.cpp FlatFeet.h Gait.cpp Gait.h Quintic.cpp Quintic.h
+  WalkingGait.cpp WalkingGait.h)
+# The gait from file (issue 8): a recorded cycle, time-scaled and scaled to the robot.
+target_sources(zmp_gait PRIVATE GaitCycle.cpp GaitCycle.h PeriodicSpline.cpp PeriodicSpline.h
+  RecordedGait.cpp RecordedGait.h)
 target_link_libraries(zmp_gait PUBLIC zmp_robot)

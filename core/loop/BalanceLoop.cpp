@@ -1,6 +1,8 @@
 #include "loop/BalanceLoop.h"
 
 #include "control/SvrController.h"
+#include "gait/RecordedGait.h"
+#include "gait/WalkingGait.h"
 #include "link/MonotonicClock.h"
 #include "loop/BalanceParameters.h"
 
@@ -73,6 +75,32 @@ void BalanceLoop::setTransport(std::unique_ptr<link::Transport> transport,
 
 void BalanceLoop::setSvr(std::shared_ptr<control::SvrController> svr) {
     pipeline_.setSvr(std::move(svr));
+}
+
+bool BalanceLoop::setGait(const GaitFile& file) {
+    const std::string what = file.cycle ? "the gait from " + file.label() : "the designed gait";
+    std::string text = "gait: designed";
+    try {
+        std::unique_ptr<gait::Gait> gait;
+        if (file.cycle) {
+            auto recorded = std::make_unique<gait::RecordedGait>(description_, file.cycle);
+            const double step = pipeline_.currentPlan().stepLength;
+            text = "gait: recorded, from " + file.label() + ", amplitude scale " +
+                   std::to_string(recorded->scaleFor(step)) + " for " + std::to_string(step) +
+                   " m steps";
+            gait = std::move(recorded);
+        } else {
+            gait = std::make_unique<gait::WalkingGait>(description_, gait::WalkingGaitDesign{});
+        }
+        pipeline_.setGait(std::move(gait));
+    } catch (const std::exception& e) {
+        emitEvent(session::SessionEvent::Kind::Parameter, what + " refused: " + e.what());
+        emit refused(QStringLiteral("gait"), QString::fromUtf8(e.what()));
+        return false;
+    }
+    emitEvent(session::SessionEvent::Kind::Parameter, text);
+    emit gaitChanged(QString::fromStdString(gaitDescription()));
+    return true;
 }
 
 void BalanceLoop::emitEvent(session::SessionEvent::Kind kind, std::string text) {

@@ -3,6 +3,7 @@
 #include "link/Link.h"
 #include "loop/ActiveParameters.h"
 #include "loop/BalancePipeline.h"
+#include "loop/GaitFile.h"
 #include "loop/LoopStateMachine.h"
 #include "loop/ParameterExchange.h"
 #include "loop/SampleRing.h"
@@ -49,6 +50,13 @@ public:
     /// Before connectLink(): where samples and events go (may be null).
     void setSink(LoopSink* sink) { sink_ = sink; }
     void setSvr(std::shared_ptr<control::SvrController> svr);
+    /// Walks the gait of `file` from now on (gait::RecordedGait), or the designed gait when its
+    /// cycle is null. Refused while walking, or when the gait cannot walk the current step plan:
+    /// then refused() and an event say why, and the gait in use stays. Taken, an event records
+    /// which gait (the file and its SHA-256) and gaitChanged() says it.
+    bool setGait(const GaitFile& file);
+    /// What gait the loop walks ("designed", "recorded gait from FILE").
+    std::string gaitDescription() const { return pipeline_.gait().describe(); }
     /// The GUI's ring (single producer: this loop; single consumer: the GUI thread).
     SampleRing<session::LoopSample>& ring() { return ring_; }
 
@@ -80,6 +88,8 @@ signals:
     void walkEnded(const QString& how);
     /// A command was refused (e.g. walk while not standing), with the reason.
     void refused(const QString& what, const QString& reason);
+    /// The gait in use changed (its description).
+    void gaitChanged(const QString& description);
     /// A parameter set was applied (all of it in force).
     void parametersApplied(quint32 version);
     /// About twice a second while connected: the link's statistics and the samples the GUI ring

@@ -4,6 +4,7 @@
 #include "control/OutputStage.h"
 #include "control/PdController.h"
 #include "control/SvrController.h"
+#include "gait/WalkingGait.h"
 #include "loop/BalanceParameters.h"
 
 #include <algorithm>
@@ -37,11 +38,11 @@ BalancePipeline::BalancePipeline(const robot::RobotDescription& description, dou
     , calibration_(description)
     , cop_(description)
     , kinematics_(description)
-    , gait_(description, gait::WalkingGaitDesign{}) {
+    , gait_(std::make_unique<gait::WalkingGait>(description, gait::WalkingGaitDesign{})) {
     if (!(period_s > 0)) {
         throw std::invalid_argument("BalancePipeline: the control period must be > 0");
     }
-    lastCommand_ = gait_.standingPosture();
+    lastCommand_ = gait_->standingPosture();
 }
 
 BalancePipeline::~BalancePipeline() = default;
@@ -51,7 +52,9 @@ void BalancePipeline::configure(const ActiveParameters& p) {
     gait::ReferenceParameters r;
     const auto kind = gait::referenceKindFromString(p.choice(param::kReference));
     r.kind = kind.value_or(gait::ReferenceKind::Proposed);
-    plan_ = stepPlan(p);
+    const gait::StepPlan plan = stepPlan(p);
+    gait_->checkPlan(plan); // e.g. a step length the gait from file cannot reach
+    plan_ = plan;
     r.stepLength = plan_.stepLength;
     r.halfFoot = description_.link(robot::LinkId::LeftFoot).lengthM / 2;
     r.stepTime = plan_.stepTime();
@@ -65,7 +68,7 @@ void BalancePipeline::configure(const ActiveParameters& p) {
     r.hLaw.slope = p.value(param::kHSlope);
     r.hLaw.intercept = p.value(param::kHIntercept);
     reference_ = std::make_unique<gait::Reference>(r, gait::Side::Left);
-    gait_.setPlan(plan_);
+    gait_->setPlan(plan_);
 
     const double cutoff = p.value(param::kFilterCutoff);
     if (!filter_ || cutoff != filterCutoff_) {
@@ -103,6 +106,18 @@ void BalancePipeline::configure(const ActiveParameters& p) {
     }
 }
 
+void BalancePipeline::setGait(std::unique_ptr<gait::Gait> gait) {
+    if (!gait) {
+        throw std::invalid_argument("no gait given");
+    }
+    if (gait_->walking()) {
+        throw std::invalid_argument("the robot is walking: a gait is changed only between walks");
+    }
+    gait->checkPlan(plan_);
+    gait->setPlan(plan_);
+    gait_ = std::move(gait);
+}
+
 void BalancePipeline::setSvr(std::shared_ptr<control::SvrController> svr) {
     svr_ = std::move(svr);
     selectController();
@@ -125,17 +140,17 @@ void BalancePipeline::beginStanding(double t, const robot::JointAngles& from, do
 }
 
 bool BalancePipeline::stepBeginsAt(double t) const {
-    if (!gait_.walking()) {
+    if (!gait_->walking()) {
         return false;
     }
-    const auto& state = gait_.state();
+    const auto& state = gait_->state();
     return !state.closing && t - walkStart_ >= state.stepStartTime + state.plan.stepTime();
 }
 
 void BalancePipeline::startWalk(double t, int steps) {
     standStart_.reset();
     walkStart_ = t;
-    gait_.start(0.0, plan_, steps, gait_.standingX());
+    gait_->start(0.0, plan_, steps, gait_->standingX());
     previousError_.reset();
     if (controller_) {
         controller_->reset();
@@ -144,7 +159,7 @@ void BalancePipeline::startWalk(double t, int steps) {
 }
 
 void BalancePipeline::stopWalk() {
-    gait_.stop();
+    gait_->stop();
 }
 
 void BalancePipeline::reset() {
@@ -156,9 +171,9 @@ void BalancePipeline::reset() {
     if (output_) {
         output_->reset();
     }
-    gait_.reset();
+    gait_->reset();
     standStart_.reset();
-    lastCommand_ = gait_.standingPosture();
+    lastCommand_ = gait_->standingPosture();
 }
 
 void BalancePipeline::step(const PeriodInput& in, bool walking, session::LoopSample& s,
@@ -187,14 +202,14 @@ void BalancePipeline::step(const PeriodInput& in, bool walking, session::LoopSam
     gait::GaitTargets targets;
     const gait::StepState* step = nullptr;
     stepBegan_ = false;
-    if (walking && !gait_.finished()) {
-        targets = gait_.update(in.robotTime_s - walkStart_);
-        stepBegan_ = gait_.stepBegan();
-        step = &gait_.state();
+    if (walking && !gait_->finished()) {
+        targets = gait_->update(in.robotTime_s - walkStart_);
+        stepBegan_ = gait_->stepBegan();
+        step = &gait_->state();
         s.gaitTime_s = in.robotTime_s - walkStart_;
     } else {
-        targets = gait_.update(0.0); // standing: the walk's end posture, or the start one
-        targets.joints = gait_.finished() ? targets.joints : gait_.standingPosture();
+        targets = gait_->update(0.0); // standing: the walk's end posture, or the start one
+        targets.joints = gait_->finished() ? targets.joints : gait_->standingPosture();
         if (standStart_) {
             // Ease from where the robot was into the standing posture (no jump for the servos).
             const double u = std::clamp((in.robotTime_s - *standStart_) / standRamp_s_, 0.0, 1.0);

@@ -1,7 +1,7 @@
 #pragma once
 
+#include "gait/Gait.h"
 #include "gait/Reference.h"
-#include "gait/WalkingGait.h"
 #include "loop/ActiveParameters.h"
 #include "robot/CenterOfPressure.h"
 #include "robot/ForceCalibration.h"
@@ -46,6 +46,11 @@ public:
     /// Rebuilds what `changed` parameters (indices of `p`'s model) affect; all when empty.
     /// Throws ParameterError / gait::ParameterError when the combination is refused.
     void configure(const ActiveParameters& p);
+    /// The gait to walk from now on (the designed one, gait::WalkingGait, by default). Taken only
+    /// while not walking and when it can walk the current step plan; otherwise throws
+    /// std::invalid_argument saying why, and the gait in use stays.
+    void setGait(std::unique_ptr<gait::Gait> gait);
+    const gait::Gait& gait() const { return *gait_; }
     /// The SVR to use when the controller parameter says "svr" (nullptr: none loaded).
     void setSvr(std::shared_ptr<control::SvrController> svr);
 
@@ -70,9 +75,9 @@ public:
     void step(const PeriodInput& in, bool walking, session::LoopSample& sample,
               robot::JointAngles& command);
 
-    bool walkFinished() const { return gait_.finished(); }
+    bool walkFinished() const { return gait_->finished(); }
     /// The walk's current step is its last (the feet come together at its end).
-    bool closingStep() const { return gait_.walking() && gait_.state().closing; }
+    bool closingStep() const { return gait_->walking() && gait_->state().closing; }
     bool stepBegan() const { return stepBegan_; }
     /// The step plan a walk started now would take.
     gait::StepPlan currentPlan() const { return plan_; }
@@ -88,7 +93,7 @@ private:
     robot::ForceCalibration calibration_;
     robot::CenterOfPressure cop_;
     robot::Kinematics kinematics_;
-    gait::WalkingGait gait_;
+    std::unique_ptr<gait::Gait> gait_;
     std::unique_ptr<signal::ButterworthLowPass> filter_;
     double filterCutoff_ = 0;
     std::unique_ptr<gait::Reference> reference_;

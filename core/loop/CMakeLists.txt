@@ -16,4 +16,5 @@ zmp_add_library(zmp_balance
     LoopThread.cpp LoopThread.h
     RecorderSink.h
     BalancePipeline.cpp BalancePipeline.h
+    GaitFile.cpp GaitFile.h
   PUBLIC_LIBS zmp_loop zmp_gait zmp_robot zmp_signal zmp_control zmp_link zmp_session Qt6::Core)

@@ -28,3 +28,6 @@ target_include_directories(tst_tcp_link PRIVATE "${PROJECT_SOURCE_DIR}/tests/uni
 zmp_add_test(tst_svr_cli SOURCES tst_SvrCli.cpp LABEL integration)
 target_compile_definitions(tst_svr_cli PRIVATE ZMPCTL_PATH="$<TARGET_FILE:zmpctl>")
 add_dependencies(tst_svr_cli zmpctl)
+zmp_add_test(tst_zmpctl_gait_file SOURCES tst_ZmpctlGaitFile.cpp LABEL integration TIMEOUT 120)
+target_compile_definitions(tst_zmpctl_gait_file PRIVATE ZMPCTL_PATH="$<TARGET_FILE:zmpctl>")
+add_dependencies(tst_zmpctl_gait_file zmpctl)

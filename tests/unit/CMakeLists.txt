@@ -37,3 +37,4 @@ zmp_add_test(tst_link_in_process SOURCES tst_LinkInProcess.cpp tst_LinkRobotSide
 zmp_add_test(tst_protocol_reliability SOURCES tst_ProtocolReliability.cpp tst_ProtocolNoise.h LABEL unit LIBS zmp_firmware)
 zmp_add_test(tst_protocol_fuzz_corpus SOURCES tst_ProtocolFuzzCorpus.cpp ${PROJECT_SOURCE_DIR}/tests/fuzz/fuzz_decoder.cpp LABEL unit LIBS zmp_link_codec)
 zmp_add_test(tst_link_robot_endpoint SOURCES tst_LinkRobotEndpoint.cpp LABEL unit LIBS zmp_link_codec)
+zmp_add_test(tst_recorded_gait SOURCES tst_RecordedGait.cpp LABEL unit LIBS zmp_gait zmp_robot)
