@@ -9,7 +9,9 @@
 #include "control/Errors.h"
 #include "control/SvrController.h"
 #include "core/Version.h"
+#include "gait/RecordedGait.h"
 #include "loop/BalanceParameters.h"
+#include "loop/GaitFile.h"
 #include "loop/LoopThread.h"
 #include "loop/RecorderSink.h"
 #include "robot/DescriptionLoader.h"
@@ -155,6 +157,10 @@ int runWalk(const QStringList& arguments) {
                       "for normal scheduling (default 20; refused without CAP_SYS_NICE or "
                       "'ulimit -r', then normal).",
                       "n"});
+    parser.addOption({"gait-file",
+                      "Walk the gait cycle of this CSV file (docs/gait.md) instead of the "
+                      "designed gait.",
+                      "file.csv"});
     parser.addOption({"json", "The summary as one JSON object."});
     addParameterOptions(parser, *model);
     if (!parser.parse(renameConstantH(arguments))) {
@@ -176,6 +182,20 @@ int runWalk(const QStringList& arguments) {
         throw IoFailure(e.what());
     } catch (const std::exception& e) {
         throw UsageError(std::string("--robot: ") + e.what());
+    }
+
+    // The gait from file, checked against this walk's step length before anything connects.
+    loop::GaitFile gaitFile;
+    if (parser.isSet("gait-file")) {
+        try {
+            gaitFile = loop::loadGaitFile(parser.value("gait-file"));
+            gait::RecordedGait(robot, gaitFile.cycle)
+                .scaleFor(parameters.value(loop::param::kStepLength));
+        } catch (const gait::GaitFileIoError& e) {
+            throw IoFailure(e.what());
+        } catch (const std::invalid_argument& e) {
+            throw UsageError(std::string("--gait-file: ") + e.what());
+        }
     }
 
     std::shared_ptr<control::SvrController> svr;
@@ -213,6 +233,7 @@ int runWalk(const QStringList& arguments) {
         metadata.values["parameters"] = parameters.toJson();
         metadata.values["target"] = target.describe().toStdString();
         metadata.values["steps"] = std::to_string(steps);
+        metadata.values["gait"] = gaitFile.cycle ? gaitFile.label() : std::string("designed");
         try {
             recorder.open(parser.value("record").toStdString(), metadata);
         } catch (const std::exception& e) {
@@ -233,6 +254,9 @@ int runWalk(const QStringList& arguments) {
         thread.invokeAndWait([&](loop::BalanceLoop& l) {
             l.setSink(sink.get());
             l.setSvr(svr);
+            if (gaitFile.cycle) {
+                l.setGait(gaitFile); // checked above; its event goes into the recording
+            }
         });
         QTimer drain;
         QObject::connect(&drain, &QTimer::timeout, [&] {
@@ -283,6 +307,8 @@ int runWalk(const QStringList& arguments) {
     const QJsonObject summary = report.toJson(QJsonObject{
         {"reference", QString::fromStdString(parameters.choice(loop::param::kReference))},
         {"controller", QString::fromStdString(parameters.choice(loop::param::kController))},
+        {"gait",
+         gaitFile.cycle ? QString::fromStdString(gaitFile.path) : QStringLiteral("designed")},
         {"recorded", recorded ? QJsonValue(recordOk) : QJsonValue()},
         {"loop_scheduling", QString::fromStdString(scheduling)},
     });
