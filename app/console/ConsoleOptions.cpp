@@ -52,8 +52,13 @@ std::optional<ConsoleOptions> parseConsoleOptions(const QStringList& arguments, 
                        "for normal scheduling (default 20; refused without CAP_SYS_NICE or "
                        "'ulimit -r', then normal, as the event log says)."),
         QStringLiteral("n"));
+    const QCommandLineOption watchdog(
+        QStringLiteral("watchdog-ms"),
+        QStringLiteral("Link loss after this long without a valid sensor frame (default: 3 of "
+                       "the robot's periods, 30 ms at 100 Hz)."),
+        QStringLiteral("ms"));
     for (const auto& o : {help, version, simulate, port, baud, tcp, robot, noConnect, noRecord,
-                          recordTo, walk, exitAfterWalk, loopPriority}) {
+                          recordTo, walk, exitAfterWalk, loopPriority, watchdog}) {
         parser.addOption(o);
     }
     if (helpText) {
@@ -95,6 +100,15 @@ std::optional<ConsoleOptions> parseConsoleOptions(const QStringList& arguments, 
         }
     }
     options.exitAfterWalk = parser.isSet(exitAfterWalk);
+    if (parser.isSet(watchdog)) {
+        bool ok = false;
+        options.watchdogMs = parser.value(watchdog).toInt(&ok);
+        if (!ok || options.watchdogMs < 1 || options.watchdogMs > 60000) {
+            *error = QStringLiteral("--watchdog-ms: '%1' is not a time from 1 to 60000 ms")
+                         .arg(parser.value(watchdog));
+            return std::nullopt;
+        }
+    }
     if (parser.isSet(loopPriority)) {
         bool ok = false;
         options.loopPriority = parser.value(loopPriority).toInt(&ok);

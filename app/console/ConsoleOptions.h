@@ -22,6 +22,7 @@ struct ConsoleOptions {
         0; ///< --walk N: once connected, stand and walk N steps (0: wait for the operator)
     bool exitAfterWalk = false; ///< --exit-after-walk: quit when that walk ends, with a summary
     int loopPriority = 20;      ///< --loop-priority: SCHED_FIFO priority of the loop, 0: normal
+    int watchdogMs = 0;         ///< --watchdog-ms: link loss after this silence (0: 3 periods)
 };
 
 /// Parses zmp-console's command line. On a usage error, returns nullopt and sets *error.

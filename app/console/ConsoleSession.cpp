@@ -25,7 +25,10 @@ ConsoleSession::ConsoleSession(const robot::RobotDescription& robot, const Conso
     scheduling_ = thread_->scheduling().description;
     const ConnectionTarget target = options_.target;
     const robot::RobotDescription description = robot_;
-    thread_->setTransport([target, description] { return makeTransport(target, description); });
+    link::LinkSettings linkSettings;
+    linkSettings.watchdogTimeout = std::chrono::milliseconds(options_.watchdogMs); // 0: periods
+    thread_->setTransport([target, description] { return makeTransport(target, description); },
+                          linkSettings);
     loop::LoopSink* sink = sink_.get();
     std::shared_ptr<control::SvrController> svr;
     if (const auto model = defaultSvrModelPath()) {

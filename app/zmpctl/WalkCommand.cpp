@@ -22,6 +22,8 @@
 #include <QJsonObject>
 #include <QTimer>
 
+#include <chrono>
+#include <cmath>
 #include <cstdio>
 
 namespace zmp::cli {
@@ -157,6 +159,10 @@ int runWalk(const QStringList& arguments) {
                       "for normal scheduling (default 20; refused without CAP_SYS_NICE or "
                       "'ulimit -r', then normal).",
                       "n"});
+    parser.addOption({"watchdog-ms",
+                      "Link loss after this long without a valid sensor frame (default: 3 of "
+                      "the robot's periods, 30 ms at 100 Hz).",
+                      "ms"});
     parser.addOption({"gait-file",
                       "Walk the gait cycle of this CSV file (docs/gait.md) instead of the "
                       "designed gait.",
@@ -171,6 +177,11 @@ int runWalk(const QStringList& arguments) {
     const double timeout_s = parser.number("timeout", 300, 1, 86400);
     const double connectTimeout_s = parser.number("connect-timeout", 10, 0.1, 3600);
     const int loopPriority = static_cast<int>(parser.integer("loop-priority", 20, 0, 99));
+    link::LinkSettings linkSettings;
+    if (parser.isSet("watchdog-ms")) {
+        linkSettings.watchdogTimeout = std::chrono::microseconds(
+            std::llround(parser.number("watchdog-ms", 30, 1, 60000) * 1000));
+    }
     const loop::ParameterSet parameters = parametersFrom(parser, model);
 
     robot::RobotDescription robot;
@@ -250,7 +261,7 @@ int runWalk(const QStringList& arguments) {
         loop::LoopThread thread(robot, exchange, 0.01, loopPriority);
         scheduling = thread.scheduling().description;
         loop::BalanceLoop* balance = thread.loop();
-        thread.setTransport([&] { return app::makeTransport(target, robot); });
+        thread.setTransport([&] { return app::makeTransport(target, robot); }, linkSettings);
         thread.invokeAndWait([&](loop::BalanceLoop& l) {
             l.setSink(sink.get());
             l.setSvr(svr);

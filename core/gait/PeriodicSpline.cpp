@@ -14,6 +14,10 @@ namespace {
 std::vector<double> solveCyclic(std::vector<double> a, std::vector<double> b, std::vector<double> c,
                                 const std::vector<double>& r) {
     const std::size_t n = b.size();
+    if (n < 3 || a.size() != n || c.size() != n || r.size() != n) {
+        // The constructor checks this; said here too so that no path indexes an empty vector.
+        throw std::invalid_argument("PeriodicSpline: a cyclic system needs 3 or more equations");
+    }
     const double gamma = -b[0];
     const double alpha = c[n - 1]; // the lower-left corner
     const double beta = a[0];      // the upper-right corner

@@ -6,6 +6,8 @@
 #include <QSerialPortInfo>
 #include <QSignalBlocker>
 
+#include <unistd.h>
+
 namespace zmp::link {
 
 SerialTransport::SerialTransport(SerialSettings settings, QObject* parent)
@@ -75,6 +77,19 @@ void SerialTransport::release() {
 bool SerialTransport::write(std::span<const std::uint8_t> bytes) {
     if (!isOpen()) {
         return false;
+    }
+    // A command goes to the device at once: with nothing of ours still queued in QSerialPort,
+    // one write(2) on its descriptor skips its ring buffer and write notifier on the loop's
+    // latency path (docs/performance.md). Whatever the kernel does not take now, and any
+    // error, goes the usual way, so ordering and error reporting stay QSerialPort's.
+    if (port_.bytesToWrite() == 0) {
+        const ssize_t n = ::write(static_cast<int>(port_.handle()), bytes.data(), bytes.size());
+        if (n == static_cast<ssize_t>(bytes.size())) {
+            return true;
+        }
+        if (n > 0) {
+            bytes = bytes.subspan(static_cast<std::size_t>(n));
+        }
     }
     return writeNow(port_, bytes);
 }
