@@ -90,34 +90,30 @@ std::optional<ConsoleOptions> parseConsoleOptions(const QStringList& arguments, 
         return std::nullopt;
     }
     ConsoleOptions options;
-    if (parser.isSet(walk)) {
+    // A whole number in [min, max] when given; false (with *error naming it) when not one.
+    const auto wholeNumber = [&](const QCommandLineOption& o, int min, int max, const char* what,
+                                 int* value) {
+        if (!parser.isSet(o))
+            return true;
         bool ok = false;
-        options.walkSteps = parser.value(walk).toInt(&ok);
-        if (!ok || options.walkSteps < 1 || options.walkSteps > 10000) {
-            *error = QStringLiteral("--walk: '%1' is not a number of steps from 1 to 10000")
-                         .arg(parser.value(walk));
-            return std::nullopt;
+        const QString text = parser.value(o);
+        const int v = text.toInt(&ok);
+        if (!ok || v < min || v > max) {
+            *error = QStringLiteral("--%1: '%2' is not %3 from %4 to %5")
+                         .arg(o.names().constFirst(), text, QString::fromUtf8(what))
+                         .arg(min)
+                         .arg(max);
+            return false;
         }
+        *value = v;
+        return true;
+    };
+    if (!wholeNumber(walk, 1, 10000, "a number of steps", &options.walkSteps) ||
+        !wholeNumber(watchdog, 1, 60000, "a time in ms", &options.watchdogMs) ||
+        !wholeNumber(loopPriority, 0, 99, "a priority", &options.loopPriority)) {
+        return std::nullopt;
     }
     options.exitAfterWalk = parser.isSet(exitAfterWalk);
-    if (parser.isSet(watchdog)) {
-        bool ok = false;
-        options.watchdogMs = parser.value(watchdog).toInt(&ok);
-        if (!ok || options.watchdogMs < 1 || options.watchdogMs > 60000) {
-            *error = QStringLiteral("--watchdog-ms: '%1' is not a time from 1 to 60000 ms")
-                         .arg(parser.value(watchdog));
-            return std::nullopt;
-        }
-    }
-    if (parser.isSet(loopPriority)) {
-        bool ok = false;
-        options.loopPriority = parser.value(loopPriority).toInt(&ok);
-        if (!ok || options.loopPriority < 0 || options.loopPriority > 99) {
-            *error = QStringLiteral("--loop-priority: '%1' is not a priority from 0 to 99")
-                         .arg(parser.value(loopPriority));
-            return std::nullopt;
-        }
-    }
     options.recordPath = parser.value(recordTo);
     options.showHelp = parser.isSet(help);
     options.showVersion = parser.isSet(version);
