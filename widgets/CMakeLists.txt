@@ -5,6 +5,7 @@ zmp_add_library(zmp_widgets
     Channel.cpp Channel.h
     ChannelSeries.cpp ChannelSeries.h
     EventLog.cpp EventLog.h
+    GaitSelector.cpp GaitSelector.h
     LinkStatusPanel.cpp LinkStatusPanel.h
     WalkControls.cpp WalkControls.h
     LivePlots.cpp LivePlots.h

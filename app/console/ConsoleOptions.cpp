@@ -29,6 +29,11 @@ std::optional<ConsoleOptions> parseConsoleOptions(const QStringList& arguments, 
         QStringLiteral("robot"),
         QStringLiteral("Robot description file (default: the paper's robot)."),
         QStringLiteral("file.json"));
+    const QCommandLineOption gaitFile(
+        QStringLiteral("gait-file"),
+        QStringLiteral("Walk the gait cycle of this CSV file (docs/gait.md) instead of the "
+                       "designed gait; checked against the default step length."),
+        QStringLiteral("file.csv"));
     const QCommandLineOption noConnect(QStringLiteral("no-connect"),
                                        QStringLiteral("Do not connect at start."));
     const QCommandLineOption noRecord(QStringLiteral("no-record"),
@@ -52,8 +57,8 @@ std::optional<ConsoleOptions> parseConsoleOptions(const QStringList& arguments, 
                        "for normal scheduling (default 20; refused without CAP_SYS_NICE or "
                        "'ulimit -r', then normal, as the event log says)."),
         QStringLiteral("n"));
-    for (const auto& o : {help, version, simulate, port, baud, tcp, robot, noConnect, noRecord,
-                          recordTo, walk, exitAfterWalk, loopPriority}) {
+    for (const auto& o : {help, version, simulate, port, baud, tcp, robot, gaitFile, noConnect,
+                          noRecord, recordTo, walk, exitAfterWalk, loopPriority}) {
         parser.addOption(o);
     }
     if (helpText) {
@@ -110,6 +115,7 @@ std::optional<ConsoleOptions> parseConsoleOptions(const QStringList& arguments, 
     options.connectAtStart = !parser.isSet(noConnect);
     options.record = !parser.isSet(noRecord);
     options.robotFile = parser.value(robot);
+    options.gaitFile = parser.value(gaitFile);
     if (parser.isSet(port)) {
         options.target.kind = ConnectionTarget::Kind::Serial;
         options.target.port = parser.value(port);

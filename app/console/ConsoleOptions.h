@@ -16,6 +16,7 @@ struct ConsoleOptions {
     ConnectionTarget target; ///< the simulated robot unless --port or --tcp
     bool connectAtStart = true;
     QString robotFile;  ///< empty: the paper's robot
+    QString gaitFile;   ///< --gait-file: walk this gait cycle (empty: the designed gait)
     bool record = true; ///< every session is recorded unless --no-record
     QString recordPath; ///< --record: this file instead of one in the sessions folder
     int walkSteps =

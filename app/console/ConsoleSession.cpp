@@ -3,6 +3,7 @@
 #include "DefaultSvr.h"
 
 #include "core/Version.h"
+#include "gait/RecordedGait.h"
 #include "loop/BalanceParameters.h"
 
 #include <QDateTime>
@@ -71,6 +72,40 @@ std::pair<link::LinkStatistics, quint64> ConsoleSession::linkStatistics() const 
         });
     }
     return result;
+}
+
+QString ConsoleSession::gaitDescription() const {
+    std::string description;
+    thread_->invokeAndWait(
+        [&description](loop::BalanceLoop& l) { description = l.gaitDescription(); });
+    return QString::fromStdString(description);
+}
+
+loop::GaitFile ConsoleSession::readGaitFile(const QString& path,
+                                            const robot::RobotDescription& robot,
+                                            double stepLength) {
+    loop::GaitFile file = loop::loadGaitFile(path);
+    // As zmpctl walk does: a file that cannot make the step is refused before the loop sees it,
+    // so that the refusal names the file.
+    gait::RecordedGait(robot, file.cycle).scaleFor(stepLength);
+    return file;
+}
+
+void ConsoleSession::chooseGait(const QString& path) {
+    loop::GaitFile file; // no cycle: the designed gait
+    if (!path.isEmpty()) {
+        try {
+            file = readGaitFile(path, robot_, exchange_->latest()->value(loop::param::kStepLength));
+        } catch (const std::exception& e) {
+            emit gaitFileRefused(path, QString::fromUtf8(e.what()));
+            return;
+        }
+    }
+    useGait(file);
+}
+
+void ConsoleSession::useGait(const loop::GaitFile& file) {
+    thread_->invoke([file](loop::BalanceLoop& l) { l.setGait(file); });
 }
 
 void ConsoleSession::startRecording() {

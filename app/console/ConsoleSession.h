@@ -2,6 +2,7 @@
 
 #include "ConsoleOptions.h"
 
+#include "loop/GaitFile.h"
 #include "loop/LoopThread.h"
 #include "loop/RecorderSink.h"
 #include "session/Recorder.h"
@@ -41,6 +42,13 @@ public:
     }
     /// The link's statistics and the samples the GUI ring dropped, now (asks the loop's thread).
     std::pair<link::LinkStatistics, quint64> linkStatistics() const;
+    /// What gait the loop walks now (asks the loop's thread; BalanceLoop::gaitDescription).
+    QString gaitDescription() const;
+    /// Reads a gait file and checks that `robot` can walk it with steps `stepLength` m long.
+    /// Throws gait::GaitFileIoError when the file cannot be read, std::invalid_argument
+    /// (gait::GaitFileError among them) saying why it is refused.
+    static loop::GaitFile readGaitFile(const QString& path, const robot::RobotDescription& robot,
+                                       double stepLength);
     /// Stops the loop, then writes what is queued and closes the recording. False when writing
     /// failed (the message in *error). Idempotent; the destructor does it otherwise.
     bool finish(QString* error = nullptr);
@@ -54,6 +62,18 @@ public slots:
     void emergencyStop();
     void resume();
     void publish(zmp::loop::ParameterSetPtr set);
+    /// Walks the gait cycle of the file at `path` from now on, or the designed gait when `path`
+    /// is empty. A file that readGaitFile() refuses (at the step length last published):
+    /// gaitFileRefused(). Otherwise as useGait().
+    void chooseGait(const QString& path);
+    /// Asks the loop to walk `file`'s cycle (the designed gait when it has none). The loop
+    /// refuses it mid-walk: then its refused("gait", why) and the gait in use stays; taken, its
+    /// gaitChanged() and an event in the recording name the gait.
+    void useGait(const zmp::loop::GaitFile& file);
+
+signals:
+    /// The gait file at `path` was not read or cannot walk the step; the gait in use stays.
+    void gaitFileRefused(const QString& path, const QString& why);
 
 private:
     void drain();

@@ -6,6 +6,7 @@
 #include "loop/LoopStateMachine.h"
 #include "widgets/AboutDialog.h"
 #include "widgets/EventLog.h"
+#include "widgets/GaitSelector.h"
 #include "widgets/LinkStatusPanel.h"
 #include "widgets/LivePlots.h"
 #include "widgets/ParameterPanel.h"
@@ -69,11 +70,13 @@ void MainWindow::createDocks() {
     auto* side = new QWidget(this);
     auto* sideLayout = new QVBoxLayout(side);
     controls_ = new widgets::WalkControls(side);
+    gait_ = new widgets::GaitSelector(side);
     parameters_ = new widgets::ParameterPanel(session_.initialParameters(), side);
     auto* scroll = new QScrollArea(side);
     scroll->setWidget(parameters_);
     scroll->setWidgetResizable(true);
     sideLayout->addWidget(controls_);
+    sideLayout->addWidget(gait_);
     sideLayout->addWidget(scroll, 1);
     auto* sideDock = new QDockWidget(tr("Walk and parameters"), this);
     sideDock->setObjectName("walkDock");
@@ -111,13 +114,11 @@ void MainWindow::connectSession() {
     connect(loop, &loop::BalanceLoop::stateChanged, this,
             [this](session::LoopState, session::LoopState to, const QString& reason) {
                 controls_->setState(to, reason);
+                gait_->setState(to);
                 linkState_->setText(QString::fromLatin1(loop::toString(to)));
             });
     connect(loop, &loop::BalanceLoop::eventOccurred, events_, &widgets::EventLog::addEvent);
-    connect(loop, &loop::BalanceLoop::refused, this,
-            [this](const QString& what, const QString& why) {
-                events_->addText(QStringLiteral("refused"), what + QStringLiteral(": ") + why);
-            });
+    connect(loop, &loop::BalanceLoop::refused, this, &MainWindow::showRefusal);
     connect(loop, &loop::BalanceLoop::statisticsUpdated, link_,
             &widgets::LinkStatusPanel::setStatistics);
     connect(loop, &loop::BalanceLoop::parametersApplied, parameters_,
@@ -134,6 +135,24 @@ void MainWindow::connectSession() {
     connect(loop, &loop::BalanceLoop::walkEnded, this, [this](const QString& how) {
         events_->addText(QStringLiteral("walk"), tr("walk ended: %1").arg(how));
     });
+    connectGait();
+}
+
+void MainWindow::connectGait() {
+    gait_->setGaitInUse(session_.gaitDescription());
+    connect(session_.loop(), &loop::BalanceLoop::gaitChanged, gait_,
+            &widgets::GaitSelector::setGaitInUse);
+    connect(gait_, &widgets::GaitSelector::designedRequested, &session_,
+            [this] { session_.chooseGait({}); });
+    connect(gait_, &widgets::GaitSelector::fileRequested, &session_, &ConsoleSession::chooseGait);
+    connect(
+        &session_, &ConsoleSession::gaitFileRefused, this,
+        [this](const QString&, const QString& why) { showRefusal(QStringLiteral("gait"), why); });
+}
+
+void MainWindow::showRefusal(const QString& what, const QString& why) {
+    events_->addText(QStringLiteral("refused"), what + QStringLiteral(": ") + why);
+    statusBar()->showMessage(tr("Refused: %1: %2").arg(what, why));
 }
 
 void MainWindow::showAbout() {

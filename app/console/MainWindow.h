@@ -6,6 +6,7 @@ class QLabel;
 
 namespace zmp::widgets {
 class EventLog;
+class GaitSelector;
 class LinkStatusPanel;
 class LivePlots;
 class ParameterPanel;
@@ -31,10 +32,14 @@ private:
     void createMenus();
     void createDocks();
     void connectSession();
+    void connectGait();
+    /// A request the loop or the session refused: in the event log and the status bar.
+    void showRefusal(const QString& what, const QString& why);
 
     ConsoleSession& session_;
     widgets::LivePlots* plots_ = nullptr;
     widgets::WalkControls* controls_ = nullptr;
+    widgets::GaitSelector* gait_ = nullptr;
     widgets::ParameterPanel* parameters_ = nullptr;
     widgets::LinkStatusPanel* link_ = nullptr;
     widgets::EventLog* events_ = nullptr;

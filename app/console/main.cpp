@@ -4,6 +4,7 @@
 #include "ScriptedWalk.h"
 
 #include "core/Version.h"
+#include "loop/BalanceParameters.h"
 #include "robot/DescriptionLoader.h"
 
 #include <QApplication>
@@ -49,11 +50,31 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "zmp-console: --robot: %s\n", e.what());
         return 2;
     }
+    // The gait file, read and checked against the default step length before anything is
+    // recorded or connects: malformed or unwalkable is a usage error, unreadable an I/O one.
+    zmp::loop::GaitFile gaitFile;
+    if (!options->gaitFile.isEmpty()) {
+        try {
+            gaitFile = zmp::app::ConsoleSession::readGaitFile(
+                options->gaitFile, robot,
+                zmp::loop::ParameterSet::defaults(zmp::loop::makeBalanceParameterModel())
+                    .value(zmp::loop::param::kStepLength));
+        } catch (const zmp::gait::GaitFileIoError& e) {
+            std::fprintf(stderr, "zmp-console: %s\n", e.what());
+            return 5;
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "zmp-console: --gait-file: %s\n", e.what());
+            return 2;
+        }
+    }
     zmp::app::ConsoleSession session(robot, *options);
     if (!options->recordPath.isEmpty() && session.recordingPath().isEmpty()) {
         std::fprintf(stderr, "zmp-console: --record: cannot record into %s\n",
                      qPrintable(options->recordPath));
         return 5;
+    }
+    if (gaitFile.cycle) {
+        session.useGait(gaitFile); // queued before the connection: walked from the first step
     }
     auto window = std::make_unique<zmp::app::MainWindow>(session);
     std::unique_ptr<zmp::app::ScriptedWalk> scripted;
@@ -79,6 +100,8 @@ int main(int argc, char** argv) {
         {"recording", session.recordingPath()},
         {"loop_scheduling", QString::fromStdString(session.scheduling())},
         {"recorded", recorded ? QJsonValue(recordOk) : QJsonValue()},
+        {"gait",
+         gaitFile.cycle ? QString::fromStdString(gaitFile.path) : QStringLiteral("designed")},
     });
     std::printf("%s\n", QJsonDocument(summary).toJson(QJsonDocument::Compact).constData());
     if (recorded && !recordOk) {

@@ -5,3 +5,8 @@ zmp_add_test(tst_parameter_panel SOURCES tst_ParameterPanel.cpp LABEL gui LIBS z
 zmp_add_test(tst_console_cli SOURCES tst_ConsoleCli.cpp LABEL gui LIBS zmp_session TIMEOUT 120)
 target_compile_definitions(tst_console_cli PRIVATE ZMP_CONSOLE_PATH="$<TARGET_FILE:zmp-console>")
 add_dependencies(tst_console_cli zmp-console)
+zmp_add_test(tst_gait_selector SOURCES tst_GaitSelector.cpp LABEL gui LIBS zmp_widgets)
+zmp_add_test(tst_console_gait SOURCES tst_ConsoleGait.cpp LABEL gui LIBS zmp_console_app TIMEOUT 120)
+foreach(t tst_console_cli tst_console_gait)
+  target_include_directories(${t} PRIVATE "${PROJECT_SOURCE_DIR}/tests/unit")
+endforeach()

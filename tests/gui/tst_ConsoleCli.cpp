@@ -3,7 +3,10 @@
 // summary is checked against the session it recorded (read back with SessionReader).
 #include "session/LoopSample.h"
 #include "session/SessionReader.h"
+#include "tst_GaitFileSamples.h"
 
+#include <QCryptographicHash>
+#include <QFile>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
@@ -83,6 +86,57 @@ private slots:
         QCOMPARE(r.exitCode, 5);
         QVERIFY2(r.err.contains("--record: cannot record into /nonexistent-folder/x.db"),
                  qPrintable(r.err));
+    }
+
+    void aMalformedGaitFileExitsWithTwoNamingItsLine() {
+        QTemporaryDir dir;
+        const QString path = zmp::test::malformedGaitFile(dir);
+        const Run r = console({"--gait-file", path, "--walk", "1", "--exit-after-walk"});
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY2(
+            r.err.contains("--gait-file: " + path + ":3, column 'ankle_left_deg': not a number"),
+            qPrintable(r.err));
+        QVERIFY(r.out.isEmpty()); // no walk, no summary
+    }
+
+    void anUnreadableGaitFileExitsWithFive() {
+        const Run r = console({"--gait-file", "/nonexistent-folder/gait.csv", "--no-connect"});
+        QCOMPARE(r.exitCode, 5);
+        QVERIFY2(r.err.contains("/nonexistent-folder/gait.csv"), qPrintable(r.err));
+    }
+
+    void walksTheGaitFromFileAndRecordsWhichGait() {
+        QTemporaryDir dir;
+        const QString db = dir.filePath("gait.db");
+        const Run r = console({"--gait-file", zmp::test::kGaitSample, "--walk", "1",
+                               "--exit-after-walk", "--record", db},
+                              60000);
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        const QJsonObject summary = QJsonDocument::fromJson(r.out).object();
+        QCOMPARE(summary["ended"].toString(), QStringLiteral("walked"));
+        QCOMPARE(summary["steps_done"].toInt(), 1);
+        QCOMPARE(summary["gait"].toString(), zmp::test::kGaitSample);
+
+        // The recording names the file and its content: the SHA-256 computed here, not by the
+        // console, and the event comes before the walk.
+        QFile sample(zmp::test::kGaitSample);
+        QVERIFY(sample.open(QIODevice::ReadOnly));
+        const QString sha = QString::fromLatin1(
+            QCryptographicHash::hash(sample.readAll(), QCryptographicHash::Sha256).toHex());
+        zmp::session::SessionReader reader(db.toStdString());
+        const auto events = reader.events();
+        const auto named = std::find_if(events.begin(), events.end(), [&](const auto& e) {
+            const QString text = QString::fromStdString(e.text);
+            return text.startsWith(QStringLiteral("gait: recorded, from ") +
+                                   zmp::test::kGaitSample) &&
+                   text.contains(sha);
+        });
+        QVERIFY2(named != events.end(), "no event names the gait file and its SHA-256");
+        const auto walking = std::find_if(events.begin(), events.end(), [](const auto& e) {
+            return QString::fromStdString(e.text).contains(QStringLiteral("-> walking"));
+        });
+        QVERIFY(walking != events.end());
+        QVERIFY(named < walking);
     }
 
     void walksThenReportsWhatItRecorded() {

@@ -1,6 +1,8 @@
 // zmpctl walk --gait-file against the real simulator, as a real process: the sample cycle walks
 // the paper's 0.07 m / 2 s gait for 4 steps; a malformed file exits 2 naming its line and
 // column; a missing one exits 5.
+#include "tst_GaitFileSamples.h"
+
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
@@ -30,7 +32,7 @@ Run zmpctl(const QStringList& arguments) {
     return r;
 }
 
-const QString kSample = QStringLiteral(ZMP_SOURCE_DIR "/resources/gait/human-like-cycle.csv");
+using zmp::test::kGaitSample;
 
 } // namespace
 
@@ -39,25 +41,20 @@ class TestZmpctlGaitFile : public QObject {
 private slots:
     void sampleWalksFourSteps() {
         const Run r = zmpctl({"walk", "--simulate", "--steps", "4", "--step-length", "0.07",
-                              "--swing-time", "2", "--gait-file", kSample, "--json"});
+                              "--swing-time", "2", "--gait-file", kGaitSample, "--json"});
         QVERIFY2(r.exitCode == 0, r.err.constData());
         const QJsonObject summary = QJsonDocument::fromJson(r.out).object();
         QCOMPARE(summary["ended"].toString(), QStringLiteral("walked"));
         QCOMPARE(summary["steps_done"].toInt(), 4);
-        QCOMPARE(summary["gait"].toString(), kSample);
+        QCOMPARE(summary["gait"].toString(), kGaitSample);
     }
 
     void badFileExits2WithLineAndColumn() {
         QTemporaryDir dir;
-        const QString path = dir.filePath("bad.csv");
-        QFile f(path);
-        QVERIFY(f.open(QIODevice::WriteOnly));
-        f.write("t_s,hip_left_deg,knee_left_deg,ankle_left_deg,hip_right_deg,knee_right_deg,"
-                "ankle_right_deg\n0,1,2,3,4,5,6\n0.1,1,2,x,4,5,6\n");
-        f.close();
+        const QString path = zmp::test::malformedGaitFile(dir);
         const Run r = zmpctl({"walk", "--simulate", "--gait-file", path});
         QCOMPARE(r.exitCode, 2);
-        QVERIFY2(r.err.contains("bad.csv:3, column 'ankle_left_deg': not a number"),
+        QVERIFY2(r.err.contains((path + zmp::test::kMalformedGaitMessage).toUtf8()),
                  r.err.constData());
     }
 

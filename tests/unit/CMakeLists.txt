@@ -38,3 +38,4 @@ zmp_add_test(tst_protocol_reliability SOURCES tst_ProtocolReliability.cpp tst_Pr
 zmp_add_test(tst_protocol_fuzz_corpus SOURCES tst_ProtocolFuzzCorpus.cpp ${PROJECT_SOURCE_DIR}/tests/fuzz/fuzz_decoder.cpp LABEL unit LIBS zmp_link_codec)
 zmp_add_test(tst_link_robot_endpoint SOURCES tst_LinkRobotEndpoint.cpp LABEL unit LIBS zmp_link_codec)
 zmp_add_test(tst_recorded_gait SOURCES tst_RecordedGait.cpp LABEL unit LIBS zmp_gait zmp_robot)
+zmp_add_test(tst_balance_pipeline_gait SOURCES tst_BalancePipelineGait.cpp LABEL unit LIBS zmp_balance)
