@@ -225,6 +225,16 @@ GaitTargets RecordedGait::legTargets(double t) {
         Eigen::Vector2d swing = soles[robot::index(support)] + relative;
         swing.x() += (1 - fade) * (fromX - liftOff_.x());
         swing.y() -= (1 - fade) * liftOff_.y() + fade * landing_.y();
+        // No higher than the designed gait's clearance c, softly (c·tanh(h/c): the pattern's
+        // lift where it is low, smooth): a person lifts the foot several centimetres after
+        // toe-off (the knee folds by ~60°) to swing a short pendulum fast; the robot swings
+        // several times slower and needs only the clearance. Followed, that lift folded the
+        // robot's swinging knee to ~1.5 rad with the flat ankle at its limit (toe down 0.6 rad,
+        // the foot raised further for the toe) and the 0.12 m / 2.9 s gait fell
+        // (docs/gait.md). *Our choice*; the paper only says "scaled to our biped".
+        if (clearance_ > 0) {
+            swing.y() = clearance_ * std::tanh(swing.y() / clearance_);
+        }
         // Never lower than the designed gait's swing (a cycloid up to `clearance`): a person's
         // toe clears the ground by a few centimetres, a few millimetres once scaled to the
         // robot's legs, too little for servos that lag their commands.

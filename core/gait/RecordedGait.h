@@ -31,9 +31,9 @@ namespace zmp::gait {
 ///   and the other sole's place relative to it; the support foot stays on its footprint; in
 ///   double support the other one stays on its own; in single support it follows the pattern,
 ///   corrected (a smootherstep) so that it leaves its footprint and lands on the ground exactly,
-///   never below it; the hip's x puts the CoM on the designed path (gait::ComPath): the
-///   person's CoM motion is a fast, dynamic walk's, which the robot, several times slower, must
-///   not keep; the legs by inverse kinematics;
+///   never below it, its height softly limited to the designed gait's clearance; the hip's x puts
+///   the CoM on the designed path (gait::ComPath): the person's CoM motion is a fast, dynamic
+///   walk's, which the robot, several times slower, must not keep; the legs by inverse kinematics;
 /// - from standing and back: g ramps 0 → s over step 0's swing and back to 0 over the closing
 ///   step's (and from one step's s to the next's when B changes), never while both feet are down.
 class RecordedGait : public Gait {

@@ -1,6 +1,6 @@
 // zmpctl walk --gait-file against the real simulator, as a real process: the sample cycle walks
-// the paper's 0.07 m / 2 s gait for 4 steps; a malformed file exits 2 naming its line and
-// column; a missing one exits 5.
+// the paper's 0.07 m / 2 s and 0.12 m / 2.9 s gaits for 4 steps; a malformed file exits 2 naming
+// its line and column; a missing one exits 5.
 #include "tst_GaitFileSamples.h"
 
 #include <QJsonDocument>
@@ -39,9 +39,18 @@ using zmp::test::kGaitSample;
 class TestZmpctlGaitFile : public QObject {
     Q_OBJECT
 private slots:
+    void sampleWalksFourSteps_data() {
+        QTest::addColumn<QString>("stepLength");
+        QTest::addColumn<QString>("swingTime");
+        // The paper's two gaits (Table 1).
+        QTest::newRow("0.07 m, 2 s") << QStringLiteral("0.07") << QStringLiteral("2");
+        QTest::newRow("0.12 m, 2.9 s") << QStringLiteral("0.12") << QStringLiteral("2.9");
+    }
     void sampleWalksFourSteps() {
-        const Run r = zmpctl({"walk", "--simulate", "--steps", "4", "--step-length", "0.07",
-                              "--swing-time", "2", "--gait-file", kGaitSample, "--json"});
+        QFETCH(QString, stepLength);
+        QFETCH(QString, swingTime);
+        const Run r = zmpctl({"walk", "--simulate", "--steps", "4", "--step-length", stepLength,
+                              "--swing-time", swingTime, "--gait-file", kGaitSample, "--json"});
         QVERIFY2(r.exitCode == 0, r.err.constData());
         const QJsonObject summary = QJsonDocument::fromJson(r.out).object();
         QCOMPARE(summary["ended"].toString(), QStringLiteral("walked"));

@@ -1,7 +1,8 @@
 // The gait from file against independent facts: an analytic cycle (pure sines) read back at
 // known phases and times, every kind of malformed file refused with its line and column, the
 // step length by forward kinematics equal to B, the walk starting and ending at the standing
-// posture, and the support foot switching at phase 0 and 0.5.
+// posture, the support foot switching at phase 0 and 0.5, and the swing no higher than the
+// designed gait's clearance.
 #include "gait/GaitCycle.h"
 #include "gait/RecordedGait.h"
 #include "robot/DescriptionLoader.h"
@@ -200,6 +201,48 @@ private slots:
         } catch (const std::invalid_argument& e) {
             QVERIFY2(QString(e.what()).contains("0.3 m step"), e.what());
         }
+    }
+
+    void swingFootNoHigherThanTheClearance() {
+        // The paper's second gait (B 0.12 m, T_s 2.9 s, DSP 20: T_ds = T0 / 10): by forward
+        // kinematics of the targets, the swinging sole's centre never rises above the designed
+        // gait's clearance but to keep a pitched sole's toe or heel above the ground, and that
+        // toe or heel never goes below it. Following the person's lift instead, the sole rose
+        // to 7 cm, pitched 0.6 rad, and the simulated robot fell (docs/gait.md).
+        const auto description = robot::paperRobot();
+        const robot::Kinematics fk(description);
+        const double clearance = gait::WalkingGaitDesign{}.clearance;
+        const double halfFoot = description.link(robot::LinkId::LeftFoot).lengthM / 2;
+        auto cycle = std::make_shared<const gait::GaitCycle>(
+            gait::GaitCycle::read(ZMP_SOURCE_DIR "/resources/gait/human-like-cycle.csv"));
+        gait::RecordedGait walk(description, cycle);
+        const gait::StepPlan plan{2.9 / 9, 2.9, 0.12};
+        walk.start(0.0, plan, 4);
+        double highest = 0;
+        int swinging = 0;
+        for (double t = 0; !walk.finished() && t < 30; t += 0.01) {
+            const auto targets = walk.update(t);
+            const auto& s = walk.state();
+            if (walk.finished() || s.doubleSupport)
+                continue;
+            const robot::RobotPose pose = fk.solve(targets.joints, s.support);
+            const robot::PlanarPose& sole = pose.soles[robot::index(robot::other(s.support))];
+            const double corner = halfFoot * std::abs(std::sin(sole.pitchRad));
+            // Where the legs cannot reach the targets (the swing foot far behind, the leg
+            // stretched: ikReached false) the sole ends up to ~2 mm off them; checked where they
+            // can.
+            QVERIFY2(!targets.ikReached || sole.positionM.y() <= std::max(clearance, corner) + 1e-6,
+                     qPrintable(QString("t %1: %2 m, pitch %3 rad")
+                                    .arg(t)
+                                    .arg(sole.positionM.y())
+                                    .arg(sole.pitchRad)));
+            QVERIFY2(sole.positionM.y() - corner > -1e-6, qPrintable(QString("t %1").arg(t)));
+            highest = std::max(highest, sole.positionM.y());
+            ++swinging;
+        }
+        QVERIFY(walk.finished());
+        QVERIFY(swinging > 4 * 250);
+        QVERIFY(highest > 0.9 * clearance); // it does swing
     }
 
     void startsAndEndsStandingAndSwitchesSupportAtHalfCycles() {
