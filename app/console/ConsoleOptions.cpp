@@ -29,6 +29,11 @@ std::optional<ConsoleOptions> parseConsoleOptions(const QStringList& arguments, 
         QStringLiteral("robot"),
         QStringLiteral("Robot description file (default: the paper's robot)."),
         QStringLiteral("file.json"));
+    const QCommandLineOption gaitFile(
+        QStringLiteral("gait-file"),
+        QStringLiteral("Walk the gait cycle of this CSV file (docs/gait.md) instead of the "
+                       "designed gait; checked against the default step length."),
+        QStringLiteral("file.csv"));
     const QCommandLineOption noConnect(QStringLiteral("no-connect"),
                                        QStringLiteral("Do not connect at start."));
     const QCommandLineOption noRecord(QStringLiteral("no-record"),
@@ -57,8 +62,8 @@ std::optional<ConsoleOptions> parseConsoleOptions(const QStringList& arguments, 
         QStringLiteral("Link loss after this long without a valid sensor frame (default: 3 of "
                        "the robot's periods, 30 ms at 100 Hz)."),
         QStringLiteral("ms"));
-    for (const auto& o : {help, version, simulate, port, baud, tcp, robot, noConnect, noRecord,
-                          recordTo, walk, exitAfterWalk, loopPriority, watchdog}) {
+    for (const auto& o : {help, version, simulate, port, baud, tcp, robot, gaitFile, noConnect,
+                          noRecord, recordTo, walk, exitAfterWalk, loopPriority, watchdog}) {
         parser.addOption(o);
     }
     if (helpText) {
@@ -120,6 +125,7 @@ std::optional<ConsoleOptions> parseConsoleOptions(const QStringList& arguments, 
     options.connectAtStart = !parser.isSet(noConnect);
     options.record = !parser.isSet(noRecord);
     options.robotFile = parser.value(robot);
+    options.gaitFile = parser.value(gaitFile);
     if (parser.isSet(port)) {
         options.target.kind = ConnectionTarget::Kind::Serial;
         options.target.port = parser.value(port);
