@@ -45,6 +45,10 @@ ScriptedWalk::ScriptedWalk(ConsoleSession& session, int steps, bool exitAfterWal
     }
 }
 
+ScriptedWalk::~ScriptedWalk() {
+    session_.setSampleObserver({});
+}
+
 void ScriptedWalk::finish() {
     if (finishing_) {
         return;

@@ -19,6 +19,8 @@ class ScriptedWalk : public QObject {
 public:
     ScriptedWalk(ConsoleSession& session, int steps, bool exitAfterWalk,
                  int connectTimeout_ms = 10000, QObject* parent = nullptr);
+    /// Stops observing the session's samples (the session may outlive it).
+    ~ScriptedWalk() override;
 
     const WalkReport& report() const { return report_; }
 

@@ -1,6 +1,7 @@
 // The console's window on the real built-in simulator (lock-step), offscreen: it opens, shows
 // what it is, and its controls drive the balance loop through connect, stand and emergency stop.
 #include "ConsoleSession.h"
+#include "ScriptedWalk.h"
 #include "MainWindow.h"
 
 #include "core/Version.h"
@@ -73,6 +74,21 @@ private slots:
         QVERIFY(text->text().contains(QStringLiteral("Qwt 6.")));
         dialog->reject();
         QTRY_VERIFY(window.findChild<widgets::AboutDialog*>() == nullptr);
+    }
+
+    // --walk N without --exit-after-walk: the scripted walk may end before the session (the
+    // window closed mid-walk); the session then drains on without it (the asan preset checks
+    // that nothing of it is touched after it is gone).
+    void aScriptedWalkWalksAndMayGoBeforeItsSession() {
+        app::ConsoleSession session(robot::paperRobot(), simulated(false));
+        {
+            app::ScriptedWalk walk(session, 1, false);
+            session.connectLink();
+            QTRY_VERIFY_WITH_TIMEOUT(walk.report().latencySamples() > 20, 20000);
+            QCOMPARE(walk.report().ended(), QStringLiteral("timed out")); // still walking
+        }
+        const auto before = session.history().size();
+        QTRY_VERIFY_WITH_TIMEOUT(session.history().size() > before + 20, 5000);
     }
 
     void controlsDriveTheLoopOnTheSimulator() {
