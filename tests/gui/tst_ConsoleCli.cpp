@@ -5,11 +5,12 @@
 #include "session/SessionReader.h"
 #include "tst_GaitFileSamples.h"
 
+#include "tst_ProgramRun.h"
+
 #include <QCryptographicHash>
 #include <QFile>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QProcess>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -18,28 +19,16 @@
 
 namespace {
 
-struct Run {
-    int exitCode;
-    QByteArray out;
-    QString err;
-};
+using Run = zmp::test::ProgramRun;
 
 Run console(const QStringList& arguments, int timeout_ms = 20000) {
-    QProcess process;
-    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-    env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
+    zmp::test::ProgramOptions options;
+    options.timeout_ms = timeout_ms;
+    options.environment.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
     // Its own data folder, so that no recording lands in the user's sessions.
     QTemporaryDir home;
-    env.insert(QStringLiteral("XDG_DATA_HOME"), home.path());
-    process.setProcessEnvironment(env);
-    process.start(QStringLiteral(ZMP_CONSOLE_PATH), arguments);
-    if (!process.waitForFinished(timeout_ms)) {
-        process.kill();
-        process.waitForFinished();
-        return {-1, {}, QStringLiteral("timed out")};
-    }
-    return {process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -2,
-            process.readAllStandardOutput(), QString::fromUtf8(process.readAllStandardError())};
+    options.environment.insert(QStringLiteral("XDG_DATA_HOME"), home.path());
+    return zmp::test::runProgram(QStringLiteral(ZMP_CONSOLE_PATH), arguments, options);
 }
 
 // The nearest-rank percentile, written here independently of the console's report.

@@ -32,3 +32,7 @@ zmp_add_test(tst_zmpctl_gait_file SOURCES tst_ZmpctlGaitFile.cpp LABEL integrati
 target_compile_definitions(tst_zmpctl_gait_file PRIVATE ZMPCTL_PATH="$<TARGET_FILE:zmpctl>")
 add_dependencies(tst_zmpctl_gait_file zmpctl)
 target_include_directories(tst_zmpctl_gait_file PRIVATE "${PROJECT_SOURCE_DIR}/tests/unit")
+# The shared program runner (tests/unit/tst_ProgramRun.h).
+foreach(t tst_zmpctl_cli tst_zmpctl_filter_cop tst_session_recorder_cli tst_svr_cli)
+  target_include_directories(${t} PRIVATE "${PROJECT_SOURCE_DIR}/tests/unit")
+endforeach()

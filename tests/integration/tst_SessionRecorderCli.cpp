@@ -2,7 +2,8 @@
 // the figures against analytic values, the CSV's shape, and the exit codes for bad files.
 #include "session/SessionWriter.h"
 
-#include <QProcess>
+#include "tst_ProgramRun.h"
+
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -64,22 +65,11 @@ void writeWalk(const QString& path, const std::map<std::string, std::string>& va
 
 constexpr int kSampleRows = kStanding + 4 * kPerStep + 1;
 
-struct Run {
-    int code = -1;
-    QByteArray out;
-    QString err;
-};
+using Run = zmp::test::ProgramRun;
 
 Run zmpctlSession(const QStringList& arguments) {
-    QProcess p;
-    p.start(QStringLiteral(ZMPCTL_PATH), QStringList{QStringLiteral("session")} + arguments);
-    Run r;
-    if (p.waitForFinished(20000) && p.exitStatus() == QProcess::NormalExit) {
-        r.code = p.exitCode();
-    }
-    r.out = p.readAllStandardOutput();
-    r.err = QString::fromUtf8(p.readAllStandardError());
-    return r;
+    return zmp::test::runProgram(QStringLiteral(ZMPCTL_PATH),
+                                 QStringList{QStringLiteral("session")} + arguments);
 }
 
 QJsonObject json(const Run& r) {
@@ -93,7 +83,8 @@ bool near(double a, double b) {
 #define QVERIFY_EXIT(run, expectedCode, text)                                                      \
     do {                                                                                           \
         const Run r_ = (run);                                                                      \
-        QVERIFY2(r_.code == (expectedCode), qPrintable(QString::number(r_.code) + ": " + r_.err)); \
+        QVERIFY2(r_.exitCode == (expectedCode),                                                    \
+                 qPrintable(QString::number(r_.exitCode) + ": " + r_.err));                        \
         QVERIFY2(r_.err.contains(QStringLiteral(text)), qPrintable(r_.err));                       \
     } while (false)
 
@@ -114,7 +105,7 @@ private slots:
 
     void metricsMatchTheAnalyticIndexes() {
         const Run r = zmpctlSession({"metrics", walk_, "--json"});
-        QCOMPARE(r.code, 0);
+        QCOMPARE(r.exitCode, 0);
         const QJsonObject o = json(r);
         const QJsonArray steps = o.value("per_step").toArray();
         QCOMPARE(steps.size(), 4);
@@ -136,7 +127,7 @@ private slots:
 
     void metricsTableHasAHeaderAStepARowAndTheWalk() {
         const Run r = zmpctlSession({"metrics", walk_});
-        QCOMPARE(r.code, 0);
+        QCOMPARE(r.exitCode, 0);
         const QList<QByteArray> lines = r.out.trimmed().split('\n');
         QCOMPARE(lines.size(), 6);
         QCOMPARE(lines[0], QByteArray("step,samples,xn_rms,nm_rms_deg"));
@@ -168,7 +159,7 @@ private slots:
 
     void infoCountsTheSession() {
         const Run r = zmpctlSession({"info", walk_, "--json"});
-        QCOMPARE(r.code, 0);
+        QCOMPARE(r.exitCode, 0);
         const QJsonObject o = json(r);
         QCOMPARE(o.value("samples").toInt(), kSampleRows);
         QCOMPARE(o.value("events").toInt(), kEvents);
@@ -178,26 +169,26 @@ private slots:
         QVERIFY(near(o.value("duration_s").toDouble(), (kSampleRows - 1) * 0.01));
         QVERIFY(o.value("metadata").toObject().contains("end_time_utc"));
         const Run text = zmpctlSession({"info", walk_});
-        QCOMPARE(text.code, 0);
+        QCOMPARE(text.exitCode, 0);
         QVERIFY(text.out.contains("robot_id           sim-1"));
     }
 
     void exportWritesARowASample() {
         const Run r = zmpctlSession({"export", walk_});
-        QCOMPARE(r.code, 0);
+        QCOMPARE(r.exitCode, 0);
         const QList<QByteArray> lines = r.out.trimmed().split('\n');
         QCOMPARE(lines.size(), kSampleRows + 1);
         QVERIFY(lines[0].startsWith("t_s,period,"));
         QVERIFY(lines[0].contains(",theta_torso_deg,"));
         const QString out = path("export.csv");
-        QCOMPARE(zmpctlSession({"export", walk_, "--output", out}).code, 0);
+        QCOMPARE(zmpctlSession({"export", walk_, "--output", out}).exitCode, 0);
         QFile f(out);
         QVERIFY(f.open(QIODevice::ReadOnly));
         QCOMPARE(f.readAll(), r.out);
         const Run range = zmpctlSession({"export", walk_, "--from", "0.1", "--to", "0.195"});
         QCOMPARE(range.out.trimmed().split('\n').size(), 1 + 10); // periods 10..19
         const Run events = zmpctlSession({"export", walk_, "--events"});
-        QCOMPARE(events.code, 0);
+        QCOMPARE(events.exitCode, 0);
         QCOMPARE(events.out.trimmed().split('\n').size(), 1 + kEvents);
         QVERIFY(events.out.startsWith("t_s,time_ns,period,kind,text\n"));
     }
@@ -234,7 +225,7 @@ private slots:
         QVERIFY_EXIT(zmpctlSession({"export", walk_, "--from", "3", "--to", "1"}), 2, "--from");
         QVERIFY_EXIT(zmpctlSession({"export", walk_, "--events", "--to", "1"}), 2, "--events");
         const Run help = zmpctlSession({"metrics", "--help"});
-        QCOMPARE(help.code, 0);
+        QCOMPARE(help.exitCode, 0);
         QVERIFY(help.out.contains("sensor-x"));
     }
 };

@@ -1,11 +1,12 @@
 // zmpctl svr against the teacher's analytic law and against libsvm's own tools run as real
 // processes (svm-train, svm-scale, svm-predict from libsvm-tools): training, prediction,
 // scaling files, info, and the exit codes of bad input.
+#include "tst_ProgramRun.h"
+
 #include <QCryptographicHash>
 #include <QDir>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QProcess>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -15,28 +16,13 @@
 
 namespace {
 
-struct Run {
-    int exitCode;
-    QString out;
-    QString err;
-};
+using Run = zmp::test::ProgramTextRun;
 
 Run run(const QString& program, const QStringList& arguments, const QByteArray& input = {}) {
-    QProcess process;
-    process.start(program, arguments);
-    if (!process.waitForStarted(10000)) {
-        return {-3, {}, QStringLiteral("cannot start %1").arg(program)};
-    }
-    process.write(input);
-    process.closeWriteChannel();
-    if (!process.waitForFinished(30000)) {
-        process.kill();
-        process.waitForFinished();
-        return {-1, {}, QStringLiteral("timed out")};
-    }
-    return {process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -2,
-            QString::fromUtf8(process.readAllStandardOutput()),
-            QString::fromUtf8(process.readAllStandardError())};
+    zmp::test::ProgramOptions options;
+    options.input = input;
+    options.timeout_ms = 30000;
+    return zmp::test::asText(zmp::test::runProgram(program, arguments, options));
 }
 
 Run zmpctl(const QStringList& arguments, const QByteArray& input = {}) {

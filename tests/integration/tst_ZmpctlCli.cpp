@@ -1,27 +1,16 @@
 // zmpctl's contract with scripts: its version, its help, and its exit codes on usage errors.
 #include "core/Version.h"
 
-#include <QProcess>
+#include "tst_ProgramRun.h"
+
 #include <QtTest>
 
 namespace {
 
-struct Run {
-    int exitCode;
-    QString out;
-    QString err;
-};
+using Run = zmp::test::ProgramTextRun;
 
 Run zmpctl(const QStringList& arguments) {
-    QProcess process;
-    process.start(QStringLiteral(ZMPCTL_PATH), arguments);
-    if (!process.waitForFinished(20000)) {
-        process.kill();
-        return {-1, {}, QStringLiteral("timed out")};
-    }
-    return {process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -2,
-            QString::fromUtf8(process.readAllStandardOutput()),
-            QString::fromUtf8(process.readAllStandardError())};
+    return zmp::test::asText(zmp::test::runProgram(QStringLiteral(ZMPCTL_PATH), arguments));
 }
 
 } // namespace

@@ -1,7 +1,8 @@
 // zmpctl filter and zmpctl cop as scripts use them: CSV through standard input and output, the
 // results checked against the analytic filter gain and against statics, bad input refused with
 // exit code 2 and a file that cannot be read with 5.
-#include <QProcess>
+#include "tst_ProgramRun.h"
+
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -10,27 +11,11 @@
 
 namespace {
 
-struct Run {
-    int exitCode;
-    QString out;
-    QString err;
-};
+using Run = zmp::test::ProgramTextRun;
 
 Run zmpctl(const QStringList& arguments, const QByteArray& input) {
-    QProcess process;
-    process.start(QStringLiteral(ZMPCTL_PATH), arguments);
-    if (!process.waitForStarted(20000)) {
-        return {-1, {}, QStringLiteral("did not start")};
-    }
-    process.write(input);
-    process.closeWriteChannel();
-    if (!process.waitForFinished(20000)) {
-        process.kill();
-        return {-1, {}, QStringLiteral("timed out")};
-    }
-    return {process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -2,
-            QString::fromUtf8(process.readAllStandardOutput()),
-            QString::fromUtf8(process.readAllStandardError())};
+    return zmp::test::asText(
+        zmp::test::runProgram(QStringLiteral(ZMPCTL_PATH), arguments, {input}));
 }
 
 /// The rows of a CSV output, each split into cells; the header first.

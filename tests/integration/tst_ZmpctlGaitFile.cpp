@@ -3,33 +3,21 @@
 // its line and column; a missing one exits 5.
 #include "tst_GaitFileSamples.h"
 
+#include "tst_ProgramRun.h"
+
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QProcess>
 #include <QTemporaryDir>
 #include <QtTest>
 
 namespace {
 
-struct Run {
-    int exitCode = -1;
-    QByteArray out;
-    QByteArray err;
-};
+using Run = zmp::test::ProgramRun;
 
 Run zmpctl(const QStringList& arguments) {
-    QProcess p;
-    p.start(QStringLiteral(ZMPCTL_PATH), arguments);
-    Run r;
-    if (!p.waitForFinished(120000)) {
-        p.kill();
-        p.waitForFinished();
-        return r;
-    }
-    r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
-    r.out = p.readAllStandardOutput();
-    r.err = p.readAllStandardError();
-    return r;
+    zmp::test::ProgramOptions options;
+    options.timeout_ms = 120000;
+    return zmp::test::runProgram(QStringLiteral(ZMPCTL_PATH), arguments, options);
 }
 
 using zmp::test::kGaitSample;
@@ -51,7 +39,7 @@ private slots:
         QFETCH(QString, swingTime);
         const Run r = zmpctl({"walk", "--simulate", "--steps", "4", "--step-length", stepLength,
                               "--swing-time", swingTime, "--gait-file", kGaitSample, "--json"});
-        QVERIFY2(r.exitCode == 0, r.err.constData());
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
         const QJsonObject summary = QJsonDocument::fromJson(r.out).object();
         QCOMPARE(summary["ended"].toString(), QStringLiteral("walked"));
         QCOMPARE(summary["steps_done"].toInt(), 4);
@@ -63,8 +51,7 @@ private slots:
         const QString path = zmp::test::malformedGaitFile(dir);
         const Run r = zmpctl({"walk", "--simulate", "--gait-file", path});
         QCOMPARE(r.exitCode, 2);
-        QVERIFY2(r.err.contains((path + zmp::test::kMalformedGaitMessage).toUtf8()),
-                 r.err.constData());
+        QVERIFY2(r.err.contains(path + zmp::test::kMalformedGaitMessage), qPrintable(r.err));
     }
 
     void missingFileExits5() {

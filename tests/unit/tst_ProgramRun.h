@@ -1,0 +1,57 @@
+#pragma once
+// Running one of the project's programs from a test, as a script would: its arguments, what it
+// reads on standard input, its exit code and what it printed (the tests' one way to do this).
+
+#include <QByteArray>
+#include <QProcess>
+#include <QString>
+#include <QStringList>
+
+namespace zmp::test {
+
+/// What a program did. exitCode: its exit code, or -1 timed out (killed), -2 crashed, -3 did
+/// not start (err says which).
+struct ProgramRun {
+    int exitCode = -1;
+    QByteArray out;
+    QString err;
+    QString outText() const { return QString::fromUtf8(out); }
+};
+
+/// The same, its output as text.
+struct ProgramTextRun {
+    int exitCode = -1;
+    QString out;
+    QString err;
+};
+
+inline ProgramTextRun asText(const ProgramRun& r) {
+    return {r.exitCode, r.outText(), r.err};
+}
+
+struct ProgramOptions {
+    QByteArray input;       ///< written to its standard input, which is then closed
+    int timeout_ms = 20000; ///< killed after this long
+    QProcessEnvironment environment = QProcessEnvironment::systemEnvironment();
+};
+
+inline ProgramRun runProgram(const QString& program, const QStringList& arguments,
+                             const ProgramOptions& options = {}) {
+    QProcess process;
+    process.setProcessEnvironment(options.environment);
+    process.start(program, arguments);
+    if (!process.waitForStarted(options.timeout_ms)) {
+        return {-3, {}, QStringLiteral("cannot start %1").arg(program)};
+    }
+    process.write(options.input);
+    process.closeWriteChannel();
+    if (!process.waitForFinished(options.timeout_ms)) {
+        process.kill();
+        process.waitForFinished();
+        return {-1, {}, QStringLiteral("timed out")};
+    }
+    return {process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -2,
+            process.readAllStandardOutput(), QString::fromUtf8(process.readAllStandardError())};
+}
+
+} // namespace zmp::test
