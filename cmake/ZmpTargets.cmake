@@ -34,6 +34,8 @@ function(zmp_add_test name)
   endif()
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE Qt6::Test ${ARG_LIBS})
+  # Shared test helpers (program runner, oracles, robot sides) live in tests/support.
+  target_include_directories(${name} PRIVATE "${PROJECT_SOURCE_DIR}/tests/support")
   target_compile_definitions(${name} PRIVATE
     ZMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ZMP_BINARY_DIR="${PROJECT_BINARY_DIR}")
   zmp_warnings(${name})

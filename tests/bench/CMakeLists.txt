@@ -5,7 +5,6 @@ zmp_add_benchmark(bench_recorder SOURCES bench_recorder.cpp LIBS zmp_session Qt6
 zmp_add_benchmark(bench_sim SOURCES bench_sim.cpp LIBS zmp_sim)
 zmp_add_benchmark(bench_decoder SOURCES bench_decoder.cpp LIBS zmp_link_codec)
 if(TARGET bench_decoder)
-  target_include_directories(bench_decoder PRIVATE "${PROJECT_SOURCE_DIR}/tests/unit")
-endif()
+  endif()
 zmp_add_benchmark(bench_svr SOURCES bench_svr.cpp LIBS zmp_control LibSVM::LibSVM Eigen3::Eigen)
 zmp_add_benchmark(bench_pipeline SOURCES bench_pipeline.cpp LIBS zmp_balance)

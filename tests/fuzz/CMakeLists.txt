@@ -1,6 +1,6 @@
 # The decoder's libFuzzer target: a project of its own, configured by scripts/fuzz with clang.
 # Under another compiler it is skipped (libFuzzer is clang's); the main build replays the seed
-# corpus through the same entry point (tests/unit/tst_ProtocolFuzzCorpus.cpp).
+# corpus through the same entry point (tests/unit/link/tst_ProtocolFuzzCorpus.cpp).
 cmake_minimum_required(VERSION 3.25)
 project(ZmpFuzz LANGUAGES C CXX)
 

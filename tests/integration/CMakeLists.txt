@@ -1,38 +1,31 @@
 # Integration tests: real executables, real pseudo-terminals, the real simulator.
-zmp_add_test(tst_zmpctl_cli SOURCES tst_ZmpctlCli.cpp LABEL integration LIBS zmp_version)
+zmp_add_test(tst_zmpctl_cli SOURCES zmpctl/tst_ZmpctlCli.cpp LABEL integration LIBS zmp_version)
 target_compile_definitions(tst_zmpctl_cli PRIVATE ZMPCTL_PATH="$<TARGET_FILE:zmpctl>")
 add_dependencies(tst_zmpctl_cli zmpctl)
-zmp_add_test(tst_zmpctl_reference SOURCES tst_ZmpctlReference.cpp LABEL integration)
+zmp_add_test(tst_zmpctl_reference SOURCES zmpctl/tst_ZmpctlReference.cpp LABEL integration)
 target_compile_definitions(tst_zmpctl_reference PRIVATE ZMPCTL_PATH="$<TARGET_FILE:zmpctl>")
 add_dependencies(tst_zmpctl_reference zmpctl)
-zmp_add_test(tst_zmpctl_filter_cop SOURCES tst_ZmpctlFilterCop.cpp LABEL integration)
+zmp_add_test(tst_zmpctl_filter_cop SOURCES zmpctl/tst_ZmpctlFilterCop.cpp LABEL integration)
 target_compile_definitions(tst_zmpctl_filter_cop PRIVATE ZMPCTL_PATH="$<TARGET_FILE:zmpctl>")
 add_dependencies(tst_zmpctl_filter_cop zmpctl)
-zmp_add_test(tst_session_recorder SOURCES tst_SessionRecorder.cpp LABEL integration
+zmp_add_test(tst_session_recorder SOURCES session/tst_SessionRecorder.cpp LABEL integration
   LIBS zmp_session SQLite::SQLite3)
-zmp_add_test(tst_session_recorder_cli SOURCES tst_SessionRecorderCli.cpp LABEL integration
+zmp_add_test(tst_session_recorder_cli SOURCES zmpctl/tst_SessionRecorderCli.cpp LABEL integration
   LIBS zmp_session SQLite::SQLite3)
 target_compile_definitions(tst_session_recorder_cli PRIVATE ZMPCTL_PATH="$<TARGET_FILE:zmpctl>")
 add_dependencies(tst_session_recorder_cli zmpctl)
-zmp_add_test(tst_sim_robot_process SOURCES tst_SimRobotProcess.cpp LABEL integration
+zmp_add_test(tst_sim_robot_process SOURCES sim/tst_SimRobotProcess.cpp LABEL integration
   LIBS zmp_robot zmp_link_codec mujoco::mujoco Qt6::SerialPort Qt6::Network)
 target_compile_definitions(tst_sim_robot_process PRIVATE
   ZMP_ROBOT_SIM_PATH="$<TARGET_FILE:zmp-robot-sim>")
 add_dependencies(tst_sim_robot_process zmp-robot-sim)
-zmp_add_test(tst_balance_loop_sim SOURCES tst_BalanceLoopSim.cpp LABEL integration
+zmp_add_test(tst_balance_loop_sim SOURCES loop/tst_BalanceLoopSim.cpp LABEL integration
   LIBS zmp_balance zmp_sim_transport TIMEOUT 180)
-zmp_add_test(tst_pty_link SOURCES tst_PtyLink.cpp LABEL integration LIBS zmp_link TIMEOUT 120)
-target_include_directories(tst_pty_link PRIVATE "${PROJECT_SOURCE_DIR}/tests/unit")
-zmp_add_test(tst_tcp_link SOURCES tst_TcpLink.cpp LABEL integration LIBS zmp_link)
-target_include_directories(tst_tcp_link PRIVATE "${PROJECT_SOURCE_DIR}/tests/unit")
-zmp_add_test(tst_svr_cli SOURCES tst_SvrCli.cpp LABEL integration)
+zmp_add_test(tst_pty_link SOURCES link/tst_PtyLink.cpp LABEL integration LIBS zmp_link TIMEOUT 120)
+zmp_add_test(tst_tcp_link SOURCES link/tst_TcpLink.cpp LABEL integration LIBS zmp_link)
+zmp_add_test(tst_svr_cli SOURCES zmpctl/tst_SvrCli.cpp LABEL integration)
 target_compile_definitions(tst_svr_cli PRIVATE ZMPCTL_PATH="$<TARGET_FILE:zmpctl>")
 add_dependencies(tst_svr_cli zmpctl)
-zmp_add_test(tst_zmpctl_gait_file SOURCES tst_ZmpctlGaitFile.cpp LABEL integration TIMEOUT 120)
+zmp_add_test(tst_zmpctl_gait_file SOURCES zmpctl/tst_ZmpctlGaitFile.cpp LABEL integration TIMEOUT 120)
 target_compile_definitions(tst_zmpctl_gait_file PRIVATE ZMPCTL_PATH="$<TARGET_FILE:zmpctl>")
 add_dependencies(tst_zmpctl_gait_file zmpctl)
-target_include_directories(tst_zmpctl_gait_file PRIVATE "${PROJECT_SOURCE_DIR}/tests/unit")
-# The shared program runner (tests/unit/tst_ProgramRun.h).
-foreach(t tst_zmpctl_cli tst_zmpctl_filter_cop tst_session_recorder_cli tst_svr_cli)
-  target_include_directories(${t} PRIVATE "${PROJECT_SOURCE_DIR}/tests/unit")
-endforeach()
