@@ -8,6 +8,7 @@ zmp_add_library(zmp_link_codec
     WireConversion.h WireConversion.cpp
     Encoder.h Encoder.cpp
     Decoder.h Decoder.cpp
+    PlausibilityWindow.h PlausibilityWindow.cpp
     RobotEndpoint.h RobotEndpoint.cpp
   PUBLIC_LIBS zmp_firmware)
 
@@ -21,11 +22,11 @@ zmp_add_library(zmp_link
     SerialSettings.h
     LowLatency.h LowLatency.cpp
     SerialTransport.h SerialTransport.cpp
-    SerialPortDiscovery.h SerialPortDiscovery.cpp
     TcpTransport.h TcpTransport.cpp
     InProcessTransport.h InProcessTransport.cpp
     RobotClock.h RobotClock.cpp
     LinkStatistics.h LinkStatistics.cpp
+    LinkStatisticsJson.h LinkStatisticsJson.cpp
     LinkSettings.h
     Link.h Link.cpp
   PUBLIC_LIBS zmp_link_codec Qt6::Core Qt6::Network Qt6::SerialPort)

@@ -27,7 +27,7 @@ public:
     explicit Encoder(std::uint16_t firstSeq = 0);
 
     /// Throws std::invalid_argument when the wire cannot carry the message (an angle that is
-    /// not finite or beyond +-3.2767 rad); the sequence then does not advance.
+    /// not finite or beyond +-kMaxWireAngleRad); the sequence then does not advance.
     EncodedFrame encode(const Message& message);
 
     /// After a reconnection: the next frame gets a lead-in delimiter again; numbering goes on.

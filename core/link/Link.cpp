@@ -60,6 +60,7 @@ void Link::close() {
     helloTimer_.stop();
     heartbeatTimer_.stop();
     transport_->close();
+    window_.clear();
     setState(State::Closed, tr("closed by hand"));
 }
 
@@ -71,7 +72,9 @@ std::chrono::microseconds Link::watchdogTimeout() const {
 }
 
 LinkStatistics Link::statistics() const {
-    return tracker_.snapshot(decoder_.stats(), monotonicNs());
+    LinkStatistics s = tracker_.snapshot(decoder_.stats(), monotonicNs());
+    s.implausible = window_.stats();
+    return s;
 }
 
 std::optional<std::uint16_t> Link::send(const Message& message) {
@@ -104,6 +107,7 @@ void Link::onOpened() {
     // Whatever was half-received before belongs to the old connection.
     decoder_.resynchronise();
     encoder_.restart();
+    window_.clear(); // the robot's next HELLO anchors it again
     if (everOpened_) {
         tracker_.reconnected();
     }
@@ -187,6 +191,18 @@ void Link::onBytes(const QByteArray& bytes, qint64 arrivalNs) {
 }
 
 void Link::handle(const Frame& frame, qint64 arrivalNs) {
+    // Once a robot is accepted, a frame that cannot follow its last one is dropped here,
+    // before anything (the watchdog, the hold, the loop, the gait clock) sees it. A HELLO is
+    // the protocol's own re-base and goes to the handshake's rules.
+    if (!std::holds_alternative<Hello>(frame.message)) {
+        const auto* sensor = std::get_if<SensorFrame>(&frame.message);
+        const auto rejection = window_.check(
+            frame.seq, sensor ? std::optional<std::uint32_t>(sensor->robotTimeUs) : std::nullopt);
+        if (rejection) {
+            emit frameRejected(frame, *rejection, arrivalNs);
+            return;
+        }
+    }
     emit frameReceived(frame, arrivalNs);
     std::visit(Overloaded{
                    [&](const Hello& h) { handleHello(h, frame.seq); },
@@ -220,7 +236,8 @@ void Link::handleHello(const Hello& hello, std::uint16_t seq) {
                       .arg(kJointCount);
         report = {ErrorCode::CountMismatch,
                   static_cast<std::uint8_t>(hello.sensorCount != kSensorCount ? 0 : 1), seq,
-                  "expected 8 sensors, 7 joints"};
+                  "expected " + std::to_string(kSensorCount) + " sensors, " +
+                      std::to_string(kJointCount) + " joints"};
     } else if (settings_.expectedRobotId != 0 && hello.robotId != settings_.expectedRobotId) {
         refusal = tr("robot %1 answered; expected robot %2")
                       .arg(hello.robotId)
@@ -228,6 +245,7 @@ void Link::handleHello(const Hello& hello, std::uint16_t seq) {
         report = {ErrorCode::Other, 0, seq, "not the robot expected"};
     }
     if (!refusal.isEmpty()) {
+        window_.clear();
         send(report);
         helloTimer_.stop(); // asking again will not change its answer
         emit robotRefused(refusal);
@@ -239,6 +257,7 @@ void Link::handleHello(const Hello& hello, std::uint16_t seq) {
     if (hello.periodUs > 0) {
         period_ = std::chrono::microseconds(hello.periodUs);
     }
+    window_.anchor(seq, period_);
     helloTimer_.stop();
     setState(State::Established, tr("robot %1 answered").arg(hello.robotId));
     watchdog_.stop();

@@ -10,6 +10,7 @@
 #include "link/Encoder.h"
 #include "link/LinkSettings.h"
 #include "link/LinkStatistics.h"
+#include "link/PlausibilityWindow.h"
 #include "link/RobotClock.h"
 #include "link/Transport.h"
 
@@ -53,7 +54,7 @@ public:
 
     /// Encodes and writes at once; the sequence number the frame carries, or nothing when the
     /// transport is not open or refused it. Throws std::invalid_argument for what the wire
-    /// cannot carry (an angle beyond +-3.2767 rad).
+    /// cannot carry (an angle beyond +-kMaxWireAngleRad).
     std::optional<std::uint16_t> send(const Message& message);
 
     /// Sends HOLD ENGAGE, again with each sensor frame until the robot reports the hold.
@@ -74,6 +75,10 @@ signals:
     void sensorFrameReceived(const zmp::link::ReceivedSensorFrame& frame);
     /// Every valid message, sensor frames included, with its arrival time.
     void frameReceived(const zmp::link::Frame& frame, qint64 arrivalNs);
+    /// A CRC-valid frame that cannot be the robot's (the plausibility window): counted in the
+    /// statistics and not acted on; for the event log and the recording.
+    void frameRejected(const zmp::link::Frame& frame, zmp::link::Rejection reason,
+                       qint64 arrivalNs);
     void errorReported(const zmp::link::ErrorReport& error);
     /// The robot's HELLO was refused (version, counts, identity); the link does not command.
     void robotRefused(const QString& reason);
@@ -103,6 +108,7 @@ private:
     Encoder encoder_;
     Decoder decoder_;
     RobotClock robotClock_;
+    PlausibilityWindow window_;
     LinkStatisticsTracker tracker_;
     State state_ = State::Closed;
     std::optional<Hello> robot_;

@@ -3,6 +3,7 @@
 // sent, how old the last sensor frame is, the round trip and the arrival jitter.
 
 #include "link/Decoder.h"
+#include "link/PlausibilityWindow.h"
 
 #include <cstdint>
 #include <optional>
@@ -11,7 +12,9 @@ namespace zmp::link {
 
 /// A snapshot; times in seconds.
 struct LinkStatistics {
-    DecoderStats received;        ///< robot -> console: bytes, frames, CRC failures, gaps ...
+    DecoderStats received; ///< robot -> console: bytes, frames, CRC failures, gaps ...
+    /// CRC-valid frames that could not be the robot's, by reason (the plausibility window).
+    PlausibilityStats implausible;
     std::uint64_t framesSent = 0; ///< console -> robot
     std::uint64_t bytesSent = 0;
     std::uint64_t sendFailures = 0; ///< frames the transport refused (not open, device error)

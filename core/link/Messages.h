@@ -3,10 +3,13 @@
 // (radians), typed enumerations, optional fields as std::optional. The wire form is the C99
 // codec's (firmware/include/zmp_wire.h); WireConversion maps between the two.
 
+#include "robot/Topology.h"
+
 #include <zmp_wire.h>
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -17,6 +20,10 @@ namespace zmp::link {
 inline constexpr int kSensorCount =
     ZMP_SENSOR_COUNT; ///< left foot sensors 0..3, then right foot 0..3
 inline constexpr int kJointCount = ZMP_JOINT_COUNT;
+// The wire's counts (the C codec's) are the robot's shape (robot/Topology.h): one robot, so
+// link::JointAngles and robot::JointAngles are one type.
+static_assert(ZMP_SENSOR_COUNT == robot::kSensorCount, "the wire carries every force sensor");
+static_assert(ZMP_JOINT_COUNT == robot::kJointCount, "the wire carries every joint");
 
 /// The joint order the protocol fixes.
 enum class Joint : int {
@@ -36,8 +43,11 @@ inline constexpr std::array<std::string_view, kJointCount> kJointNames{
 using JointAngles = std::array<double, kJointCount>;       ///< rad, in Joint order
 using RawForces = std::array<std::uint16_t, kSensorCount>; ///< ADC counts
 
-/// Largest angle the wire carries: int16 in units of 1e-4 rad.
-inline constexpr double kMaxWireAngleRad = 3.2767;
+/// Largest angle the wire carries, in wire units and in radians: int16 in units of
+/// 1 / ZMP_ANGLE_UNITS_PER_RAD rad, symmetric (-32768 is never sent).
+inline constexpr int kMaxWireAngleUnits = std::numeric_limits<std::int16_t>::max();
+inline constexpr double kMaxWireAngleRad =
+    static_cast<double>(kMaxWireAngleUnits) / ZMP_ANGLE_UNITS_PER_RAD;
 
 enum class Role : std::uint8_t { Console = ZMP_ROLE_CONSOLE, Robot = ZMP_ROLE_ROBOT };
 

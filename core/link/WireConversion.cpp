@@ -1,6 +1,7 @@
 #include "link/WireConversion.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <optional>
@@ -16,15 +17,23 @@ template <class... Ts> Overloaded(Ts...) -> Overloaded<Ts...>;
 
 std::optional<std::int16_t> checkedAngle(double radians) {
     const double units = radians * ZMP_ANGLE_UNITS_PER_RAD;
-    if (!std::isfinite(radians) || std::fabs(units) > 32767.0) {
+    if (!std::isfinite(radians) || std::fabs(units) > kMaxWireAngleUnits) {
         return std::nullopt;
     }
     return static_cast<std::int16_t>(std::lround(units));
 }
 
+// Shortest round-trip form, whatever the process's locale (std::to_string follows it).
+std::string decimal(double value) {
+    char text[32];
+    const auto end = std::to_chars(text, text + sizeof text, value).ptr;
+    return std::string(text, end);
+}
+
 [[noreturn]] void outOfRange(double radians, std::string_view what) {
-    throw std::invalid_argument(std::string(what) + " is " + std::to_string(radians) +
-                                " rad, outside the wire range of +-3.2767 rad");
+    throw std::invalid_argument(std::string(what) + " is " + decimal(radians) +
+                                " rad, outside the wire range of +-" + decimal(kMaxWireAngleRad) +
+                                " rad");
 }
 
 // The message is built only when an angle is refused: this runs for every command.

@@ -5,6 +5,7 @@
 #include "control/PdController.h"
 #include "control/SvrController.h"
 #include "gait/WalkingGait.h"
+#include "link/Messages.h"
 #include "loop/BalanceParameters.h"
 
 #include <algorithm>
@@ -18,7 +19,7 @@ namespace {
 using robot::JointId;
 using robot::Side;
 
-constexpr double kWireAngleLimit_rad = 3.2767; // docs/protocol.md: int16 in 1e-4 rad
+constexpr double kWireAngleLimit_rad = link::kMaxWireAngleRad; // the wire carries no more
 
 gait::StepPlan stepPlan(const ActiveParameters& p) {
     // The paper gives T_s (swing) for the robot and T0 with DSP for the references; one walk

@@ -34,6 +34,7 @@ zmp_add_test(tst_sim_sensor_model SOURCES sim/tst_SimSensorModel.cpp LABEL unit 
 zmp_add_test(tst_sim_endpoint SOURCES sim/tst_SimEndpoint.cpp LABEL unit LIBS zmp_sim)
 zmp_add_test(tst_sim_disturbance SOURCES sim/tst_SimDisturbance.cpp LABEL unit LIBS zmp_sim)
 zmp_add_test(tst_link_in_process SOURCES link/tst_LinkInProcess.cpp LABEL unit LIBS zmp_link)
+zmp_add_test(tst_link_plausibility SOURCES link/tst_LinkPlausibility.cpp LABEL unit LIBS zmp_link)
 zmp_add_test(tst_protocol_reliability SOURCES link/tst_ProtocolReliability.cpp LABEL unit LIBS zmp_firmware)
 zmp_add_test(tst_protocol_fuzz_corpus SOURCES link/tst_ProtocolFuzzCorpus.cpp ${PROJECT_SOURCE_DIR}/tests/fuzz/fuzz_decoder.cpp LABEL unit LIBS zmp_link_codec)
 zmp_add_test(tst_link_robot_endpoint SOURCES link/tst_LinkRobotEndpoint.cpp LABEL unit LIBS zmp_link_codec)

@@ -186,7 +186,8 @@ private slots:
             c.answer(t);
         }
         // The pendulum sags under its own weight by torque / stiffness (0.22 N·m / 12 N·m/rad).
-        const auto& positions = *c.lastSensor().second.servoPositions;
+        // A copy: lastSensor() returns by value (a reference into it would dangle).
+        const link::JointAngles positions = *c.lastSensor().second.servoPositions;
         QVERIFY2(std::fabs(positions[6] - 0.5) < 0.03, qPrintable(QString::number(positions[6])));
         QCOMPARE(c.sim.endpoint().stats().commandsApplied, std::uint64_t{60});
     }
@@ -225,7 +226,8 @@ private slots:
         }
         auto errors = c.take<link::ErrorReport>();
         // Only the range reports count here (a knee driven to its limit may also fell the robot).
-        std::erase_if(errors, [](const auto& e) { return e.second.code != link::ErrorCode::OutOfRange; });
+        std::erase_if(errors,
+                      [](const auto& e) { return e.second.code != link::ErrorCode::OutOfRange; });
         QCOMPARE(errors.size(), std::size_t{2}); // at 0 s and at 1 s
         QCOMPARE(errors[0].second.code, link::ErrorCode::OutOfRange);
         QCOMPARE(int(errors[0].second.detail), 1);
