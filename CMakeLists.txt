@@ -18,7 +18,14 @@ option(ZMP_BUILD_BENCHMARKS "Build the benchmarks" ON)
 
 include(ZmpTargets)
 
-# Dependencies (../shared/design/dependencies.md; scripts/setup installs them).
+# Installed programs find the private copy of Qwt that the Debian package carries (Debian 12 has
+# no Qwt for Qt 6) through a RUNPATH relative to themselves, so any prefix works; the build tree
+# keeps its absolute RPATH. RUNPATH (new dtags), not RPATH, so LD_LIBRARY_PATH still overrides.
+set(ZMP_PRIVATE_LIBDIR "lib/${CMAKE_LIBRARY_ARCHITECTURE}/zmp-console")
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${ZMP_PRIVATE_LIBDIR}")
+add_link_options("LINKER:--enable-new-dtags")
+
+# Dependencies (scripts/setup installs them on Debian 12; docs/install.md).
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets SerialPort Network Sql Svg Test)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)

@@ -9,9 +9,9 @@
 namespace zmp::app {
 
 /// The default SVR controller shipped in resources/control/ (trained by
-/// scripts/train-default-svr on the PD teacher's walk on the simulated robot), looked for in
-/// $ZMP_RESOURCES/control, the source tree's resources/control, then
-/// <prefix>/share/zmp-console/control. Nullopt when there is none.
+/// scripts/train-default-svr on the PD teacher's walk on the simulated robot), found by
+/// resources::ResourceLocator ($ZMP_RESOURCES, the installed share/zmp-console, the source
+/// tree). Nullopt when there is none.
 std::optional<std::filesystem::path> defaultSvrModelPath();
 
 /// Loads a model (and its scaling, found through its sidecar or given); throws control's
