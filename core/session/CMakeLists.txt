@@ -7,6 +7,7 @@ zmp_add_library(zmp_session
     PerformanceIndexes.cpp PerformanceIndexes.h
     SqliteDatabase.cpp SqliteDatabase.h
     SessionSchema.cpp SessionSchema.h
+    SessionCopy.cpp SessionCopy.h
     SessionWriter.cpp SessionWriter.h
     SessionReader.cpp SessionReader.h
     CsvExport.cpp CsvExport.h

@@ -27,7 +27,8 @@ void Recorder::open(const std::string& path, const SessionMetadata& metadata,
     }
     auto writer = std::make_unique<SessionWriter>(path, metadata, options.file);
     used_ = true;
-    worker_ = new RecorderWorker(std::move(writer), queue_, counters_, options.flushInterval);
+    worker_ = new RecorderWorker(std::move(writer), queue_, counters_, options.flushInterval,
+                                 options.checkpointInterval);
     worker_->moveToThread(&thread_);
     connect(worker_, &RecorderWorker::failed, this, &Recorder::failed, Qt::DirectConnection);
     queue_.open();
@@ -70,6 +71,8 @@ RecorderStats Recorder::stats() const {
     s.samplesWritten = counters_.samplesWritten.load(std::memory_order_relaxed);
     s.eventsWritten = counters_.eventsWritten.load(std::memory_order_relaxed);
     s.transactions = counters_.transactions.load(std::memory_order_relaxed);
+    s.checkpoints = counters_.checkpoints.load(std::memory_order_relaxed);
+    s.rowsCheckpointed = counters_.rowsCheckpointed.load(std::memory_order_relaxed);
     s.fileBytes = counters_.fileBytes.load(std::memory_order_relaxed);
     s.unwritten = counters_.unwritten.load(std::memory_order_relaxed);
     s.refused = counters_.refused.load(std::memory_order_relaxed);

@@ -19,14 +19,18 @@ class RecorderWorker;
 
 /// Records one session into an SQLite file on a thread of its own. The balance loop's thread
 /// calls record() (thread-safe, non-blocking, never dropping); the writer thread commits what
-/// was queued every flush interval, in one transaction. What was committed survives a crash of
-/// the program. One Recorder records one session: open(), record()..., close().
+/// was queued every flush interval, in one transaction, and folds the log into the file every
+/// checkpoint interval. What was committed survives a crash of the program. One Recorder records
+/// one session: open(), record()..., close().
 class Recorder : public QObject {
     Q_OBJECT
 public:
     struct Options {
         /// How often the writer commits the queued rows: the most a crash can lose.
         std::chrono::milliseconds flushInterval{100};
+        /// How often the writer folds the write-ahead log into the file (a PASSIVE checkpoint
+        /// after a commit): what a crash that also loses the `-wal` can lose at most.
+        std::chrono::milliseconds checkpointInterval{2000};
         SessionWriter::Options file;
     };
 

@@ -12,6 +12,10 @@ struct RecorderStats {
     std::uint64_t samplesWritten = 0; ///< committed to the file
     std::uint64_t eventsWritten = 0;  ///< committed to the file
     std::uint64_t transactions = 0;   ///< commits so far
+    std::uint64_t checkpoints = 0;    ///< complete checkpoints of the log into the file
+    /// Rows (samples and events) in the file itself at the last complete checkpoint: what the
+    /// file keeps without its -wal.
+    std::uint64_t rowsCheckpointed = 0;
     std::uint64_t queueHighWater = 0; ///< the most rows ever waiting in the queue at once
     std::uint64_t pending = 0;        ///< rows waiting in the queue now
     std::uint64_t fileBytes = 0;      ///< the file's size after the last commit
@@ -31,6 +35,8 @@ struct RecorderCounters {
     std::atomic<std::uint64_t> samplesWritten{0};
     std::atomic<std::uint64_t> eventsWritten{0};
     std::atomic<std::uint64_t> transactions{0};
+    std::atomic<std::uint64_t> checkpoints{0};
+    std::atomic<std::uint64_t> rowsCheckpointed{0};
     std::atomic<std::uint64_t> fileBytes{0};
     std::atomic<std::uint64_t> unwritten{0};
     std::atomic<std::uint64_t> refused{0};

@@ -17,11 +17,14 @@ std::string RecorderCounters::error() const {
 }
 
 RecorderWorker::RecorderWorker(std::unique_ptr<SessionWriter> writer, RecordQueue& queue,
-                               RecorderCounters& counters, std::chrono::milliseconds flushInterval)
+                               RecorderCounters& counters, std::chrono::milliseconds flushInterval,
+                               std::chrono::milliseconds checkpointInterval)
     : writer_(std::move(writer))
     , queue_(queue)
     , counters_(counters)
-    , timer_(this) {
+    , timer_(this)
+    , checkpointInterval_(checkpointInterval)
+    , lastCheckpoint_(std::chrono::steady_clock::now()) {
     timer_.setInterval(flushInterval);
     connect(&timer_, &QTimer::timeout, this, &RecorderWorker::drain);
 }
@@ -43,8 +46,25 @@ void RecorderWorker::drain() {
         counters_.eventsWritten.fetch_add(batch_.events.size(), std::memory_order_relaxed);
         counters_.transactions.fetch_add(1, std::memory_order_relaxed);
         counters_.fileBytes.store(writer_->fileBytes(), std::memory_order_relaxed);
+        checkpointWhenDue();
     } catch (const SessionError& e) {
         fail(e.what());
+    }
+}
+
+void RecorderWorker::checkpointWhenDue() {
+    const auto now = std::chrono::steady_clock::now();
+    if (now - lastCheckpoint_ < checkpointInterval_) {
+        return;
+    }
+    lastCheckpoint_ = now;
+    // On this thread, between commits: the loop's thread never waits for it. Incomplete (a
+    // reader holds old pages) is no failure: the next one catches up.
+    if (writer_->checkpoint()) {
+        counters_.checkpoints.fetch_add(1, std::memory_order_relaxed);
+        counters_.rowsCheckpointed.store(counters_.samplesWritten.load() +
+                                             counters_.eventsWritten.load(),
+                                         std::memory_order_relaxed);
     }
 }
 

@@ -13,12 +13,14 @@
 namespace zmp::session {
 
 /// The Recorder's writer: lives on the recorder thread, owns the session file, and drains the
-/// queue into it in one transaction every flush interval. Internal to Recorder.
+/// queue into it in one transaction every flush interval, and checkpoints the log into the file
+/// every checkpoint interval. Internal to Recorder.
 class RecorderWorker : public QObject {
     Q_OBJECT
 public:
     RecorderWorker(std::unique_ptr<SessionWriter> writer, RecordQueue& queue,
-                   RecorderCounters& counters, std::chrono::milliseconds flushInterval);
+                   RecorderCounters& counters, std::chrono::milliseconds flushInterval,
+                   std::chrono::milliseconds checkpointInterval);
     ~RecorderWorker() override;
 
     /// On the worker's thread: starts the periodic drain.
@@ -33,6 +35,7 @@ signals:
 
 private:
     void drain();
+    void checkpointWhenDue();
     void fail(const std::string& message);
 
     std::unique_ptr<SessionWriter> writer_;
@@ -40,6 +43,8 @@ private:
     RecorderCounters& counters_;
     RecordQueue::Batch batch_;
     QTimer timer_;
+    std::chrono::milliseconds checkpointInterval_;
+    std::chrono::steady_clock::time_point lastCheckpoint_;
 };
 
 } // namespace zmp::session

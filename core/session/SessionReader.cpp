@@ -36,10 +36,17 @@ std::string hex(std::int64_t v) {
     return text.data();
 }
 
+// What the file's header and the files beside it say, before SQLite sees it.
+struct FileFacts {
+    bool walMode = false;      ///< the header's read/write versions are 2: a WAL-mode file
+    bool logPresent = false;   ///< a non-empty -wal beside it
+    bool indexPresent = false; ///< a -shm beside it
+};
+
 // Before SQLite sees the file: a clear message for what is not a file, not SQLite, or shorter
 // than its own header says (a copy cut short). The header layout is SQLite's file format
 // (sqlite.org/fileformat.html, section 1.3).
-void checkFile(const std::string& path) {
+FileFacts checkFile(const std::string& path) {
     std::error_code ec;
     const auto status = std::filesystem::status(path, ec);
     if (!std::filesystem::exists(status)) {
@@ -73,12 +80,17 @@ void checkFile(const std::string& path) {
     if (pageSize < 512 || (pageSize & (pageSize - 1)) != 0) {
         refuse(Kind::Corrupt, path, "damaged: invalid page size in the header");
     }
+    FileFacts facts;
+    facts.walMode = header[18] == 2 && header[19] == 2;
+    const std::uintmax_t logSize = std::filesystem::file_size(path + "-wal", ec);
+    facts.logPresent = !ec && logSize > 0;
+    facts.indexPresent = std::filesystem::exists(path + "-shm", ec);
     // With a write-ahead log beside it (a session being recorded, or one whose recorder
     // crashed) the log holds the newest pages and a checkpoint may be growing the file: SQLite
     // and quick_check judge that case. Otherwise the header's page count is the file's length
     // (when its version-valid-for matches).
-    if (std::filesystem::exists(path + "-wal", ec)) {
-        return;
+    if (facts.walMode && facts.logPresent) {
+        return facts;
     }
     if (pageCount != 0 && changeCounter == validFor && size < pageCount * pageSize) {
         refuse(Kind::Corrupt, path,
@@ -90,11 +102,11 @@ void checkFile(const std::string& path) {
                "truncated: " + std::to_string(size) + " bytes is not a whole number of " +
                    std::to_string(pageSize) + "-byte pages");
     }
+    return facts;
 }
 
-SqliteDatabase openChecked(const std::string& path) {
-    checkFile(path);
-    return SqliteDatabase(path, SqliteDatabase::Mode::ReadOnlyUntrusted);
+std::string fileName(const std::string& path) {
+    return std::filesystem::path(path).filename().string();
 }
 
 [[noreturn]] void invalidRow(const std::string& path, const char* table, std::int64_t seq,
@@ -205,16 +217,52 @@ SampleRange SampleRange::periods(std::uint64_t first, std::uint64_t last) {
 }
 
 SessionReader::SessionReader(const std::string& path)
-    : db_(openChecked(path)) {
+    : db_(open(path)) {
     checkIdentity();
     checkIntegrity();
     checkTables();
     readMetadata();
     readTimeOrigin();
+    noteWarnings();
+}
+
+SqliteDatabase SessionReader::open(const std::string& path) {
+    const FileFacts facts = checkFile(path);
+    if (facts.walMode && !facts.logPresent) {
+        // A recording that did not close, without its log: SQLite would create an empty one
+        // beside it (or fail in a read-only folder). What the file holds cannot change (a
+        // writer needs the log): read just that, and leave the folder as it is.
+        logMissing_ = true;
+        return SqliteDatabase(path, SqliteDatabase::Mode::ReadOnlyImmutable);
+    }
+    SqliteDatabase db(path, SqliteDatabase::Mode::ReadOnlyUntrusted);
+    if (!facts.walMode || facts.indexPresent) {
+        return db;
+    }
+    try {
+        db.pragmaInteger("application_id"); // the first read opens the log and its index
+        return db;
+    } catch (const SessionError& e) {
+        if (e.kind() != Kind::Io) {
+            throw;
+        }
+    }
+    // A log without its -shm index that SQLite may not create (a read-only folder): read a
+    // private copy of the two files, which is what the folder holds.
+    copy_.emplace(path);
+    return SqliteDatabase(copy_->path(), SqliteDatabase::Mode::ReadOnlyUntrusted, path);
 }
 
 void SessionReader::checkIdentity() {
     const std::int64_t applicationId = db_.pragmaInteger("application_id");
+    if (applicationId == 0 && logMissing_) {
+        // The file was created in WAL mode and never checkpointed (a recording of schema 1,
+        // killed): everything it recorded, even its identity, is in the missing log.
+        refuse(Kind::Corrupt, path(),
+               "a recording that did not close, and its write-ahead log " + fileName(path()) +
+                   "-wal is missing: everything it recorded is in that log; put " +
+                   fileName(path()) + "-wal back beside " + fileName(path()) + " to read it");
+    }
     if (applicationId != kApplicationId) {
         refuse(Kind::NotASession, path(),
                "not a ZMP Console session: an SQLite database of another application "
@@ -286,6 +334,23 @@ void SessionReader::checkTables() {
                    "table '" + table.name + "' lacks column '" + table.columns[i].name + "'");
         }
     }
+}
+
+void SessionReader::noteWarnings() {
+    if (logMissing_) {
+        warnings_.push_back(path() + ": its write-ahead log " + fileName(path()) +
+                            "-wal is missing: the recording did not close, and what it recorded "
+                            "after its last checkpoint is lost; put " +
+                            fileName(path()) + "-wal back beside it to read everything");
+    } else if (!closed()) {
+        warnings_.push_back(path() +
+                            ": the recording did not close (it is still being recorded, or its "
+                            "recorder stopped without closing it): what it committed is here");
+    }
+}
+
+bool SessionReader::closed() const {
+    return metadata_.values.count(metadata_key::kEndTimeUtc) != 0;
 }
 
 void SessionReader::readMetadata() {

@@ -1,12 +1,14 @@
 #pragma once
 
 #include "session/LoopSample.h"
+#include "session/SessionCopy.h"
 #include "session/SessionEvent.h"
 #include "session/SessionMetadata.h"
 #include "session/SqliteDatabase.h"
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -42,12 +44,19 @@ struct SessionSummary {
 /// (trusted_schema off, no triggers or views), checked before use (SQLite header and size,
 /// application id, schema version, quick_check, every table's shape) and every value checked
 /// as it is read. All failures are SessionErrors with a message that names the file and what is
-/// wrong with it.
+/// wrong with it. A recording that did not close is read as far as it goes: with its `-wal`
+/// beside it (also in a read-only folder without its `-shm`, through a private copy), or
+/// without it up to its last checkpoint, which warnings() then says.
 class SessionReader {
 public:
     explicit SessionReader(const std::string& path);
 
     const std::string& path() const { return db_.path(); }
+    /// Whether the recording was closed properly (end_time_utc written).
+    bool closed() const;
+    /// What the reader could read but the user should know: a missing write-ahead log, a
+    /// recording that did not close. Each names the file.
+    const std::vector<std::string>& warnings() const { return warnings_; }
     int schemaVersion() const { return schemaVersion_; }
     const SessionMetadata& metadata() const { return metadata_; }
     /// The earliest monotonic time in the file (first sample's arrival or first event), the
@@ -66,16 +75,21 @@ public:
     void forEachEvent(const std::function<void(const SessionEvent&)>& f);
 
 private:
+    SqliteDatabase open(const std::string& path);
     void checkIdentity();
     void checkIntegrity();
     void checkTables();
     void readMetadata();
     void readTimeOrigin();
+    void noteWarnings();
 
+    bool logMissing_ = false;         ///< a WAL-mode file without its -wal
+    std::optional<SessionCopy> copy_; ///< read in the file's place (outlives db_)
     SqliteDatabase db_;
     int schemaVersion_ = 0;
     SessionMetadata metadata_;
     std::int64_t timeOrigin_ns_ = 0;
+    std::vector<std::string> warnings_;
 };
 
 } // namespace zmp::session

@@ -55,6 +55,15 @@ SessionMetadata completed(SessionMetadata metadata) {
     return metadata;
 }
 
+// Copies what the log holds into the file without waiting for readers or writers (PASSIVE);
+// true when all of it was copied.
+bool checkpointPassive(SqliteDatabase& db) {
+    SqliteStatement checkpoint = db.prepare("PRAGMA wal_checkpoint(PASSIVE)");
+    // One row: busy (0 or 1), frames in the log, frames checkpointed (sqlite.org/pragma.html).
+    return checkpoint.step() && checkpoint.integer(0) == 0 &&
+           checkpoint.integer(1) == checkpoint.integer(2);
+}
+
 // A new session file: refuses or clears an existing file (and the log files SQLite keeps beside
 // it), then creates the schema and writes the metadata in one transaction.
 SqliteDatabase createSession(const std::string& path, const SessionMetadata& metadata,
@@ -93,6 +102,9 @@ SqliteDatabase createSession(const std::string& path, const SessionMetadata& met
         }
     }
     transaction.commit();
+    // The file's identity and schema into the file itself at once: should the recorder be
+    // killed, the .db alone is still a session (empty), never "another application's database".
+    checkpointPassive(db);
     return db;
 }
 
@@ -144,6 +156,13 @@ void SessionWriter::write(std::span<const LoopSample> samples,
         throw;
     }
     transaction.commit();
+}
+
+bool SessionWriter::checkpoint() {
+    if (closed_) {
+        throw std::logic_error("SessionWriter::checkpoint after close");
+    }
+    return checkpointPassive(db_);
 }
 
 void SessionWriter::close() {

@@ -38,6 +38,11 @@ public:
     /// Appends rows in one transaction (all or nothing: rolled back on failure, then thrown).
     void write(std::span<const LoopSample> samples, std::span<const SessionEvent> events);
 
+    /// Copies what the write-ahead log holds into the file (a PASSIVE checkpoint: it waits for
+    /// no reader), so that the file alone keeps what was committed up to now should the log be
+    /// lost with a crash. True when the whole log was copied. Also done once at creation.
+    bool checkpoint();
+
     /// Ends the session: writes end_time_utc, folds the write-ahead log into the file and leaves
     /// a single self-contained file (journal_mode=DELETE). Idempotent.
     void close();

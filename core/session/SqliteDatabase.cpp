@@ -2,7 +2,9 @@
 
 #include <sqlite3.h>
 
+#include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <utility>
 
@@ -25,21 +27,45 @@ SessionError::Kind kindOf(int code) {
 // few kilobytes fits many times over; a crafted file cannot make us allocate gigabytes.
 constexpr int kMaxValueBytes = 64 * 1024 * 1024;
 
+// The file: URI of `path` (sqlite.org/uri.html): every byte but the unreserved ones and '/'
+// percent-encoded, so that a name with '?', '#' or '%' still names the file.
+std::string fileUri(const std::string& path, bool immutable) {
+    static constexpr char kHex[] = "0123456789ABCDEF";
+    std::string uri = "file:";
+    for (const char c : path) {
+        const auto u = static_cast<unsigned char>(c);
+        if (std::isalnum(u) || c == '/' || c == '-' || c == '_' || c == '.' || c == '~') {
+            uri += c;
+        } else {
+            uri += '%';
+            uri += kHex[u >> 4];
+            uri += kHex[u & 0xf];
+        }
+    }
+    return uri + (immutable ? "?mode=ro&immutable=1" : "?mode=ro");
+}
+
 } // namespace
 
-SqliteDatabase::SqliteDatabase(const std::string& path, Mode mode)
-    : path_(path) {
-    const int flags = mode == Mode::ReadOnlyUntrusted ? SQLITE_OPEN_READONLY
-                                                      : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
-    const int rc = sqlite3_open_v2(path.c_str(), &db_, flags, nullptr);
+SqliteDatabase::SqliteDatabase(const std::string& path, Mode mode, const std::string& shownAs)
+    : path_(shownAs.empty() ? path : shownAs) {
+    const bool readOnly = mode != Mode::Create;
+    const int flags = readOnly ? SQLITE_OPEN_READONLY | SQLITE_OPEN_URI
+                               : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
+    // Absolute, so that a relative name cannot be read as a URI's authority.
+    std::error_code ec;
+    const std::filesystem::path absolute = std::filesystem::absolute(path, ec);
+    const std::string name =
+        readOnly ? fileUri(ec ? path : absolute.string(), mode == Mode::ReadOnlyImmutable) : path;
+    const int rc = sqlite3_open_v2(name.c_str(), &db_, flags, nullptr);
     if (rc != SQLITE_OK) {
         const std::string message = db_ ? sqlite3_errmsg(db_) : sqlite3_errstr(rc);
         sqlite3_close(db_);
         db_ = nullptr;
-        throw SessionError(SessionError::Kind::Io, path + ": cannot open: " + message);
+        throw SessionError(SessionError::Kind::Io, path_ + ": cannot open: " + message);
     }
     sqlite3_extended_result_codes(db_, 1);
-    if (mode == Mode::ReadOnlyUntrusted) {
+    if (readOnly) {
         // As SQLite's own advice for files of unknown origin: no triggers or views that could run
         // code from the file's schema, no writable schema, no functions with side effects.
         sqlite3_db_config(db_, SQLITE_DBCONFIG_DEFENSIVE, 1, nullptr);

@@ -20,10 +20,14 @@ class SqliteDatabase {
 public:
     enum class Mode {
         ReadOnlyUntrusted, ///< an existing file from anywhere: read-only, defensive, no triggers
-        Create,            ///< a new file (or an existing one to be replaced), read-write
+        /// The same, for a file that nothing can change while it is read (SQLite's immutable=1):
+        /// no locks, no -wal or -shm looked for or created beside it; only what the file holds.
+        ReadOnlyImmutable,
+        Create, ///< a new file (or an existing one to be replaced), read-write
     };
 
-    SqliteDatabase(const std::string& path, Mode mode);
+    /// Opens `path`; messages name it as `shownAs` when given (a copy read in its place).
+    SqliteDatabase(const std::string& path, Mode mode, const std::string& shownAs = {});
     ~SqliteDatabase();
     SqliteDatabase(SqliteDatabase&& other) noexcept;
     SqliteDatabase& operator=(SqliteDatabase&& other) noexcept;
@@ -37,6 +41,7 @@ public:
     /// The integer a pragma returns ("user_version" -> PRAGMA user_version).
     std::int64_t pragmaInteger(const char* pragma);
 
+    /// The file as messages name it.
     const std::string& path() const { return path_; }
 
     /// Rolls back the transaction in progress, if any; never throws (for unwinding).

@@ -1,2 +1,2 @@
-#core / system : what the programs ask of the operating system(thread scheduling).No Qt.
+# core/system: what the programs ask of the operating system (thread scheduling). No Qt.
 zmp_add_library(zmp_system SOURCES ThreadScheduling.cpp ThreadScheduling.h)

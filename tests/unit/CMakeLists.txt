@@ -39,3 +39,4 @@ zmp_add_test(tst_protocol_fuzz_corpus SOURCES link/tst_ProtocolFuzzCorpus.cpp ${
 zmp_add_test(tst_link_robot_endpoint SOURCES link/tst_LinkRobotEndpoint.cpp LABEL unit LIBS zmp_link_codec)
 zmp_add_test(tst_recorded_gait SOURCES gait/tst_RecordedGait.cpp LABEL unit LIBS zmp_gait zmp_robot)
 zmp_add_test(tst_balance_pipeline_gait SOURCES loop/tst_BalancePipelineGait.cpp LABEL unit LIBS zmp_balance)
+zmp_add_test(tst_thread_scheduling SOURCES system/tst_ThreadScheduling.cpp LABEL unit LIBS zmp_system)

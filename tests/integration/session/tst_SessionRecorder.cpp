@@ -1,8 +1,9 @@
 // The Recorder with its real thread and a real file: what the loop's thread records comes back
 // whole and in order; a burst of 100 000 samples while the disk is unavailable is queued, not
 // dropped, and the producer is not held up; a crash (SIGKILL of a real process) loses nothing
-// that was committed.
-#include "../unit/tst_SessionTestData.h"
+// that was committed, the file alone keeps what was checkpointed, and a crashed recording reads
+// in a read-only folder.
+#include "tst_SessionTestData.h"
 
 #include "session/Recorder.h"
 #include "session/SessionError.h"
@@ -13,8 +14,12 @@
 #include <QtTest>
 
 #include <cstdio>
+#include <linux/capability.h>
 #include <sqlite3.h>
+#include <sys/stat.h>
+#include <sys/syscall.h>
 #include <thread>
+#include <unistd.h>
 
 using namespace zmp::session;
 namespace data = zmp::session::testdata;
@@ -60,13 +65,14 @@ int count(const std::string& path, const char* query) {
     return n;
 }
 
-// The child of crashLosesNothingCommitted: records, waits for the commit, says so, records more
-// that will never be committed, and waits to be killed.
+// The child of the crash tests: records, waits for the commit and the checkpoint after it, says
+// so, and waits to be killed.
 int crashChild(int argc, char** argv) {
     QCoreApplication app(argc, argv);
     Recorder recorder;
     Recorder::Options options;
     options.flushInterval = std::chrono::milliseconds(20);
+    options.checkpointInterval = std::chrono::milliseconds(0); // after every commit
     recorder.open(argv[2], {}, options);
     for (int i = 0; i < kCrashCommitted; ++i) {
         recorder.record(data::sample(i));
@@ -74,15 +80,49 @@ int crashChild(int argc, char** argv) {
     recorder.record(data::event(0));
     QTimer poll; // the commits happen on the recorder's thread; look at its counters
     QObject::connect(&poll, &QTimer::timeout, [&] {
-        if (recorder.stats().rowsWritten() == kCrashCommitted + 1) {
+        const RecorderStats stats = recorder.stats();
+        if (stats.rowsWritten() == kCrashCommitted + 1 &&
+            stats.rowsCheckpointed == kCrashCommitted + 1) {
             poll.stop();
-            // Nothing commits these before the kill: the flush interval is long past.
             std::printf("committed\n");
             std::fflush(stdout);
         }
     });
     poll.start(5);
     return QCoreApplication::exec();
+}
+
+// While it lives, this thread meets files' permissions even as root (CI runs as root in a
+// container): CAP_DAC_OVERRIDE and CAP_DAC_READ_SEARCH leave its effective set, and come back.
+class FolderPermissionsApply {
+public:
+    FolderPermissionsApply() {
+        if (syscall(SYS_capget, &header_, saved_) != 0) {
+            return;
+        }
+        __user_cap_data_struct reduced[2] = {saved_[0], saved_[1]};
+        reduced[0].effective &= ~((1u << CAP_DAC_OVERRIDE) | (1u << CAP_DAC_READ_SEARCH));
+        ok_ = syscall(SYS_capset, &header_, reduced) == 0;
+    }
+    ~FolderPermissionsApply() {
+        if (ok_) {
+            syscall(SYS_capset, &header_, saved_);
+        }
+    }
+    FolderPermissionsApply(const FolderPermissionsApply&) = delete;
+    FolderPermissionsApply& operator=(const FolderPermissionsApply&) = delete;
+
+private:
+    __user_cap_header_struct header_{_LINUX_CAPABILITY_VERSION_3, 0};
+    __user_cap_data_struct saved_[2]{};
+    bool ok_ = false;
+};
+
+bool canCreateIn(const QString& folder) {
+    QFile probe(folder + QStringLiteral("/probe"));
+    const bool created = probe.open(QIODevice::WriteOnly);
+    probe.remove();
+    return created;
 }
 
 } // namespace
@@ -176,8 +216,9 @@ private slots:
         QCOMPARE(count(file, "SELECT count(*) FROM samples WHERE period != seq - 1"), 0);
     }
 
-    void crashLosesNothingCommitted() {
-        const std::string file = path("crash.db");
+private:
+    // A recording child killed (SIGKILL: no destructor, no close) after its commit and checkpoint.
+    void crashedRecording(const std::string& file) {
         QProcess child;
         child.start(QCoreApplication::applicationFilePath(),
                     {QStringLiteral("--crash-child"), QString::fromStdString(file)});
@@ -187,11 +228,12 @@ private slots:
                                      child.state() == QProcess::NotRunning,
                                  5000);
         QCOMPARE(child.state(), QProcess::Running);
-        child.kill(); // SIGKILL: no destructor, no close, no checkpoint
+        child.kill();
         QVERIFY(child.waitForFinished());
         QVERIFY(QFile::exists(QString::fromStdString(file + "-wal"))); // it really was cut short
+    }
 
-        SessionReader reader(file);
+    void verifyCrashedSession(SessionReader& reader) {
         const auto samples = reader.samples();
         QCOMPARE(samples.size(), std::size_t{kCrashCommitted});
         for (int i = 0; i < kCrashCommitted; ++i) {
@@ -200,6 +242,78 @@ private slots:
         }
         QCOMPARE(reader.events().size(), std::size_t{1});
         QVERIFY(!reader.metadata().values.count(metadata_key::kEndTimeUtc)); // never closed
+        QVERIFY(!reader.closed());
+    }
+
+private slots:
+    void crashLosesNothingCommitted() {
+        const std::string file = path("crash.db");
+        crashedRecording(file);
+        if (QTest::currentTestFailed()) {
+            return;
+        }
+        SessionReader reader(file);
+        verifyCrashedSession(reader);
+        QCOMPARE(reader.warnings().size(), std::size_t{1});
+        QVERIFY2(QString::fromStdString(reader.warnings()[0]).contains("did not close"),
+                 reader.warnings()[0].c_str());
+    }
+
+    // The -wal lost with the crash (a copy of the .db alone): the file itself keeps what was
+    // checkpointed, and says that its log is missing.
+    void crashWithoutItsLogKeepsWhatWasCheckpointed() {
+        const std::string file = path("crash-nolog.db");
+        crashedRecording(file);
+        if (QTest::currentTestFailed()) {
+            return;
+        }
+        QVERIFY(QFile::remove(QString::fromStdString(file + "-wal")));
+        QFile::remove(QString::fromStdString(file + "-shm"));
+        SessionReader reader(file);
+        verifyCrashedSession(reader);
+        QCOMPARE(reader.warnings().size(), std::size_t{1});
+        QVERIFY2(
+            QString::fromStdString(reader.warnings()[0]).contains("crash-nolog.db-wal is missing"),
+            reader.warnings()[0].c_str());
+        // Reading left the folder as it was: no empty log made up beside the file.
+        QVERIFY(!QFile::exists(QString::fromStdString(file + "-wal")));
+    }
+
+    // A crashed recording copied into a read-only folder without its -shm (SQLite can neither
+    // find nor create the index), and one without its log either.
+    void crashedRecordingReadsInAReadOnlyFolder() {
+        const std::string file = path("crash-ro.db");
+        crashedRecording(file);
+        if (QTest::currentTestFailed()) {
+            return;
+        }
+        const QString folder = dir_.filePath(QStringLiteral("read-only"));
+        const QString withLog = dir_.filePath(QStringLiteral("read-only-log"));
+        QVERIFY(QDir().mkdir(folder));
+        QVERIFY(QDir().mkdir(withLog));
+        const QString source = QString::fromStdString(file);
+        QVERIFY(QFile::copy(source, folder + QStringLiteral("/alone.db")));
+        QVERIFY(QFile::copy(source, withLog + QStringLiteral("/crash.db")));
+        QVERIFY(QFile::copy(source + QStringLiteral("-wal"),
+                            withLog + QStringLiteral("/crash.db-wal")));
+        for (const QString& f : {folder, withLog}) {
+            QCOMPARE(::chmod(QFile::encodeName(f).constData(), 0555), 0);
+        }
+        {
+            const FolderPermissionsApply permissions;
+            QVERIFY(!canCreateIn(folder));
+            SessionReader reader((withLog + QStringLiteral("/crash.db")).toStdString());
+            verifyCrashedSession(reader);
+            QCOMPARE(reader.path(), (withLog + QStringLiteral("/crash.db")).toStdString());
+            SessionReader alone((folder + QStringLiteral("/alone.db")).toStdString());
+            verifyCrashedSession(alone);
+            QVERIFY(
+                QString::fromStdString(alone.warnings().at(0)).contains("alone.db-wal is missing"));
+        }
+        QVERIFY(!QFile::exists(withLog + QStringLiteral("/crash.db-shm")));
+        for (const QString& f : {folder, withLog}) {
+            QCOMPARE(::chmod(QFile::encodeName(f).constData(), 0755), 0);
+        }
     }
 
     void recordingOutsideASessionIsRefusedAndCounted() {

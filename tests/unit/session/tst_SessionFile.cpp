@@ -302,6 +302,50 @@ private slots:
         QVERIFY_REFUSED(refusalOf(other), SessionError::Kind::NotASession, "another application");
     }
 
+    // A recording still open (or killed): the .db copied alone, without its -wal. Its identity
+    // and schema were checkpointed at creation, so it reads as the empty session it was then and
+    // says that its log is missing.
+    void aRecordingWithoutItsLogSaysSo() {
+        const QString file = path("open.db");
+        const QString alone = path("open-alone.db");
+        {
+            SessionWriter writer(file.toStdString(), someMetadata());
+            writer.write(std::vector{data::sample(0)}, {}); // only in the log
+            QVERIFY(QFile::copy(file, alone));
+        }
+        SessionReader reader(alone.toStdString());
+        QCOMPARE(reader.metadata().robotId, std::string("paper-biped-01"));
+        QCOMPARE(reader.samples().size(), std::size_t{0});
+        QVERIFY(!reader.closed());
+        QCOMPARE(reader.warnings().size(), std::size_t{1});
+        QVERIFY2(
+            QString::fromStdString(reader.warnings()[0]).contains("open-alone.db-wal is missing"),
+            reader.warnings()[0].c_str());
+        QVERIFY(!QFile::exists(alone + QStringLiteral("-wal"))); // none made up by reading
+    }
+
+    // A recording of schema 1's writer (no checkpoint at creation) killed, its .db alone: all
+    // of it, its identity too, is in the missing log. Not "another application's database".
+    void aFileWhoseWholeContentIsInItsMissingLogNamesTheLog() {
+        const QString file = path("all-in-log.db");
+        const QString alone = path("all-in-log-alone.db");
+        sqlite3* db = nullptr;
+        QCOMPARE(sqlite3_open(file.toUtf8().constData(), &db), SQLITE_OK);
+        QCOMPARE(sqlite3_exec(db,
+                              "PRAGMA journal_mode=WAL; PRAGMA wal_autocheckpoint=0; BEGIN; "
+                              "PRAGMA application_id=1515081811; PRAGMA user_version=1; "
+                              "CREATE TABLE metadata (key TEXT PRIMARY KEY NOT NULL, value TEXT "
+                              "NOT NULL) STRICT; COMMIT",
+                              nullptr, nullptr, nullptr),
+                 SQLITE_OK);
+        const bool copied = QFile::copy(file, alone);
+        sqlite3_close(db);
+        QVERIFY(copied);
+        QVERIFY_REFUSED(refusalOf(alone), SessionError::Kind::Corrupt,
+                        "its write-ahead log all-in-log-alone.db-wal is missing");
+        QVERIFY(!QFile::exists(alone + QStringLiteral("-wal")));
+    }
+
     void newerSchemaIsRefused() {
         const QString file = path("newer.db");
         writeSession(file, 5, 0);
