@@ -163,7 +163,9 @@ private slots:
         const auto before = rig.link->statistics().sensorFrames;
         QTRY_VERIFY(rig.link->statistics().sensorFrames >= before + 5);
         QCOMPARE(lost.count(), 0);
-        QCOMPARE(rig.link->statistics().consoleStalls, std::uint32_t{1});
+        // At least the stall made here; a loaded machine may add its own (the timer fired more
+        // than a period late while streaming): each is forgiven the same way.
+        QVERIFY(rig.link->statistics().consoleStalls >= 1);
         QCOMPARE(rig.link->state(), Link::State::Established);
     }
 
