@@ -7,7 +7,9 @@ add_library(zmp_firmware STATIC
   src/zmp_crc32c.c
   src/zmp_payload.c
   src/zmp_encoder.c
-  src/zmp_decoder.c)
+  src/zmp_decoder.c
+  include/zmp_robot.h
+  src/zmp_robot.c)
 target_include_directories(zmp_firmware PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")
 set_target_properties(zmp_firmware PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF
   POSITION_INDEPENDENT_CODE ON)

@@ -1,6 +1,6 @@
 # sim/: the simulated robot (docs/simulator.md). zmp_sim: the MuJoCo model written from the robot
 # description, the servo and sensor models (SimulatedRobot, SI in and out), the robot's side of
-# the wire protocol on top (RobotEndpoint, through firmware/'s codec), and what serves it on a
+# the wire protocol on top (RobotEndpoint: firmware/'s robot side, zmp_robot.h, on the simulated robot), and what serves it on a
 # pseudo-terminal or a TCP port. Plain C++20 and POSIX, no Qt.
 zmp_add_library(zmp_sim
   SOURCES

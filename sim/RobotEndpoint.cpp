@@ -1,18 +1,33 @@
 #include "sim/RobotEndpoint.h"
 
+#include "link/WireConversion.h"
+
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
-#include <type_traits>
 
 namespace zmp::sim {
 
 namespace {
 
-constexpr double kNever = -1e300;
+RobotEndpoint& self(void* context) {
+    return *static_cast<RobotEndpoint*>(context);
+}
 
-std::uint32_t microseconds(double seconds) {
-    // The robot's clock wraps after 2^32 µs (docs/protocol.md, SENSOR).
-    return static_cast<std::uint32_t>(static_cast<std::uint64_t>(std::llround(seconds * 1e6)));
+/// Wire units within the wire's range. The joints' limits lie well inside it, so for a reading
+/// this is the converter's saturation, never met in practice.
+std::int16_t saturated(double units) {
+    return static_cast<std::int16_t>(
+        std::clamp<double>(units, -link::kMaxWireAngleUnits, link::kMaxWireAngleUnits));
+}
+
+std::int16_t toWireUnits(double radians) {
+    // Rounded as the console's encoder rounds: a target at a joint's limit is not clamped.
+    return saturated(std::round(radians * ZMP_ANGLE_UNITS_PER_RAD));
+}
+
+std::uint32_t stepUs(const SimulatedRobot& robot) {
+    return static_cast<std::uint32_t>(std::llround(robot.timestepS() * 1e6));
 }
 
 } // namespace
@@ -44,46 +59,81 @@ std::string_view name(EndpointEvent::Kind kind) {
 
 RobotEndpoint::RobotEndpoint(SimulatedRobot& robot, const EndpointConfig& config, Output output)
     : robot_(robot)
-    , config_(config)
     , output_(std::move(output)) {
-    errorTimes_.fill(kNever);
-    lastOutOfRangeS_.fill(kNever);
-    const double steps = config.periodUs * 1e-6 / robot.timestepS();
-    if (config.periodUs == 0 || std::fabs(steps - std::round(steps)) > 1e-6) {
+    zmp_robot_config c{};
+    c.robot_id = config.robotId;
+    c.period_us = config.periodUs;
+    c.period_step_us = stepUs(robot);
+    c.command_timeout_ms = static_cast<std::uint32_t>(std::llround(config.commandTimeoutS * 1e3));
+    c.reports_positions = config.reportServoPositions ? 1 : 0;
+    for (std::size_t j = 0; j < robot::kJointCount; ++j) {
+        const robot::JointLimits& limits = robot.description().joints[j].limits;
+        c.min_target[j] = toWireUnits(limits.minRad);
+        c.max_target[j] = toWireUnits(limits.maxRad);
+    }
+    board_ = boardOf(*this);
+    if (zmp_robot_init(&state_, &c, &board_) != 0) {
         throw std::invalid_argument("the control period (" + std::to_string(config.periodUs) +
                                     " us) is not a whole number of physics steps of " +
                                     std::to_string(robot.timestepS() * 1e3) + " ms");
     }
-    stepsPerPeriod_ = std::lround(steps);
+}
+
+zmp_board RobotEndpoint::boardOf(RobotEndpoint& endpoint) {
+    zmp_board b{};
+    b.context = &endpoint;
+    b.status = [](void* c) -> std::uint16_t {
+        return self(c).robot_.fallen() ? ZMP_STATUS_FALLEN : 0;
+    };
+    b.sample = [](void* c, std::uint16_t forces[ZMP_SENSOR_COUNT],
+                  std::int16_t positions[ZMP_JOINT_COUNT]) {
+        const RobotReading reading = self(c).robot_.read();
+        std::copy(reading.forces.begin(), reading.forces.end(), forces);
+        std::transform(reading.positionsRad.begin(), reading.positionsRad.end(), positions,
+                       toWireUnits);
+    };
+    b.set_targets = [](void* c, const std::int16_t targets[ZMP_JOINT_COUNT]) {
+        JointVector rad{};
+        for (std::size_t j = 0; j < rad.size(); ++j) {
+            rad[j] = link::wire::angleFromWire(targets[j]);
+        }
+        self(c).robot_.setTargets(rad);
+    };
+    b.hold_posture = [](void* c) {
+        self(c).robot_.holdPosture();
+    };
+    b.uart_write = [](void* c, const std::uint8_t* bytes, std::size_t length) {
+        self(c).write({bytes, length});
+    };
+    b.clock_ms = [](void* c) {
+        // The robot's clock is the simulation's (its milliseconds wrap like a board's).
+        return static_cast<std::uint32_t>(
+            static_cast<std::uint64_t>(std::llround(self(c).now() * 1e3)));
+    };
+    b.fall_cause = [](void* c) {
+        RobotEndpoint& e = self(c);
+        e.fallCause_ = describe(e.robot_.fallCause());
+        return e.fallCause_.c_str();
+    };
+    b.event = [](void* c, zmp_robot_event event, std::uint32_t value, const char* text,
+                 std::size_t length) {
+        self(c).onEvent(event, value, text != nullptr ? std::string_view(text, length) : "");
+    };
+    return b;
 }
 
 double RobotEndpoint::periodS() const {
-    return static_cast<double>(stepsPerPeriod_) * robot_.timestepS();
+    return zmp_robot_period_us(&state_) * 1e-6;
 }
 
-void RobotEndpoint::setPeriod(std::uint32_t periodUs) {
-    // A console may ask for another period; the robot takes it when it is a whole number of
-    // physics steps between one step and one second, and says in its HELLO what it runs at.
-    const double steps = periodUs * 1e-6 / robot_.timestepS();
-    if (periodUs == 0 || periodUs > 1000000 || steps < 1 ||
-        std::fabs(steps - std::round(steps)) > 1e-6) {
-        return;
-    }
-    stepsPerPeriod_ = std::lround(steps);
-    config_.periodUs = periodUs;
-}
-
-std::uint16_t RobotEndpoint::status() const {
-    std::uint16_t s = 0;
-    if (robot_.fallen()) {
-        s |= link::Fallen;
-    }
-    if (holdActive_) {
-        s |= link::HoldActive;
-    }
-    if (commandTimeout_) {
-        s |= link::CommandTimeout;
-    }
+EndpointStats RobotEndpoint::stats() const {
+    const zmp_robot_stats& r = state_.stats;
+    EndpointStats s = stats_;
+    s.sensorFrames = r.sensor_frames;
+    s.commandsApplied = r.commands_applied;
+    s.commandsIgnored = r.commands_ignored;
+    s.errorsSent = r.errors_sent;
+    s.errorsSuppressed = r.errors_suppressed;
     return s;
 }
 
@@ -105,42 +155,50 @@ void RobotEndpoint::notify(EndpointEvent::Kind kind, std::string detail) {
     }
 }
 
-void RobotEndpoint::send(const link::Message& message) {
-    const link::EncodedFrame frame = encoder_.encode(message);
-    if (std::holds_alternative<link::SensorFrame>(message)) {
-        lastSensorSeq_ = frame.seq;
+void RobotEndpoint::onEvent(zmp_robot_event event, std::uint32_t value, std::string_view text) {
+    using K = EndpointEvent::Kind;
+    switch (event) {
+    case ZMP_EVENT_CONSOLE_HELLO:
+        notify(K::ConsoleHello, "period " + std::to_string(value) + " us");
+        return;
+    case ZMP_EVENT_REFUSED_VERSION:
+        notify(K::ConsoleRefused, "protocol major " + std::to_string(value));
+        return;
+    case ZMP_EVENT_REFUSED_COUNTS:
+        notify(K::ConsoleRefused, value == 0 ? "sensor count" : "joint count");
+        return;
+    case ZMP_EVENT_HOLD_ENGAGED:
+        notify(K::HoldEngaged);
+        return;
+    case ZMP_EVENT_HOLD_RELEASED:
+        notify(K::HoldReleased);
+        return;
+    case ZMP_EVENT_COMMAND_TIMEOUT:
+        notify(K::CommandTimeout, "no frame from the console for " + std::to_string(value) + " ms");
+        return;
+    case ZMP_EVENT_FELL:
+        notify(K::Fell, std::string(text));
+        return;
+    case ZMP_EVENT_CONSOLE_ERROR:
+        notify(K::ConsoleError, "code " + std::to_string(value) + ": " + std::string(text));
+        return;
     }
+}
+
+void RobotEndpoint::write(std::span<const std::uint8_t> bytes) {
     if (linkDropped()) {
-        stats_.bytesLostToDrops += frame.size;
+        stats_.bytesLostToDrops += bytes.size();
         return;
     }
     ++stats_.framesSent;
-    stats_.bytesSent += frame.size;
+    stats_.bytesSent += bytes.size();
     if (output_) {
-        output_(frame.bytes());
+        output_(bytes);
     }
-}
-
-void RobotEndpoint::report(link::ErrorCode code, std::uint8_t detail, std::uint16_t refSeq,
-                           std::string text) {
-    // errorTimes_ is a ring of the last 10 reports: the oldest must be a second old.
-    if (now() - errorTimes_[errorNext_] < 1.0) {
-        ++stats_.errorsSuppressed;
-        return;
-    }
-    errorTimes_[errorNext_] = now();
-    errorNext_ = (errorNext_ + 1) % errorTimes_.size();
-    ++stats_.errorsSent;
-    send(link::ErrorReport{code, detail, refSeq, std::move(text)});
 }
 
 void RobotEndpoint::announce() {
-    link::Hello hello;
-    hello.role = link::Role::Robot;
-    hello.reportsServoPositions = config_.reportServoPositions;
-    hello.robotId = config_.robotId;
-    hello.periodUs = config_.periodUs;
-    send(hello);
+    zmp_robot_announce(&state_);
 }
 
 void RobotEndpoint::receive(std::span<const std::uint8_t> bytes) {
@@ -149,112 +207,7 @@ void RobotEndpoint::receive(std::span<const std::uint8_t> bytes) {
         stats_.bytesLostToDrops += bytes.size();
         return;
     }
-    decoder_.feed(bytes, [this](const link::Frame& frame) { handle(frame); });
-}
-
-void RobotEndpoint::handle(const link::Frame& frame) {
-    lastConsoleFrameS_ = now();
-    std::visit(
-        [this, &frame](const auto& m) {
-            using T = std::decay_t<decltype(m)>;
-            if constexpr (std::is_same_v<T, link::Hello>) {
-                onHello(m);
-            } else if constexpr (std::is_same_v<T, link::JointCommand>) {
-                onCommand(frame.seq, m);
-            } else if constexpr (std::is_same_v<T, link::Hold>) {
-                onHold(m);
-            } else if constexpr (std::is_same_v<T, link::Heartbeat>) {
-                if (!m.echoSeq) { // a request: answer at once; a reply needs nothing
-                    send(link::Heartbeat{microseconds(now()), frame.seq});
-                }
-            } else if constexpr (std::is_same_v<T, link::ErrorReport>) {
-                notify(EndpointEvent::Kind::ConsoleError,
-                       "code " + std::to_string(static_cast<int>(m.code)) + ": " + m.text);
-            }
-            // A SENSOR frame cannot come from a console: ignored.
-        },
-        frame.message);
-}
-
-void RobotEndpoint::onHello(const link::Hello& hello) {
-    if (hello.role != link::Role::Console) {
-        return; // another robot's HELLO echoed back: not a console
-    }
-    if (hello.versionMajor != ZMP_WIRE_VERSION_MAJOR) {
-        streaming_ = false;
-        announce();
-        report(link::ErrorCode::VersionMismatch, ZMP_WIRE_VERSION_MAJOR, 0,
-               "robot speaks v" + std::to_string(ZMP_WIRE_VERSION_MAJOR));
-        notify(EndpointEvent::Kind::ConsoleRefused,
-               "protocol major " + std::to_string(hello.versionMajor));
-        return;
-    }
-    if (hello.sensorCount != link::kSensorCount || hello.jointCount != link::kJointCount) {
-        streaming_ = false;
-        announce();
-        const bool sensors = hello.sensorCount != link::kSensorCount;
-        report(link::ErrorCode::CountMismatch, sensors ? 0 : 1, 0,
-               sensors ? "robot has 8 sensors" : "robot has 7 joints");
-        notify(EndpointEvent::Kind::ConsoleRefused, sensors ? "sensor count" : "joint count");
-        return;
-    }
-    setPeriod(hello.periodUs);
-    announce();
-    streaming_ = true;
-    sentSinceAnswer_ = false;
-    notify(EndpointEvent::Kind::ConsoleHello, "period " + std::to_string(config_.periodUs) + " us");
-}
-
-void RobotEndpoint::onCommand(std::uint16_t seq, const link::JointCommand& command) {
-    if (!streaming_) {
-        ++stats_.commandsIgnored;
-        report(link::ErrorCode::NotReady, 0, seq, "hello first");
-        return;
-    }
-    if (command.answersSeq == lastSensorSeq_) {
-        sentSinceAnswer_ = false;
-    }
-    if (holdActive_) {
-        ++stats_.commandsIgnored;
-        return;
-    }
-    ++stats_.commandsApplied;
-    const auto clamped = robot_.setTargets(command.targets);
-    for (std::size_t j = 0; j < robot::kJointCount; ++j) {
-        if (clamped.test(j) && now() - lastOutOfRangeS_[j] >= 1.0) {
-            lastOutOfRangeS_[j] = now();
-            report(link::ErrorCode::OutOfRange, static_cast<std::uint8_t>(j), seq,
-                   std::string(link::kJointNames[j]) + " target clamped");
-        }
-    }
-}
-
-void RobotEndpoint::onHold(const link::Hold& hold) {
-    sentSinceAnswer_ = false;
-    if (hold.mode == link::HoldMode::Engage) {
-        if (!holdActive_) {
-            engageHold(false);
-        }
-        return;
-    }
-    if (holdActive_) {
-        holdActive_ = false;
-        commandTimeout_ = false;
-        notify(EndpointEvent::Kind::HoldReleased);
-    }
-}
-
-void RobotEndpoint::engageHold(bool byWatchdog) {
-    holdActive_ = true;
-    commandTimeout_ = commandTimeout_ || byWatchdog;
-    robot_.holdPosture();
-    if (byWatchdog) {
-        notify(EndpointEvent::Kind::CommandTimeout,
-               "no frame from the console for " +
-                   std::to_string(std::lround(config_.commandTimeoutS * 1e3)) + " ms");
-    } else {
-        notify(EndpointEvent::Kind::HoldEngaged);
-    }
+    zmp_robot_receive(&state_, bytes.data(), bytes.size());
 }
 
 void RobotEndpoint::runPeriod() {
@@ -263,37 +216,7 @@ void RobotEndpoint::runPeriod() {
         dropAnnounced_ = false;
         notify(EndpointEvent::Kind::LinkRestored);
     }
-    if (robot_.fallen() && !fallReported_) {
-        // docs/protocol.md: on a fall the robot engages the hold and sets FALLEN; the report
-        // is an ERROR of code OTHER whose text says why (the protocol has no code for it).
-        fallReported_ = true;
-        if (!holdActive_) {
-            engageHold(false);
-        }
-        const std::string why = describe(robot_.fallCause());
-        notify(EndpointEvent::Kind::Fell, why);
-        report(link::ErrorCode::Other, 0, 0, "fell: " + why);
-    }
-    if (!robot_.fallen()) {
-        fallReported_ = false; // the robot was reset
-    }
-    if (!streaming_) {
-        return;
-    }
-    if (!holdActive_ && now() - lastConsoleFrameS_ >= config_.commandTimeoutS - 1e-9) {
-        engageHold(true);
-    }
-    const RobotReading reading = robot_.read();
-    link::SensorFrame frame;
-    frame.robotTimeUs = microseconds(reading.timeS);
-    frame.status = status();
-    frame.forces = reading.forces;
-    if (config_.reportServoPositions) {
-        frame.servoPositions = reading.positionsRad;
-    }
-    ++stats_.sensorFrames;
-    sentSinceAnswer_ = true;
-    send(frame);
+    zmp_robot_period(&state_);
 }
 
 } // namespace zmp::sim

@@ -1,18 +1,20 @@
 #pragma once
-// The robot's side of the wire protocol (docs/protocol.md) on top of a SimulatedRobot, through
-// core/link's face of firmware/'s codec: handshake, one SENSOR frame per control period, joint
-// commands to servo targets, hold and release, heartbeat replies, error reports (rate-limited),
-// fall reports, and the robot's own command watchdog. Byte level both ways, so every user (the
-// pseudo-terminal and TCP server, the console's in-process transport, the tests) runs the whole
-// protocol path. Driven by one thread; time is the simulation's.
+// The robot's side of the wire protocol (docs/protocol.md) on top of a SimulatedRobot: the
+// firmware's own rules (firmware/zmp_robot.h: handshake, period, commands within the limits,
+// hold, heartbeat replies, the robot's watchdog, the fall report, the error budget) run
+// unchanged against a board made of the simulated robot. The simulator adds only what a board
+// does not have: the physics, the dropped-link disturbance, the events in words. Byte level
+// both ways, so every user (the pseudo-terminal and TCP server, the console's in-process
+// transport, the tests) runs the whole protocol path. Driven by one thread; time is the
+// simulation's.
 
 #include "sim/SimulatedRobot.h"
 
 #include "link/Decoder.h"
-#include "link/Encoder.h"
 #include "link/Messages.h"
 
-#include <array>
+#include <zmp_robot.h>
+
 #include <cstdint>
 #include <functional>
 #include <span>
@@ -49,7 +51,7 @@ std::string_view name(EndpointEvent::Kind kind);
 
 /// Counters of the robot's side of the link.
 struct EndpointStats {
-    std::uint64_t framesSent = 0;
+    std::uint64_t framesSent = 0; ///< that reached the line (not lost to a dropped link)
     std::uint64_t bytesSent = 0;
     std::uint64_t bytesReceived = 0;
     std::uint64_t bytesLostToDrops = 0; ///< both ways, while the link was dropped
@@ -65,9 +67,12 @@ public:
     using Output = std::function<void(std::span<const std::uint8_t>)>;
     using EventSink = std::function<void(const EndpointEvent&)>;
 
-    /// `robot` must outlive the endpoint. Throws std::invalid_argument when the period is not a
-    /// whole number of the robot's physics steps.
+    /// `robot` must outlive the endpoint (and the endpoint stays where it is: the firmware's
+    /// board points at it). Throws std::invalid_argument when the period is not a whole number
+    /// of the robot's physics steps.
     RobotEndpoint(SimulatedRobot& robot, const EndpointConfig& config, Output output = {});
+    RobotEndpoint(const RobotEndpoint&) = delete;
+    RobotEndpoint& operator=(const RobotEndpoint&) = delete;
 
     /// Where the robot's bytes go (the line towards the console).
     void setOutput(Output output) { output_ = std::move(output); }
@@ -86,51 +91,32 @@ public:
     bool linkDropped() const;
 
     /// A console completed the handshake and the robot streams.
-    bool streaming() const { return streaming_; }
+    bool streaming() const { return zmp_robot_streaming(&state_) != 0; }
     /// Lock-step: the last SENSOR frame is neither answered by its JOINT_COMMAND nor by a HOLD.
-    bool awaitingAnswer() const { return streaming_ && sentSinceAnswer_; }
+    bool awaitingAnswer() const { return zmp_robot_awaiting_answer(&state_) != 0; }
     double periodS() const;
-    bool holdActive() const { return holdActive_; }
-    std::uint16_t status() const;
-    const EndpointStats& stats() const { return stats_; }
-    link::DecoderStats decoderStats() const { return decoder_.stats(); }
+    bool holdActive() const { return zmp_robot_holding(&state_) != 0; }
+    EndpointStats stats() const;
+    link::DecoderStats decoderStats() const { return link::toDecoderStats(state_.decoder.stats); }
     SimulatedRobot& robot() { return robot_; }
 
 private:
-    void handle(const link::Frame& frame);
-    void onHello(const link::Hello& hello);
-    void onCommand(std::uint16_t seq, const link::JointCommand& command);
-    void onHold(const link::Hold& hold);
-    void engageHold(bool byWatchdog);
-    void send(const link::Message& message);
-    /// Sends an ERROR if the protocol's budget of 10 reports per second allows.
-    void report(link::ErrorCode code, std::uint8_t detail, std::uint16_t refSeq, std::string text);
+    /// The board the firmware's rules drive: the simulated robot.
+    static zmp_board boardOf(RobotEndpoint& self);
+    void write(std::span<const std::uint8_t> bytes);
+    void onEvent(zmp_robot_event event, std::uint32_t value, std::string_view text);
     void notify(EndpointEvent::Kind kind, std::string detail = {});
     double now() const { return robot_.timeS(); }
-    void setPeriod(std::uint32_t periodUs);
 
     SimulatedRobot& robot_;
-    EndpointConfig config_;
     Output output_;
     EventSink events_;
-    link::Encoder encoder_;
-    link::Decoder decoder_;
-    EndpointStats stats_;
-
-    long stepsPerPeriod_ = 1;
-    bool streaming_ = false;
-    bool holdActive_ = false;
-    bool commandTimeout_ = false;
-    bool fallReported_ = false;
-    bool sentSinceAnswer_ = false;
-    std::uint16_t lastSensorSeq_ = 0;
-    double lastConsoleFrameS_ = 0;
+    zmp_board board_{};
+    zmp_robot state_{};
+    EndpointStats stats_; ///< the simulator's own counters (the line, the drops)
+    std::string fallCause_;
     double dropUntilS_ = -1;
     bool dropAnnounced_ = false;
-    /// Times of the last 10 error reports (a ring): the protocol allows 10 per second.
-    std::array<double, 10> errorTimes_{};
-    std::size_t errorNext_ = 0;
-    std::array<double, robot::kJointCount> lastOutOfRangeS_{};
 };
 
 } // namespace zmp::sim

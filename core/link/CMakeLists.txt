@@ -1,7 +1,7 @@
 # core/link: the console's side of the wire protocol (docs/protocol.md).
 # zmp_link_codec: the thin C++ face of firmware/'s C99 codec (messages in SI units, encoder,
-# decoder) and the robot side's rules (RobotEndpoint); plain C++20 without Qt, so the simulator
-# and tools can use it as the console does.
+# decoder, the plausibility window); plain C++20 without Qt, so the simulator and tools can use
+# it as the console does. The robot's side of the rules is firmware/'s (zmp_robot.h).
 zmp_add_library(zmp_link_codec
   SOURCES
     Messages.h
@@ -9,7 +9,6 @@ zmp_add_library(zmp_link_codec
     Encoder.h Encoder.cpp
     Decoder.h Decoder.cpp
     PlausibilityWindow.h PlausibilityWindow.cpp
-    RobotEndpoint.h RobotEndpoint.cpp
   PUBLIC_LIBS zmp_firmware)
 
 # zmp_link: transports (serial, TCP, in-process) and the Link on top of them (Qt Core, Network,

@@ -20,10 +20,13 @@ void Decoder::resynchronise() {
     zmp_decoder_resync(&state_);
 }
 
-DecoderStats Decoder::stats() const {
-    const zmp_decoder_stats& s = state_.stats;
+DecoderStats toDecoderStats(const zmp_decoder_stats& s) {
     return {s.bytes,         s.frames,  s.crc_failures,    s.framing_errors, s.malformed,
             s.unknown_types, s.resyncs, s.bytes_discarded, s.seq_gaps,       s.seq_rewinds};
+}
+
+DecoderStats Decoder::stats() const {
+    return toDecoderStats(state_.stats);
 }
 
 } // namespace zmp::link

@@ -27,6 +27,9 @@ struct DecoderStats {
     std::uint32_t seqRewinds = 0;
 };
 
+/// The C codec's counters as the C++ side names them (every decoder, console's or robot's).
+DecoderStats toDecoderStats(const zmp_decoder_stats& stats);
+
 class Decoder {
 public:
     Decoder();

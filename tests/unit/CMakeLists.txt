@@ -37,6 +37,6 @@ zmp_add_test(tst_link_in_process SOURCES link/tst_LinkInProcess.cpp LABEL unit L
 zmp_add_test(tst_link_plausibility SOURCES link/tst_LinkPlausibility.cpp LABEL unit LIBS zmp_link)
 zmp_add_test(tst_protocol_reliability SOURCES link/tst_ProtocolReliability.cpp LABEL unit LIBS zmp_firmware)
 zmp_add_test(tst_protocol_fuzz_corpus SOURCES link/tst_ProtocolFuzzCorpus.cpp ${PROJECT_SOURCE_DIR}/tests/fuzz/fuzz_decoder.cpp LABEL unit LIBS zmp_link_codec)
-zmp_add_test(tst_link_robot_endpoint SOURCES link/tst_LinkRobotEndpoint.cpp LABEL unit LIBS zmp_link_codec)
+zmp_add_test(tst_robot_rules SOURCES link/tst_RobotRules.cpp LABEL unit LIBS zmp_link_codec)
 zmp_add_test(tst_recorded_gait SOURCES gait/tst_RecordedGait.cpp LABEL unit LIBS zmp_gait zmp_robot)
 zmp_add_test(tst_balance_pipeline_gait SOURCES loop/tst_BalancePipelineGait.cpp LABEL unit LIBS zmp_balance)

@@ -188,7 +188,7 @@ private slots:
         const LinkStatistics st = rig.link->statistics();
         QCOMPARE(st.received.crcFailures + st.received.framingErrors, std::uint32_t{0});
         QCOMPARE(st.received.seqGaps, std::uint32_t{0});
-        QCOMPARE(rig.robot.endpoint.stats().seqGaps, std::uint32_t{0});
+        QCOMPARE(rig.robot.received().seqGaps, std::uint32_t{0});
     }
 
     // As the loop runs it: the link and its serial port on a worker thread.

@@ -101,7 +101,7 @@ private slots:
         const LinkStatistics st = link->statistics();
         QCOMPARE(st.received.crcFailures + st.received.framingErrors, std::uint32_t{0});
         QCOMPARE(st.received.seqGaps, std::uint32_t{0});
-        QCOMPARE(bridge.robot.endpoint.stats().seqGaps, std::uint32_t{0});
+        QCOMPARE(bridge.robot.received().seqGaps, std::uint32_t{0});
     }
 
     void bridgeDropsTheConnectionThenTakesItAgain() {

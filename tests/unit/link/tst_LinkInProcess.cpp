@@ -1,6 +1,6 @@
-// The Link over the in-process transport, against the robot's rules of core/link's
-// RobotEndpoint: handshake, commands answering frames, the watchdog's timing, the hold, the
-// heartbeat's round trip, the far end going away and coming back, a manual close.
+// The Link over the in-process transport, against the firmware's robot side (firmware/zmp_robot.h,
+// tests/support/tst_LinkRobotSide.h): handshake, commands answering frames, the watchdog's timing,
+// the hold, the heartbeat's round trip, the far end going away and coming back, a manual close.
 #include "tst_LinkRobotSide.h"
 #include "tst_LinkWorker.h"
 
@@ -14,6 +14,7 @@
 #include <QtTest>
 
 using namespace zmp::link;
+using zmp::link::test::RobotIdentity;
 using zmp::link::test::RobotSide;
 
 namespace {
@@ -196,15 +197,15 @@ private slots:
             rig.link.get(), &Link::sensorFrameReceived, this,
             [&](const ReceivedSensorFrame& f) { sawHold = sawHold || f.frame.has(HoldActive); });
         rig.link->engageHold();
-        rig.robot->startStreaming(std::chrono::milliseconds(5));
+        rig.robot->startStreaming(std::chrono::milliseconds(10));
         QTRY_VERIFY(sawHold);
-        QVERIFY(rig.robot->endpoint.holding());
+        QVERIFY(rig.robot->holding());
         // While holding, the robot ignores commands.
         rig.link->send(JointCommand{});
-        QTRY_VERIFY(rig.robot->endpoint.stats().frames >= 3);
+        QTRY_VERIFY(rig.robot->received().frames >= 3);
         const std::size_t before = rig.robot->commands.size();
         rig.link->releaseHold();
-        QTRY_VERIFY(!rig.robot->endpoint.holding());
+        QTRY_VERIFY(!rig.robot->holding());
         QCOMPARE(rig.robot->commands.size(), before);
         rig.link->send(JointCommand{});
         QTRY_COMPARE(rig.robot->commands.size(), before + 1);
