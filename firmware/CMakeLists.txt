@@ -9,18 +9,25 @@ add_library(zmp_firmware STATIC
   src/zmp_encoder.c
   src/zmp_decoder.c
   include/zmp_robot.h
-  src/zmp_robot.c)
+  src/zmp_robot.c
+  include/zmp_mac.h
+  src/zmp_siphash.c)
 target_include_directories(zmp_firmware PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")
 set_target_properties(zmp_firmware PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF
   POSITION_INDEPENDENT_CODE ON)
 zmp_warnings(zmp_firmware)
 
-# The codec's own host test suite, in C like the codec (no Qt: a board's toolchain can run it).
+# The firmware's own host test suites, in C like the firmware (no Qt: a board's toolchain can
+# run them).
 if(ZMP_BUILD_TESTS)
-  add_executable(tst_firmware_wire tests/test_wire.c)
-  target_link_libraries(tst_firmware_wire PRIVATE zmp_firmware)
-  set_target_properties(tst_firmware_wire PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
-  zmp_warnings(tst_firmware_wire)
-  add_test(NAME tst_firmware_wire COMMAND tst_firmware_wire)
-  set_tests_properties(tst_firmware_wire PROPERTIES LABELS unit TIMEOUT 60)
+  function(zmp_firmware_test name source)
+    add_executable(${name} ${source})
+    target_link_libraries(${name} PRIVATE zmp_firmware)
+    set_target_properties(${name} PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
+    zmp_warnings(${name})
+    add_test(NAME ${name} COMMAND ${name})
+    set_tests_properties(${name} PROPERTIES LABELS unit TIMEOUT 60)
+  endfunction()
+  zmp_firmware_test(tst_firmware_wire tests/test_wire.c)
+  zmp_firmware_test(tst_firmware_siphash tests/test_siphash.c)
 endif()
