@@ -6,7 +6,12 @@ function(zmp_warnings target)
     $<$<COMPILE_LANG_AND_ID:CXX,GNU,Clang>:-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast -Wcast-align -Woverloaded-virtual -Wnull-dereference>
     $<$<COMPILE_LANG_AND_ID:C,GNU,Clang>:-Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes>)
   if(ZMP_WERROR)
-    target_compile_options(${target} PRIVATE -Werror)
+    # GCC 12's -Wrestrict misfires at -O2/-O3 in C++20 on `"text" + std::string` inside
+    # libstdc++'s char_traits ("__builtin_memcpy accessing 9223372036854775810 or more bytes ...
+    # may overlap"); a known compiler false positive, gone in GCC 13. It stays a warning there,
+    # not an error, so that the Release build in CI (ci-release) can be -Werror at all.
+    target_compile_options(${target} PRIVATE -Werror
+      $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-error=restrict>)
   endif()
 endfunction()
 

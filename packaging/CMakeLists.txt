@@ -71,7 +71,7 @@ if(ZMP_HELP2MAN)
     add_custom_command(OUTPUT "${page}.gz"
       COMMAND "${CMAKE_COMMAND}" -E make_directory "${gen}/man"
       COMMAND "${CMAKE_COMMAND}" -E env QT_QPA_PLATFORM=offscreen
-        "${ZMP_HELP2MAN}" --no-info --no-discard-stderr --section=1 "--name=${summary}"
+        "${ZMP_HELP2MAN}" --no-info --section=1 "--name=${summary}"
         "--include=${CMAKE_CURRENT_SOURCE_DIR}/man/common.h2m" "--output=${page}"
         "$<TARGET_FILE:${program}>"
       COMMAND gzip -9nf "${page}"
@@ -109,13 +109,13 @@ set(CPACK_PACKAGE_VERSION "${PROJECT_VERSION}")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
 set(CPACK_PACKAGE_CONTACT "${ZMP_PACKAGE_MAINTAINER}")
 set(CPACK_DEBIAN_PACKAGE_MAINTAINER "${ZMP_PACKAGE_MAINTAINER}")
-set(CPACK_DEBIAN_PACKAGE_DESCRIPTION "${PROJECT_DESCRIPTION}
- ZMP Console balances a small biped robot in the sagittal plane over a serial
- or wireless-serial link: it plots the zero moment point against its
- reference live, lets the operator pick the reference and tune it while the
- robot walks, and records every session. zmpctl gives the same core on the
- command line; zmp-robot-sim is a MuJoCo simulation of the robot that speaks
- the same wire protocol.")
+# CPack puts the summary on the first line and indents the rest itself: the long text only.
+set(CPACK_DEBIAN_PACKAGE_DESCRIPTION "ZMP Console balances a small biped robot in the sagittal plane over a serial
+or wireless-serial link: it plots the zero moment point against its
+reference live, lets the operator pick the reference and tune it while the
+robot walks, and records every session. zmpctl gives the same core on the
+command line; zmp-robot-sim is a MuJoCo simulation of the robot that speaks
+the same wire protocol.")
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
