@@ -10,8 +10,12 @@ function(zmp_warnings target)
     # libstdc++'s char_traits ("__builtin_memcpy accessing 9223372036854775810 or more bytes ...
     # may overlap"); a known compiler false positive, gone in GCC 13. It stays a warning there,
     # not an error, so that the Release build in CI (ci-release) can be -Werror at all.
+    # -Wnull-dereference acts only when optimising; at -O2/-O3 GCC 12 reports "potential null
+    # pointer dereference" inside libstdc++ (streambuf, stl_construct, vector::operator[] on a
+    # vector it cannot prove non-empty) where none can happen. Also kept a warning, not an error.
     target_compile_options(${target} PRIVATE -Werror
-      $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-error=restrict>)
+      $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-error=restrict>
+      $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-error=null-dereference>)
   endif()
 endfunction()
 
