@@ -36,6 +36,8 @@ public:
     bool pending() const { return !deferred_.empty(); }
     const ParameterModel& model() const { return target_->model(); }
     const ParameterSet& target() const { return *target_; }
+    /// The values in force as JSON (parametersJson), for the recording.
+    std::string toJson() const { return parametersJson(model(), values_); }
 
 private:
     std::shared_ptr<const ParameterSet> target_;

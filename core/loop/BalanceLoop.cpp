@@ -103,6 +103,13 @@ bool BalanceLoop::setGait(const GaitFile& file) {
     return true;
 }
 
+void BalanceLoop::recordParameters() {
+    if (sink_) {
+        sink_->record(session::ParameterSetRecord{period_, link::monotonicNs(), active_.version(),
+                                                  active_.toJson()});
+    }
+}
+
 void BalanceLoop::emitEvent(session::SessionEvent::Kind kind, std::string text) {
     session::SessionEvent event;
     event.time_ns = link::monotonicNs();
@@ -257,6 +264,7 @@ void BalanceLoop::applyParameters(bool atBoundary) {
                       std::string("parameters refused, the previous ones stay: ") + e.what());
             return;
         }
+        recordParameters();
         emitEvent(session::SessionEvent::Kind::Parameter,
                   "applied v" + std::to_string(active_.target().version()) + ": " +
                       describe(active_.target(), applied));

@@ -8,6 +8,7 @@
 #include "loop/ParameterExchange.h"
 #include "loop/SampleRing.h"
 #include "session/LoopSample.h"
+#include "session/ParameterSetRecord.h"
 #include "session/PerformanceIndexes.h"
 #include "session/SessionEvent.h"
 
@@ -32,6 +33,7 @@ public:
     virtual ~LoopSink() = default;
     virtual void record(const session::LoopSample& sample) = 0;
     virtual void record(const session::SessionEvent& event) = 0;
+    virtual void record(const session::ParameterSetRecord& parameters) = 0;
 };
 
 /// The balance loop (issue 8): lives on its own thread with its link; every sensor frame runs
@@ -50,7 +52,10 @@ public:
     /// Before connectLink(), on the loop's thread: the way to the robot.
     void setTransport(std::unique_ptr<link::Transport> transport, link::LinkSettings settings = {});
     /// Before connectLink(): where samples and events go (may be null).
-    void setSink(LoopSink* sink) { sink_ = sink; }
+    void setSink(LoopSink* sink) {
+        sink_ = sink;
+        recordParameters(); // the values in force when the recording starts
+    }
     void setSvr(std::shared_ptr<control::SvrController> svr);
     /// A fact of the console's own conditions (e.g. the thread's scheduling), recorded as a
     /// System event at each connection, so that every recording says it.
@@ -108,6 +113,8 @@ private:
     void onLinkState(link::Link::State state, const QString& reason);
     void take(const std::optional<Transition>& t, const char* what);
     void emitEvent(session::SessionEvent::Kind kind, std::string text);
+    /// The values in force into the sink (when they change and when recording starts).
+    void recordParameters();
     void applyParameters(bool atBoundary);
 
     robot::RobotDescription description_;

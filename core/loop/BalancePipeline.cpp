@@ -182,6 +182,9 @@ void BalancePipeline::step(const PeriodInput& in, bool walking, session::LoopSam
     s.robotTime_s = in.robotTime_s;
     s.arrival_ns = in.arrival_ns;
     s.robotStatus = in.robotStatus;
+    // The raw inputs as received, for the recording (a re-run feeds them back).
+    std::copy(in.forceCounts.begin(), in.forceCounts.end(), s.forceCounts.begin());
+    s.servoReported = in.servoPositions.has_value();
 
     // Sensing: counts -> N, then the Butterworth low-pass (section V), primed with the first
     // reading so a loaded sensor does not start from a transient.

@@ -131,16 +131,20 @@ std::vector<std::size_t> ParameterSet::differences(const ParameterSet& other) co
     return changed;
 }
 
-std::string ParameterSet::toJson() const {
+std::string parametersJson(const ParameterModel& model, std::span<const double> values) {
     std::string json = "{";
-    const auto specs = model_->specs();
+    const auto specs = model.specs();
     for (std::size_t i = 0; i < specs.size(); ++i) {
         json += (i ? "," : "") + std::string("\"") + specs[i].name + "\":";
         json += specs[i].isChoice()
-                    ? "\"" + specs[i].choices.at(static_cast<std::size_t>(values_[i])) + "\""
-                    : formatNumber(values_[i]);
+                    ? "\"" + specs[i].choices.at(static_cast<std::size_t>(values[i])) + "\""
+                    : formatNumber(values[i]);
     }
     return json + "}";
+}
+
+std::string ParameterSet::toJson() const {
+    return parametersJson(*model_, values_);
 }
 
 } // namespace zmp::loop

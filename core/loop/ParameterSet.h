@@ -72,6 +72,10 @@ private:
     std::uint32_t version_ = 1;
 };
 
+/// Values of `model`'s parameters as a JSON object, name: value (choices by name, numbers to
+/// the last bit): ParameterSet::toJson and the values in force (ActiveParameters::toJson).
+std::string parametersJson(const ParameterModel& model, std::span<const double> values);
+
 /// How sets travel between threads and through Qt signals.
 using ParameterSetPtr = std::shared_ptr<const ParameterSet>;
 

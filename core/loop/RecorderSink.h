@@ -12,6 +12,9 @@ public:
         : recorder_(recorder) {}
     void record(const session::LoopSample& sample) override { recorder_.record(sample); }
     void record(const session::SessionEvent& event) override { recorder_.record(event); }
+    void record(const session::ParameterSetRecord& parameters) override {
+        recorder_.record(parameters);
+    }
 
 private:
     session::Recorder& recorder_;

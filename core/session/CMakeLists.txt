@@ -8,6 +8,11 @@ zmp_add_library(zmp_session
     SqliteDatabase.cpp SqliteDatabase.h
     SessionSchema.cpp SessionSchema.h
     SessionCopy.cpp SessionCopy.h
+    SessionAnnotator.cpp SessionAnnotator.h
+    RecordingSummary.cpp RecordingSummary.h
+    RecordingTally.cpp RecordingTally.h
+    SessionCatalog.cpp SessionCatalog.h
+    ParameterSetRecord.h SessionMarker.h
     SessionWriter.cpp SessionWriter.h
     SessionReader.cpp SessionReader.h
     CsvExport.cpp CsvExport.h

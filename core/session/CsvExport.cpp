@@ -47,20 +47,20 @@ void writeLine(std::ostream& out, const std::string& line, const SessionReader& 
 
 } // namespace
 
-std::string sampleCsvHeader() {
+std::string sampleCsvHeader(int schemaVersion) {
     std::string header = "t_s";
-    for (const SampleColumn& c : sampleColumns()) {
+    for (const SampleColumn& c : sampleColumns(schemaVersion)) {
         header += ',';
         header += isAngle(c) ? c.name.substr(0, c.name.size() - 3) + "deg" : c.name;
     }
     return header;
 }
 
-std::string sampleCsvRow(const LoopSample& sample, std::int64_t timeOrigin_ns) {
+std::string sampleCsvRow(const LoopSample& sample, std::int64_t timeOrigin_ns, int schemaVersion) {
     std::string line;
     line.reserve(512);
     appendNumber(line, sessionTime_s(sample.arrival_ns, timeOrigin_ns));
-    for (const SampleColumn& c : sampleColumns()) {
+    for (const SampleColumn& c : sampleColumns(schemaVersion)) {
         line += ',';
         if (c.integer) {
             appendNumber(line, c.getInteger(sample));
@@ -98,11 +98,11 @@ std::string eventCsvRow(const SessionEvent& event, std::int64_t timeOrigin_ns) {
 }
 
 std::size_t exportSamplesCsv(SessionReader& reader, const SampleRange& range, std::ostream& out) {
-    writeLine(out, sampleCsvHeader(), reader);
+    writeLine(out, sampleCsvHeader(reader.schemaVersion()), reader);
     std::size_t rows = 0;
     const std::int64_t origin = reader.timeOrigin_ns();
     reader.forEachSample(range, [&](const LoopSample& s) {
-        writeLine(out, sampleCsvRow(s, origin), reader);
+        writeLine(out, sampleCsvRow(s, origin, reader.schemaVersion()), reader);
         ++rows;
     });
     return rows;

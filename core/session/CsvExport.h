@@ -2,6 +2,7 @@
 
 #include "session/LoopSample.h"
 #include "session/SessionEvent.h"
+#include "session/SessionSchema.h"
 
 #include <cstddef>
 #include <cstdint>
@@ -15,10 +16,13 @@ struct SampleRange;
 
 /// The samples' CSV header: t_s (session time), then every column of the samples table in its
 /// order, angles renamed from _rad to _deg. Every column names its unit (docs/session-format.md).
-std::string sampleCsvHeader();
+/// `schemaVersion`: the columns a file of that version has (an old file's export has no column
+/// it never recorded).
+std::string sampleCsvHeader(int schemaVersion = kSchemaVersion);
 /// One sample as a CSV line (no newline): angles in degrees, NaN as an empty cell, numbers in
 /// the shortest form that reads back to the same double.
-std::string sampleCsvRow(const LoopSample& sample, std::int64_t timeOrigin_ns);
+std::string sampleCsvRow(const LoopSample& sample, std::int64_t timeOrigin_ns,
+                         int schemaVersion = kSchemaVersion);
 
 /// The events' CSV header: t_s, time_ns, period, kind, text.
 std::string eventCsvHeader();

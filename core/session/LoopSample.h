@@ -39,6 +39,12 @@ struct LoopSample {
     Foot supportFoot = Foot::Left;
     std::uint16_t robotStatus = 0; ///< the sensor frame's status bits
 
+    /// What the pipeline took in, as received (a re-run feeds these back): the 8 force
+    /// channels' raw ADC counts, and whether the frame carried servo positions (then
+    /// jointMeasured_rad holds them as received; otherwise it holds the command).
+    std::array<std::uint16_t, kForceSensorCount> forceCounts{};
+    bool servoReported = false;
+
     std::array<double, kForceSensorCount> force_N{}; ///< calibrated and filtered
     double forceLeft_N = 0;
     double forceRight_N = 0;

@@ -7,6 +7,7 @@ namespace zmp::session {
 void RecordQueue::Batch::clear() {
     samples.clear();
     events.clear();
+    parameterSets.clear();
 }
 
 template <class Row> bool RecordQueue::pushInto(std::vector<Row>& rows, const Row& row) {
@@ -30,11 +31,16 @@ bool RecordQueue::push(const SessionEvent& event) {
     return pushInto(queued_.events, event);
 }
 
+bool RecordQueue::push(const ParameterSetRecord& set) {
+    return pushInto(queued_.parameterSets, set);
+}
+
 void RecordQueue::takeInto(Batch& batch) {
     batch.clear();
     const std::lock_guard lock(mutex_);
     std::swap(batch.samples, queued_.samples);
     std::swap(batch.events, queued_.events);
+    std::swap(batch.parameterSets, queued_.parameterSets);
 }
 
 void RecordQueue::close() {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "session/LoopSample.h"
+#include "session/ParameterSetRecord.h"
 #include "session/SessionEvent.h"
 
 #include <atomic>
@@ -20,8 +21,9 @@ public:
     struct Batch {
         std::vector<LoopSample> samples;
         std::vector<SessionEvent> events;
+        std::vector<ParameterSetRecord> parameterSets;
 
-        std::size_t size() const { return samples.size() + events.size(); }
+        std::size_t size() const { return samples.size() + events.size() + parameterSets.size(); }
         bool empty() const { return size() == 0; }
         void clear();
     };
@@ -29,6 +31,7 @@ public:
     /// Queues a row; false only when the queue was closed (the row is not queued).
     bool push(const LoopSample& sample);
     bool push(const SessionEvent& event);
+    bool push(const ParameterSetRecord& set);
 
     /// Swaps the queued rows into `batch`, whose (emptied) vectors are given back to the queue
     /// so that their capacity is reused.

@@ -44,6 +44,10 @@ bool Recorder::record(const SessionEvent& event) {
     return counted(queue_.push(event));
 }
 
+bool Recorder::record(const ParameterSetRecord& set) {
+    return counted(queue_.push(set));
+}
+
 bool Recorder::counted(bool accepted) {
     if (!accepted) {
         counters_.refused.fetch_add(1, std::memory_order_relaxed);
@@ -51,14 +55,15 @@ bool Recorder::counted(bool accepted) {
     return accepted;
 }
 
-bool Recorder::close() {
+bool Recorder::close(const std::string& ended) {
     if (!worker_) {
         return !counters_.failed.load();
     }
     bool ok = false;
     RecorderWorker* worker = worker_;
     QMetaObject::invokeMethod(
-        worker_, [worker, &ok] { ok = worker->finish(); }, Qt::BlockingQueuedConnection);
+        worker_, [worker, &ok, &ended] { ok = worker->finish(ended); },
+        Qt::BlockingQueuedConnection);
     thread_.quit();
     thread_.wait();
     delete worker_; // its thread has finished: safe to delete from here

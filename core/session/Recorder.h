@@ -47,11 +47,14 @@ public:
     /// counted in stats().refused) only when no session is open or writing has failed.
     bool record(const LoopSample& sample);
     bool record(const SessionEvent& event);
+    /// The parameter values in force from a period on, each time they change.
+    bool record(const ParameterSetRecord& set);
 
-    /// Writes everything queued, closes the file and stops the thread. Call it from the thread
-    /// that opened, after the producers have stopped (later rows are refused). Returns false when
-    /// writing failed at some point (errorString() says why). Idempotent.
-    bool close();
+    /// Writes everything queued, the summary (`ended`: how the recording ended, the walk's
+    /// outcome; "unknown" when empty), closes the file and stops the thread. Call it from the
+    /// thread that opened, after the producers have stopped (later rows are refused). Returns
+    /// false when writing failed at some point (errorString() says why). Idempotent.
+    bool close(const std::string& ended = {});
 
     RecorderStats stats() const;
     /// The first write failure's message; empty when none.

@@ -41,7 +41,7 @@ void RecorderWorker::drain() {
         return;
     }
     try {
-        writer_->write(batch_.samples, batch_.events);
+        writer_->write(batch_.samples, batch_.events, batch_.parameterSets);
         counters_.samplesWritten.fetch_add(batch_.samples.size(), std::memory_order_relaxed);
         counters_.eventsWritten.fetch_add(batch_.events.size(), std::memory_order_relaxed);
         counters_.transactions.fetch_add(1, std::memory_order_relaxed);
@@ -85,13 +85,13 @@ void RecorderWorker::fail(const std::string& message) {
     emit failed(QString::fromStdString(message));
 }
 
-bool RecorderWorker::finish() {
+bool RecorderWorker::finish(const std::string& ended) {
     timer_.stop();
     queue_.close();
     drain(); // after close() nothing more can arrive: this takes the last rows
     if (writer_) {
         try {
-            writer_->close();
+            writer_->close(ended);
             counters_.fileBytes.store(writer_->fileBytes(), std::memory_order_relaxed);
         } catch (const SessionError& e) {
             fail(e.what());

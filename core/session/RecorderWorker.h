@@ -27,7 +27,7 @@ public:
     void start();
     /// On the worker's thread: stops the drain, writes everything still queued, closes the
     /// file. Returns false when writing failed at some point of the session.
-    bool finish();
+    bool finish(const std::string& ended);
 
 signals:
     /// Writing failed; the session ends there (the queue refuses further rows).

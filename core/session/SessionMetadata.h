@@ -24,6 +24,11 @@ inline constexpr const char* kStartTimeUtc = "start_time_utc";
 inline constexpr const char* kRobotId = "robot_id";
 /// Written when the recorder closes the session; absent after a crash.
 inline constexpr const char* kEndTimeUtc = "end_time_utc";
+/// The recording's summary (RecordingSummary, JSON), written when it closes; absent after a
+/// crash and in files of schema 1.
+inline constexpr const char* kSummary = "summary";
+/// The operator's note on the whole session (SessionAnnotator, zmpctl session note).
+inline constexpr const char* kNote = "note";
 /// X_S in metres, eq. 12's normaliser, when the recording knows it (the metrics use it).
 inline constexpr const char* kSensorX_m = "sensor_x_m";
 } // namespace metadata_key

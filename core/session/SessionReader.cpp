@@ -131,10 +131,11 @@ std::int64_t checkedInteger(const SqliteStatement& row, int column, const std::s
     return v;
 }
 
-LoopSample readSample(const SqliteStatement& row, const std::string& path) {
+LoopSample readSample(const SqliteStatement& row, const std::string& path,
+                      std::span<const SampleColumn> columns) {
     LoopSample s;
     int column = 1; // column 0 is seq
-    for (const SampleColumn& c : sampleColumns()) {
+    for (const SampleColumn& c : columns) {
         if (c.integer) {
             c.setInteger(s, checkedInteger(row, column, path, "samples", c.name, c.min, c.max));
         } else {
@@ -216,14 +217,26 @@ SampleRange SampleRange::periods(std::uint64_t first, std::uint64_t last) {
     return r;
 }
 
-SessionReader::SessionReader(const std::string& path)
+SessionReader::SessionReader(const std::string& path, Depth depth)
     : db_(open(path)) {
     checkIdentity();
-    checkIntegrity();
+    if (depth == Depth::Full) {
+        checkIntegrity();
+    }
     checkTables();
     readMetadata();
-    readTimeOrigin();
+    if (depth == Depth::Full) {
+        readTimeOrigin();
+    }
     noteWarnings();
+}
+
+std::optional<RecordingSummary> SessionReader::recordingSummary() const {
+    const auto it = metadata_.values.find(metadata_key::kSummary);
+    if (it == metadata_.values.end()) {
+        return std::nullopt;
+    }
+    return RecordingSummary::fromJson(it->second, path());
 }
 
 SqliteDatabase SessionReader::open(const std::string& path) {
@@ -276,7 +289,7 @@ void SessionReader::checkIdentity() {
                    ", newer than this program reads (up to " + std::to_string(kSchemaVersion) +
                    "); open it with a newer ZMP Console");
     }
-    if (version < 1) {
+    if (version < kOldestSchemaVersion) {
         refuse(Kind::NotASession, path(),
                "not a ZMP Console session: schema version " + std::to_string(version));
     }
@@ -302,7 +315,7 @@ void SessionReader::checkIntegrity() {
 void SessionReader::checkTables() {
     SqliteStatement kind = db_.prepare("SELECT type FROM sqlite_schema WHERE name = ?");
     SqliteStatement columns = db_.prepare("SELECT name, type FROM pragma_table_info(?)");
-    for (const TableShape& table : sessionTables()) {
+    for (const TableShape& table : sessionTables(schemaVersion_)) {
         kind.bind(1, std::string_view(table.name));
         if (!kind.step() || kind.text(0) != "table") {
             refuse(Kind::NotASession, path(),
@@ -408,7 +421,8 @@ SessionSummary SessionReader::summary() {
 
 void SessionReader::forEachSample(const SampleRange& range,
                                   const std::function<void(const LoopSample&)>& f) {
-    std::string sql = "SELECT " + columnList(sessionTable("samples"), true) + " FROM samples";
+    std::string sql =
+        "SELECT " + columnList(sessionTable("samples", schemaVersion_), true) + " FROM samples";
     std::int64_t from = 0;
     std::int64_t to = 0;
     switch (range.kind) {
@@ -431,8 +445,9 @@ void SessionReader::forEachSample(const SampleRange& range,
         rows.bind(1, from);
         rows.bind(2, to);
     }
+    const auto columns = sampleColumns(schemaVersion_);
     while (rows.step()) {
-        f(readSample(rows, path()));
+        f(readSample(rows, path(), columns));
     }
 }
 
@@ -448,6 +463,66 @@ void SessionReader::forEachEvent(const std::function<void(const SessionEvent&)>&
     while (rows.step()) {
         f(readEvent(rows, path()));
     }
+}
+
+std::vector<ParameterSetRecord> SessionReader::parameterSets() {
+    std::vector<ParameterSetRecord> all;
+    if (schemaVersion_ < 2) {
+        return all;
+    }
+    constexpr std::int64_t kAny = std::numeric_limits<std::int64_t>::max();
+    SqliteStatement rows =
+        db_.prepare("SELECT " + columnList(sessionTable("parameter_sets"), true) +
+                    " FROM parameter_sets ORDER BY seq");
+    while (rows.step()) {
+        ParameterSetRecord p;
+        p.period = static_cast<std::uint64_t>(
+            checkedInteger(rows, 1, path(), "parameter_sets", "period", 0, kAny));
+        p.time_ns = checkedInteger(rows, 2, path(), "parameter_sets", "time_ns", -kAny - 1, kAny);
+        p.version = static_cast<std::uint32_t>(
+            checkedInteger(rows, 3, path(), "parameter_sets", "version", 0,
+                           std::numeric_limits<std::uint32_t>::max()));
+        if (rows.type(4) != SqliteStatement::Type::Text) {
+            invalidRow(path(), "parameter_sets", rows.integer(0), "parameters", "is not text");
+        }
+        p.parameters = rows.text(4);
+        all.push_back(std::move(p));
+    }
+    return all;
+}
+
+std::vector<SessionMarker> SessionReader::markers() {
+    std::vector<SessionMarker> all;
+    if (schemaVersion_ < 2) {
+        return all;
+    }
+    SqliteStatement rows = db_.prepare("SELECT " + columnList(sessionTable("markers"), true) +
+                                       " FROM markers ORDER BY time_s, seq");
+    while (rows.step()) {
+        SessionMarker m;
+        const auto type = rows.type(1);
+        if (type != SqliteStatement::Type::Real && type != SqliteStatement::Type::Integer) {
+            invalidRow(path(), "markers", rows.integer(0), "time_s", "is not a number");
+        }
+        m.time_s = rows.real(1);
+        if (rows.type(2) != SqliteStatement::Type::Text ||
+            rows.type(3) != SqliteStatement::Type::Text) {
+            invalidRow(path(), "markers", rows.integer(0), "text or added_utc", "is not text");
+        }
+        m.text = rows.text(2);
+        m.addedUtc = rows.text(3);
+        all.push_back(std::move(m));
+    }
+    return all;
+}
+
+std::string SessionReader::limitations() const {
+    if (schemaVersion_ >= 2) {
+        return {};
+    }
+    return "a session of schema " + std::to_string(schemaVersion_) +
+           ": it has no raw force counts, no servo flag and no parameter sets, so it cannot be "
+           "re-run; it has no markers, and is read-only (notes and markers cannot be added)";
 }
 
 std::vector<SessionEvent> SessionReader::events() {

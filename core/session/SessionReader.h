@@ -1,8 +1,11 @@
 #pragma once
 
 #include "session/LoopSample.h"
+#include "session/ParameterSetRecord.h"
+#include "session/RecordingSummary.h"
 #include "session/SessionCopy.h"
 #include "session/SessionEvent.h"
+#include "session/SessionMarker.h"
 #include "session/SessionMetadata.h"
 #include "session/SqliteDatabase.h"
 
@@ -49,11 +52,19 @@ struct SessionSummary {
 /// without it up to its last checkpoint, which warnings() then says.
 class SessionReader {
 public:
-    explicit SessionReader(const std::string& path);
+    /// How much is checked at opening: everything (the default), or, to list many files
+    /// quickly, all but the integrity check (which reads every page): the file, its identity,
+    /// version and tables, and its metadata.
+    enum class Depth { Full, Metadata };
+
+    explicit SessionReader(const std::string& path, Depth depth = Depth::Full);
 
     const std::string& path() const { return db_.path(); }
     /// Whether the recording was closed properly (end_time_utc written).
     bool closed() const;
+    /// The summary written when the recording closed; none after a crash or in schema 1 files.
+    /// Throws SessionError (InvalidValue) when the file's summary is not one.
+    std::optional<RecordingSummary> recordingSummary() const;
     /// What the reader could read but the user should know: a missing write-ahead log, a
     /// recording that did not close. Each names the file.
     const std::vector<std::string>& warnings() const { return warnings_; }
@@ -69,6 +80,15 @@ public:
     std::vector<LoopSample> samples(const SampleRange& range = SampleRange::all());
     /// The same, one at a time, without holding them all in memory.
     void forEachSample(const SampleRange& range, const std::function<void(const LoopSample&)>& f);
+
+    /// The parameter values in force each time they changed, in order (none in schema 1).
+    std::vector<ParameterSetRecord> parameterSets();
+    /// The operator's markers by time (none in a schema 1 file).
+    std::vector<SessionMarker> markers();
+    /// What this file cannot do because of its schema version (empty for the current one):
+    /// a schema 1 file has no raw inputs to re-run and takes no notes or markers.
+    std::string limitations() const;
+    bool canRerun() const { return schemaVersion_ >= 2; }
 
     /// Every event in recording order.
     std::vector<SessionEvent> events();

@@ -1,5 +1,6 @@
 #include "session/SessionSchema.h"
 
+#include <array>
 #include <limits>
 #include <stdexcept>
 #include <type_traits>
@@ -48,6 +49,25 @@ SampleColumn integerColumn(const char* name, const char* unit, const char* descr
     return c;
 }
 
+template <auto Member, std::size_t Index>
+SampleColumn countArrayColumn(const char* name, const char* description, int sinceVersion) {
+    using T = typename FieldType<Member>::value_type;
+    SampleColumn c{
+        name, "", description, true, std::numeric_limits<T>::min(), std::numeric_limits<T>::max()};
+    c.getInteger = [](const LoopSample& s) {
+        return static_cast<std::int64_t>((s.*Member)[Index]);
+    };
+    c.setInteger = [](LoopSample& s, std::int64_t v) {
+        (s.*Member)[Index] = static_cast<T>(v);
+    };
+    c.sinceVersion = sinceVersion;
+    return c;
+}
+
+template <std::size_t Index> SampleColumn forceCount(const char* name, const char* description) {
+    return countArrayColumn<&LoopSample::forceCounts, Index>(name, description, 2);
+}
+
 // An integer field over its type's whole range (capped to SQLite's signed 64 bits).
 template <auto Member>
 SampleColumn countColumn(const char* name, const char* unit, const char* description) {
@@ -66,6 +86,11 @@ SampleColumn countColumn(const char* name, const char* unit, const char* descrip
 template <auto Member>
 SampleColumn codeColumn(const char* name, const char* description, FieldType<Member> last) {
     return integerColumn<Member>(name, "", description, 0, static_cast<std::int64_t>(last));
+}
+
+SampleColumn since(SampleColumn c, int version) {
+    c.sinceVersion = version;
+    return c;
 }
 
 std::vector<SampleColumn> makeSampleColumns() {
@@ -87,6 +112,20 @@ std::vector<SampleColumn> makeSampleColumns() {
         codeColumn<&S::phase>("phase", "support phase: 0 single, 1 double", SupportPhase::Double),
         codeColumn<&S::supportFoot>("support_foot", "support foot: 0 left, 1 right", Foot::Right),
         countColumn<&S::robotStatus>("robot_status", "", "the sensor frame's status bits"),
+        forceCount<0>("force_count_l0", "left foot sensor 0, raw ADC counts as received"),
+        forceCount<1>("force_count_l1", "left foot sensor 1, raw ADC counts as received"),
+        forceCount<2>("force_count_l2", "left foot sensor 2, raw ADC counts as received"),
+        forceCount<3>("force_count_l3", "left foot sensor 3, raw ADC counts as received"),
+        forceCount<4>("force_count_r0", "right foot sensor 0, raw ADC counts as received"),
+        forceCount<5>("force_count_r1", "right foot sensor 1, raw ADC counts as received"),
+        forceCount<6>("force_count_r2", "right foot sensor 2, raw ADC counts as received"),
+        forceCount<7>("force_count_r3", "right foot sensor 3, raw ADC counts as received"),
+        since(integerColumn<&S::servoReported>(
+                  "servo_reported", "",
+                  "1: the frame carried servo positions (measured_* are them as received); "
+                  "0: it did not (measured_* are the command)",
+                  0, 1),
+              2),
         arrayColumn<&S::force_N, 0>("force_l0_N", "N", "left foot sensor 0, filtered"),
         arrayColumn<&S::force_N, 1>("force_l1_N", "N", "left foot sensor 1, filtered"),
         arrayColumn<&S::force_N, 2>("force_l2_N", "N", "left foot sensor 2, filtered"),
@@ -128,11 +167,11 @@ std::vector<SampleColumn> makeSampleColumns() {
     };
 }
 
-std::vector<TableShape> makeTables() {
+std::vector<TableShape> makeTables(int version) {
     TableShape metadata{"metadata",
                         {{"key", "TEXT", "PRIMARY KEY NOT NULL"}, {"value", "TEXT", "NOT NULL"}}};
     TableShape samples{"samples", {{"seq", "INTEGER", "PRIMARY KEY"}}};
-    for (const SampleColumn& c : sampleColumns()) {
+    for (const SampleColumn& c : sampleColumns(version)) {
         samples.columns.push_back(
             {c.name, c.integer ? "INTEGER" : "REAL", c.integer ? "NOT NULL" : ""});
     }
@@ -142,7 +181,25 @@ std::vector<TableShape> makeTables() {
                        {"period", "INTEGER", "NOT NULL"},
                        {"kind", "INTEGER", "NOT NULL"},
                        {"text", "TEXT", "NOT NULL"}}};
-    return {metadata, samples, events};
+    if (version < 2) {
+        return {metadata, samples, events};
+    }
+    // The parameter values in force in the loop from a period on, each time they changed, with
+    // the version in force (the samples' parameter_version), as JSON name: value. A version's
+    // immediate changes apply before its step-boundary ones: one version may have two rows.
+    TableShape parameterSets{"parameter_sets",
+                             {{"seq", "INTEGER", "PRIMARY KEY"},
+                              {"period", "INTEGER", "NOT NULL"},
+                              {"time_ns", "INTEGER", "NOT NULL"},
+                              {"version", "INTEGER", "NOT NULL"},
+                              {"parameters", "TEXT", "NOT NULL"}}};
+    // The operator's text at a session time, added while or after recording.
+    TableShape markers{"markers",
+                       {{"seq", "INTEGER", "PRIMARY KEY"},
+                        {"time_s", "REAL", "NOT NULL"},
+                        {"text", "TEXT", "NOT NULL"},
+                        {"added_utc", "TEXT", "NOT NULL"}}};
+    return {metadata, samples, events, parameterSets, markers};
 }
 
 } // namespace
@@ -152,9 +209,41 @@ std::span<const SampleColumn> sampleColumns() {
     return columns;
 }
 
+std::span<const SampleColumn> sampleColumns(int version) {
+    static const auto byVersion = [] {
+        std::array<std::vector<SampleColumn>, kSchemaVersion + 1> columns;
+        for (int v = kOldestSchemaVersion; v <= kSchemaVersion; ++v) {
+            for (const SampleColumn& c : sampleColumns()) {
+                if (c.sinceVersion <= v) {
+                    columns[static_cast<std::size_t>(v)].push_back(c);
+                }
+            }
+        }
+        return columns;
+    }();
+    if (version < kOldestSchemaVersion || version > kSchemaVersion) {
+        throw std::logic_error("no session schema " + std::to_string(version));
+    }
+    return byVersion[static_cast<std::size_t>(version)];
+}
+
 std::span<const TableShape> sessionTables() {
-    static const std::vector<TableShape> tables = makeTables();
+    static const std::vector<TableShape> tables = makeTables(kSchemaVersion);
     return tables;
+}
+
+std::vector<TableShape> sessionTables(int version) {
+    return makeTables(version);
+}
+
+TableShape sessionTable(const std::string& name, int version) {
+    for (const TableShape& t : makeTables(version)) {
+        if (t.name == name) {
+            return t;
+        }
+    }
+    throw std::logic_error("no session table named " + name + " in schema " +
+                           std::to_string(version));
 }
 
 const TableShape& sessionTable(const std::string& name) {

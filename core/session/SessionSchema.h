@@ -10,8 +10,10 @@
 namespace zmp::session {
 
 /// The session file's schema version (PRAGMA user_version). Raise it with every change of the
-/// tables below, and say in docs/session-format.md what changed; readers refuse newer files.
-inline constexpr int kSchemaVersion = 1;
+/// tables below, and say in docs/session-format.md what changed; readers refuse newer files and
+/// read older ones (kOldestSchemaVersion on) with the tables and columns those had.
+inline constexpr int kSchemaVersion = 2;
+inline constexpr int kOldestSchemaVersion = 1;
 
 /// PRAGMA application_id of a session file: "ZMPS" in ASCII. Tells our files from any other
 /// SQLite database at the first read.
@@ -31,10 +33,13 @@ struct SampleColumn {
     void (*setInteger)(LoopSample&, std::int64_t) = nullptr;
     double (*getReal)(const LoopSample&) = nullptr;
     void (*setReal)(LoopSample&, double) = nullptr;
+    int sinceVersion = 1; ///< the schema version that added the column
 };
 
 /// Every field of a LoopSample, in the samples table's column order (after its `seq` key).
 std::span<const SampleColumn> sampleColumns();
+/// The columns a file of schema `version` has, in its order.
+std::span<const SampleColumn> sampleColumns(int version);
 
 /// A column of a table as SQLite's PRAGMA table_info reports it.
 struct ColumnShape {
@@ -49,9 +54,13 @@ struct TableShape {
     std::vector<ColumnShape> columns;
 };
 
-/// The tables of a session file of kSchemaVersion: metadata, samples, events.
+/// The tables of a session file of kSchemaVersion: metadata, samples, events, parameter_sets,
+/// markers.
 std::span<const TableShape> sessionTables();
 const TableShape& sessionTable(const std::string& name);
+/// The tables of a file of schema `version` (kOldestSchemaVersion..kSchemaVersion).
+std::vector<TableShape> sessionTables(int version);
+TableShape sessionTable(const std::string& name, int version);
 
 /// CREATE TABLE and CREATE INDEX statements of the whole schema, for a new file.
 std::string schemaSql();

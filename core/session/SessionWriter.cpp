@@ -39,8 +39,9 @@ void insertMetadata(SqliteStatement& insert, const std::string& key, const std::
 }
 
 SessionMetadata completed(SessionMetadata metadata) {
-    for (const char* key : {metadata_key::kSoftwareVersion, metadata_key::kStartTimeUtc,
-                            metadata_key::kRobotId, metadata_key::kEndTimeUtc}) {
+    for (const char* key :
+         {metadata_key::kSoftwareVersion, metadata_key::kStartTimeUtc, metadata_key::kRobotId,
+          metadata_key::kEndTimeUtc, metadata_key::kSummary}) {
         if (metadata.values.count(key)) {
             throw std::invalid_argument(std::string("session metadata: '") + key +
                                         "' is a fixed key, not a free-form one");
@@ -116,13 +117,15 @@ SessionWriter::SessionWriter(const std::string& path, const SessionMetadata& met
 SessionWriter::SessionWriter(const std::string& path, const SessionMetadata& metadata,
                              const Options& options)
     : metadata_(completed(metadata))
+    , tally_(metadata_)
     , db_(createSession(path, metadata_, options))
     , insertSample_(db_.prepare(insertSql("samples")))
     , insertEvent_(db_.prepare(insertSql("events")))
+    , insertParameterSet_(db_.prepare(insertSql("parameter_sets")))
     , insertMetadata_(db_.prepare(insertMetadataSql())) {}
 
-void SessionWriter::write(std::span<const LoopSample> samples,
-                          std::span<const SessionEvent> events) {
+void SessionWriter::write(std::span<const LoopSample> samples, std::span<const SessionEvent> events,
+                          std::span<const ParameterSetRecord> parameterSets) {
     if (closed_) {
         throw std::logic_error("SessionWriter::write after close");
     }
@@ -149,13 +152,28 @@ void SessionWriter::write(std::span<const LoopSample> samples,
             insertEvent_.step();
             insertEvent_.reset();
         }
+        for (const ParameterSetRecord& p : parameterSets) {
+            insertParameterSet_.bind(1, static_cast<std::int64_t>(p.period));
+            insertParameterSet_.bind(2, p.time_ns);
+            insertParameterSet_.bind(3, static_cast<std::int64_t>(p.version));
+            insertParameterSet_.bind(4, std::string_view(p.parameters));
+            insertParameterSet_.step();
+            insertParameterSet_.reset();
+        }
     } catch (...) {
         // A statement that failed mid-step must be reset before the rollback can run.
         insertSample_.reset();
         insertEvent_.reset();
+        insertParameterSet_.reset();
         throw;
     }
     transaction.commit();
+    for (const LoopSample& s : samples) {
+        tally_.add(s);
+    }
+    for (const ParameterSetRecord& p : parameterSets) {
+        tally_.add(p);
+    }
 }
 
 bool SessionWriter::checkpoint() {
@@ -165,12 +183,17 @@ bool SessionWriter::checkpoint() {
     return checkpointPassive(db_);
 }
 
-void SessionWriter::close() {
+void SessionWriter::close(const std::string& ended) {
     if (closed_) {
         return;
     }
     closed_ = true;
-    insertMetadata(insertMetadata_, metadata_key::kEndTimeUtc, nowUtc());
+    {
+        SqliteTransaction transaction(db_);
+        insertMetadata(insertMetadata_, metadata_key::kSummary, tally_.summary(ended).toJson());
+        insertMetadata(insertMetadata_, metadata_key::kEndTimeUtc, nowUtc());
+        transaction.commit();
+    }
     db_.exec("PRAGMA wal_checkpoint(TRUNCATE)");
     db_.exec("PRAGMA journal_mode=DELETE");
 }

@@ -1,6 +1,8 @@
 #pragma once
 
 #include "session/LoopSample.h"
+#include "session/ParameterSetRecord.h"
+#include "session/RecordingTally.h"
 #include "session/SessionEvent.h"
 #include "session/SessionMetadata.h"
 #include "session/SqliteDatabase.h"
@@ -36,16 +38,18 @@ public:
     SessionWriter& operator=(const SessionWriter&) = delete;
 
     /// Appends rows in one transaction (all or nothing: rolled back on failure, then thrown).
-    void write(std::span<const LoopSample> samples, std::span<const SessionEvent> events);
+    void write(std::span<const LoopSample> samples, std::span<const SessionEvent> events,
+               std::span<const ParameterSetRecord> parameterSets = {});
 
     /// Copies what the write-ahead log holds into the file (a PASSIVE checkpoint: it waits for
     /// no reader), so that the file alone keeps what was committed up to now should the log be
     /// lost with a crash. True when the whole log was copied. Also done once at creation.
     bool checkpoint();
 
-    /// Ends the session: writes end_time_utc, folds the write-ahead log into the file and leaves
-    /// a single self-contained file (journal_mode=DELETE). Idempotent.
-    void close();
+    /// Ends the session: writes end_time_utc and the summary (metadata `summary`; `ended`: how
+    /// the recording ended, "unknown" when empty), folds the write-ahead log into the file and
+    /// leaves a single self-contained file (journal_mode=DELETE). Idempotent.
+    void close(const std::string& ended = {});
 
     /// The file's size in bytes as SQLite sees it (pages in the file and its log).
     std::uint64_t fileBytes();
@@ -54,9 +58,11 @@ public:
 
 private:
     SessionMetadata metadata_;
+    RecordingTally tally_; ///< refers to metadata_
     SqliteDatabase db_;
     SqliteStatement insertSample_;
     SqliteStatement insertEvent_;
+    SqliteStatement insertParameterSet_;
     SqliteStatement insertMetadata_;
     bool closed_ = false;
 };

@@ -49,9 +49,10 @@ std::string fileUri(const std::string& path, bool immutable) {
 
 SqliteDatabase::SqliteDatabase(const std::string& path, Mode mode, const std::string& shownAs)
     : path_(shownAs.empty() ? path : shownAs) {
-    const bool readOnly = mode != Mode::Create;
-    const int flags = readOnly ? SQLITE_OPEN_READONLY | SQLITE_OPEN_URI
-                               : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
+    const bool readOnly = mode == Mode::ReadOnlyUntrusted || mode == Mode::ReadOnlyImmutable;
+    const int flags = readOnly                  ? SQLITE_OPEN_READONLY | SQLITE_OPEN_URI
+                      : mode == Mode::ReadWrite ? SQLITE_OPEN_READWRITE
+                                                : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
     // Absolute, so that a relative name cannot be read as a URI's authority.
     std::error_code ec;
     const std::filesystem::path absolute = std::filesystem::absolute(path, ec);

@@ -23,7 +23,8 @@ public:
         /// The same, for a file that nothing can change while it is read (SQLite's immutable=1):
         /// no locks, no -wal or -shm looked for or created beside it; only what the file holds.
         ReadOnlyImmutable,
-        Create, ///< a new file (or an existing one to be replaced), read-write
+        Create,    ///< a new file (or an existing one to be replaced), read-write
+        ReadWrite, ///< an existing file, read-write (never created)
     };
 
     /// Opens `path`; messages name it as `shownAs` when given (a copy read in its place).

@@ -3,6 +3,7 @@
 // field and from sample to sample, and a field-by-field comparison written out by hand (not
 // through the schema's column table, which is what is under test).
 #include "session/LoopSample.h"
+#include "session/ParameterSetRecord.h"
 #include "session/SessionEvent.h"
 
 #include <QString>
@@ -33,7 +34,10 @@ inline LoopSample sample(int i) {
     s.robotStatus = static_cast<std::uint16_t>(65535 - i % 1000);
     for (int k = 0; k < kForceSensorCount; ++k) {
         s.force_N[static_cast<std::size_t>(k)] = 0.1 * k + 0.001 * x + 1.0 / 3.0;
+        s.forceCounts[static_cast<std::size_t>(k)] =
+            static_cast<std::uint16_t>((i * 37 + k * 8191) % 65536); // 0 .. 65535
     }
+    s.servoReported = i % 3 != 0;
     s.forceLeft_N = 11.0 + 1e-3 * x;
     s.forceRight_N = 12.0 - 1e-3 * x;
     s.xZmp_m = 0.02 * std::sin(0.1 * x);
@@ -61,6 +65,13 @@ inline SessionEvent event(int i) {
     e.kind = static_cast<SessionEvent::Kind>(i % 5);
     e.text = "event " + std::to_string(i) + ": \"quoted\", comma, ünïcode, α = 0.125\nnew line";
     return e;
+}
+
+/// The values in force from period 1000 + 40 i on.
+inline ParameterSetRecord parameterSet(int i) {
+    return {1000 + 40 * static_cast<std::uint64_t>(i), kFirstArrival_ns + i * 40 * kPeriod_ns,
+            static_cast<std::uint32_t>(i / 2 + 1),
+            "{\"reference\":\"proposed\",\"alpha\":0." + std::to_string(i + 1) + ",\"h\":0.45}"};
 }
 
 inline bool same(double a, double b) {
@@ -91,6 +102,10 @@ inline QString difference(const LoopSample& a, const LoopSample& b) {
     ZMP_FIELD(latency_s)
     ZMP_FIELD(step)
     ZMP_FIELD(robotStatus)
+    for (std::size_t k = 0; k < a.forceCounts.size(); ++k) {
+        ZMP_FIELD(forceCounts[k])
+    }
+    ZMP_FIELD(servoReported)
     for (std::size_t k = 0; k < a.force_N.size(); ++k) {
         ZMP_FIELD(force_N[k])
     }

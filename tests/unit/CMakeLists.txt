@@ -27,6 +27,7 @@ zmp_add_test(tst_svr_trainer SOURCES control/tst_SvrTrainer.cpp LABEL unit LIBS 
 zmp_add_test(tst_robot_sensing_period SOURCES robot/tst_RobotSensingPeriod.cpp LABEL unit
   LIBS zmp_robot zmp_signal)
 zmp_add_test(tst_performance_metrics SOURCES session/tst_PerformanceMetrics.cpp LABEL unit LIBS zmp_session)
+zmp_add_test(tst_recorded_inputs SOURCES session/tst_RecordedInputs.cpp LABEL unit LIBS zmp_balance)
 zmp_add_test(tst_session_file SOURCES session/tst_SessionFile.cpp LABEL unit
   LIBS zmp_session zmp_version SQLite::SQLite3)
 zmp_add_test(tst_sim_robot SOURCES sim/tst_SimulatedRobot.cpp LABEL unit LIBS zmp_sim)

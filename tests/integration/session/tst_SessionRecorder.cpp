@@ -149,6 +149,9 @@ private slots:
                 if (i % 3 == 0 && i / 3 < 100) {
                     QVERIFY(recorder.record(data::event(i / 3)));
                 }
+                if (i % 40 == 0) {
+                    QVERIFY(recorder.record(data::parameterSet(i / 40)));
+                }
             }
         });
         loop.join();
@@ -176,6 +179,11 @@ private slots:
         for (int i = 0; i < 100; ++i) {
             QVERIFY(
                 data::difference(events[static_cast<std::size_t>(i)], data::event(i)).isEmpty());
+        }
+        const auto sets = reader.parameterSets();
+        QCOMPARE(sets.size(), std::size_t{75});
+        for (int i = 0; i < 75; ++i) {
+            QVERIFY(sets[static_cast<std::size_t>(i)] == data::parameterSet(i));
         }
         // The closed file stands alone: no log beside it.
         QVERIFY(!QFile::exists(QString::fromStdString(file + "-wal")));

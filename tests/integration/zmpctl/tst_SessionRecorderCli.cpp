@@ -164,7 +164,7 @@ private slots:
         QCOMPARE(o.value("samples").toInt(), kSampleRows);
         QCOMPARE(o.value("events").toInt(), kEvents);
         QCOMPARE(o.value("steps").toInt(), 4);
-        QCOMPARE(o.value("schema_version").toInt(), 1);
+        QCOMPARE(o.value("schema_version").toInt(), 2);
         QCOMPARE(o.value("robot_id").toString(), QStringLiteral("sim-1"));
         QVERIFY(near(o.value("duration_s").toDouble(), (kSampleRows - 1) * 0.01));
         QVERIFY(o.value("metadata").toObject().contains("end_time_utc"));

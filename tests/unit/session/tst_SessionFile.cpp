@@ -3,6 +3,7 @@
 #include "tst_SessionTestData.h"
 
 #include "session/CsvExport.h"
+#include "session/SessionAnnotator.h"
 #include "session/SessionError.h"
 #include "session/SessionReader.h"
 #include "session/SessionSchema.h"
@@ -114,7 +115,7 @@ private slots:
         const QString file = path("roundtrip.db");
         writeSession(file);
         SessionReader reader(file.toStdString());
-        QCOMPARE(reader.schemaVersion(), 1);
+        QCOMPARE(reader.schemaVersion(), 2);
         const auto samples = reader.samples();
         QCOMPARE(samples.size(), std::size_t{kSamples});
         for (int i = 0; i < kSamples; ++i) {
@@ -130,6 +131,125 @@ private slots:
         }
     }
 
+    void parameterSetsReadBackInOrder() {
+        const QString file = path("parameters.db");
+        {
+            SessionWriter writer(file.toStdString(), someMetadata());
+            writer.write(std::vector{data::sample(0)}, {},
+                         std::vector{data::parameterSet(0), data::parameterSet(1)});
+            writer.write({}, {}, std::vector{data::parameterSet(2)});
+            writer.close();
+        }
+        SessionReader reader(file.toStdString());
+        QCOMPARE(reader.schemaVersion(), kSchemaVersion);
+        QVERIFY(reader.canRerun());
+        QVERIFY(reader.limitations().empty());
+        const auto sets = reader.parameterSets();
+        QCOMPARE(sets.size(), std::size_t{3});
+        for (int i = 0; i < 3; ++i) {
+            QVERIFY(sets[static_cast<std::size_t>(i)] == data::parameterSet(i));
+        }
+        // Version 1 twice: its immediate changes, then its step-boundary ones.
+        QCOMPARE(sets[0].version, sets[1].version);
+    }
+
+    // A file of schema 1 (no raw counts, no servo flag, no parameter sets, no markers) opens,
+    // reads what it has, and says what it cannot do.
+    void aSchema1FileOpensAndSaysWhatItCannotDo() {
+        const QString file = path("schema1.db");
+        writeSession(file, 30, 2);
+        sql(file, "ALTER TABLE samples DROP COLUMN force_count_l0; "
+                  "ALTER TABLE samples DROP COLUMN force_count_l1; "
+                  "ALTER TABLE samples DROP COLUMN force_count_l2; "
+                  "ALTER TABLE samples DROP COLUMN force_count_l3; "
+                  "ALTER TABLE samples DROP COLUMN force_count_r0; "
+                  "ALTER TABLE samples DROP COLUMN force_count_r1; "
+                  "ALTER TABLE samples DROP COLUMN force_count_r2; "
+                  "ALTER TABLE samples DROP COLUMN force_count_r3; "
+                  "ALTER TABLE samples DROP COLUMN servo_reported; "
+                  "DROP TABLE parameter_sets; DROP TABLE markers; PRAGMA user_version = 1");
+        SessionReader reader(file.toStdString());
+        QCOMPARE(reader.schemaVersion(), 1);
+        QVERIFY(!reader.canRerun());
+        const QString limits = QString::fromStdString(reader.limitations());
+        QVERIFY2(limits.contains(QStringLiteral("cannot be re-run")), qPrintable(limits));
+        QVERIFY2(limits.contains(QStringLiteral("read-only")), qPrintable(limits));
+        QVERIFY(reader.parameterSets().empty());
+        QVERIFY(reader.markers().empty());
+        const auto samples = reader.samples();
+        QCOMPARE(samples.size(), std::size_t{30});
+        for (int i = 0; i < 30; ++i) {
+            LoopSample expected = data::sample(i);
+            expected.forceCounts = {}; // what schema 1 did not keep
+            expected.servoReported = false;
+            const QString d = data::difference(samples[static_cast<std::size_t>(i)], expected);
+            QVERIFY2(d.isEmpty(), qPrintable(QStringLiteral("sample %1: %2").arg(i).arg(d)));
+        }
+        QCOMPARE(reader.events().size(), std::size_t{2});
+        QVERIFY_THROWS_EXCEPTION(SessionError, SessionAnnotator(file.toStdString()));
+        // Its export has no column it never recorded.
+        std::ostringstream csv;
+        QCOMPARE(exportSamplesCsv(reader, SampleRange::all(), csv), std::size_t{30});
+        const QString header = QString::fromStdString(csv.str().substr(0, csv.str().find('\n')));
+        QVERIFY2(!header.contains(QStringLiteral("force_count")) &&
+                     !header.contains(QStringLiteral("servo_reported")) &&
+                     header.contains(QStringLiteral(",robot_status,force_l0_N,")),
+                 qPrintable(header));
+        // A schema 2 file that lacks a table of schema 2 is not taken for a schema 1 file.
+        const QString partial = path("partial.db");
+        writeSession(partial, 3, 0);
+        sql(partial, "DROP TABLE markers");
+        QVERIFY_REFUSED(refusalOf(partial), SessionError::Kind::NotASession, "no table 'markers'");
+    }
+
+    void notesAndMarkersGoIntoTheFile() {
+        const QString file = path("annotated.db");
+        writeSession(file, 300, 0); // 2.99 s
+        {
+            SessionAnnotator annotator(file.toStdString());
+            QVERIFY(std::abs(annotator.duration_s() - 2.99) < 1e-9);
+            annotator.setNote("first try");
+            annotator.setNote("pushed at 1 s, ü"); // replaces
+            annotator.addMarker(2.5, "slipped");
+            annotator.addMarker(1.0, "push");
+            annotator.addMarker(2.99, "end");
+            QVERIFY_THROWS_EXCEPTION(SessionError, annotator.addMarker(3.5, "after the end"));
+            QVERIFY_THROWS_EXCEPTION(SessionError, annotator.addMarker(-0.1, "before"));
+            QVERIFY_THROWS_EXCEPTION(SessionError, annotator.addMarker(std::nan(""), "nan"));
+            QVERIFY_THROWS_EXCEPTION(SessionError, annotator.setNote(std::string(
+                                                       SessionAnnotator::kMaxTextBytes + 1, 'x')));
+        }
+        SessionReader reader(file.toStdString());
+        QCOMPARE(reader.metadata().values.at(metadata_key::kNote), std::string("pushed at 1 s, ü"));
+        const auto markers = reader.markers();
+        QCOMPARE(markers.size(), std::size_t{3});
+        QCOMPARE(markers[0].time_s, 1.0); // by time
+        QCOMPARE(markers[0].text, std::string("push"));
+        QCOMPARE(markers[1].text, std::string("slipped"));
+        QCOMPARE(markers[2].time_s, 2.99);
+        QVERIFY(
+            QDateTime::fromString(QString::fromStdString(markers[0].addedUtc), Qt::ISODateWithMs)
+                .isValid());
+        QCOMPARE(reader.samples().size(), std::size_t{300}); // nothing else touched
+        SessionAnnotator(file.toStdString()).setNote("");
+        QVERIFY(!SessionReader(file.toStdString()).metadata().values.count(metadata_key::kNote));
+    }
+
+    void onlyClosedCurrentSessionsTakeNotes() {
+        const QString open = path("still-open.db");
+        SessionWriter writer(open.toStdString(), someMetadata());
+        writer.write(std::vector{data::sample(0)}, {});
+        const Refusal refusal = [&] {
+            try {
+                SessionAnnotator a(open.toStdString());
+            } catch (const SessionError& e) {
+                return Refusal{true, e.kind(), QString::fromUtf8(e.what())};
+            }
+            return Refusal{};
+        }();
+        QVERIFY_REFUSED(refusal, SessionError::Kind::InvalidValue, "did not close");
+    }
+
     void metadataReadsBackWithTheFixedKeysFilledIn() {
         const QString file = path("metadata.db");
         writeSession(file, 1, 0);
@@ -143,7 +263,9 @@ private slots:
         QVERIFY(std::abs(start.secsTo(QDateTime::currentDateTimeUtc())) < 3600);
         auto values = m.values;
         QVERIFY(values.count(metadata_key::kEndTimeUtc)); // closed properly
+        QVERIFY(values.count(metadata_key::kSummary));
         values.erase(metadata_key::kEndTimeUtc);
+        values.erase(metadata_key::kSummary);
         QVERIFY(values == someMetadata().values);
     }
 
@@ -201,8 +323,11 @@ private slots:
         QCOMPARE(header.first(), QStringLiteral("t_s"));
         // Every column names its unit, except the counts and codes listed here.
         const QStringList unitless{
-            "period", "sensor_sequence", "parameter_version", "state",
-            "step",   "phase",           "support_foot",      "robot_status"};
+            "period",         "sensor_sequence", "parameter_version", "state",
+            "step",           "phase",           "support_foot",      "robot_status",
+            "force_count_l0", "force_count_l1",  "force_count_l2",    "force_count_l3",
+            "force_count_r0", "force_count_r1",  "force_count_r2",    "force_count_r3",
+            "servo_reported"};
         const QStringList units{"_s", "_ns", "_m", "_N", "_deg"};
         for (const QString& name : header) {
             const bool named = std::any_of(units.begin(), units.end(),
@@ -349,8 +474,8 @@ private slots:
     void newerSchemaIsRefused() {
         const QString file = path("newer.db");
         writeSession(file, 5, 0);
-        sql(file, "PRAGMA user_version = 2");
-        QVERIFY_REFUSED(refusalOf(file), SessionError::Kind::NewerSchema, "schema version 2");
+        sql(file, "PRAGMA user_version = 3");
+        QVERIFY_REFUSED(refusalOf(file), SessionError::Kind::NewerSchema, "schema version 3");
     }
 
     void wrongTableShapeIsRefused() {
