@@ -2,6 +2,7 @@
 // and the paper's performance indexes over its steps (metrics, eqs. 12-13).
 #include "CliOptions.h"
 #include "Command.h"
+#include "SessionSubcommands.h"
 
 #include "session/CsvExport.h"
 #include "session/PerformanceIndexes.h"
@@ -283,11 +284,14 @@ constexpr Sub kSubs[] = {
     {"info", "metadata, counts, duration and steps of a session", &runInfo},
     {"export", "its samples or events as CSV", &runExport},
     {"metrics", "XN_RMS and NM_RMS per step and for the walk (eqs. 12-13)", &runMetrics},
+    {"list", "the sessions of a folder, from their summaries (list [DIR])", &runSessionList},
+    {"note", "sets a closed session's note (note FILE TEXT)", &runSessionNote},
+    {"mark", "adds a marker at a session time (mark FILE TIME TEXT)", &runSessionMark},
 };
 
 void printSubs(std::FILE* out) {
-    std::fprintf(out, "Usage: zmpctl session <info|export|metrics> FILE [options]\n"
-                      "       zmpctl session <info|export|metrics> --help\n\n");
+    std::fprintf(out, "Usage: zmpctl session <info|export|metrics|list|note|mark> ... [options]\n"
+                      "       zmpctl session <subcommand> --help\n\n");
     for (const Sub& sub : kSubs) {
         std::fprintf(out, "  %-8s %s\n", sub.name, sub.summary);
     }

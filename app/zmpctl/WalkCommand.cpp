@@ -313,7 +313,7 @@ int runWalk(const QStringList& arguments) {
         balance->ring().drain([&](const session::LoopSample& s) { report.addSample(s); });
     }
     const bool recorded = recorder.isOpen();
-    const bool recordOk = recorder.close();
+    const bool recordOk = recorder.close(report.ended().toStdString()); // into its summary
 
     const QJsonObject summary = report.toJson(QJsonObject{
         {"reference", QString::fromStdString(parameters.choice(loop::param::kReference))},

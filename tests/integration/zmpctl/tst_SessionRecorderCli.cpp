@@ -1,5 +1,6 @@
 // `zmpctl session info | export | metrics` on session files written by the recorder's writer:
 // the figures against analytic values, the CSV's shape, and the exit codes for bad files.
+#include "session/SessionReader.h"
 #include "session/SessionWriter.h"
 
 #include "tst_ProgramRun.h"
@@ -37,7 +38,8 @@ LoopSample sampleAt(std::uint64_t period, LoopState state, int step, double erro
     return s;
 }
 
-void writeWalk(const QString& path, const std::map<std::string, std::string>& values = {}) {
+void writeWalk(const QString& path, const std::map<std::string, std::string>& values = {},
+               const std::string& ended = {}) {
     SessionMetadata m;
     m.robotId = "sim-1";
     m.values = values;
@@ -60,10 +62,17 @@ void writeWalk(const QString& path, const std::map<std::string, std::string>& va
         events[static_cast<std::size_t>(k)].text = "state change " + std::to_string(k);
     }
     writer.write(samples, events);
-    writer.close();
+    writer.close(ended);
 }
 
 constexpr int kSampleRows = kStanding + 4 * kPerStep + 1;
+
+void writeBytes(const QString& path, const QByteArray& bytes) {
+    QFile f(path);
+    if (f.open(QIODevice::WriteOnly)) {
+        f.write(bytes);
+    }
+}
 
 using Run = zmp::test::ProgramRun;
 
@@ -214,6 +223,72 @@ private slots:
         QVERIFY_EXIT(zmpctlSession({"export", cut}), 2, "truncated");
         QVERIFY_EXIT(zmpctlSession({"export", walk_, "--output", path("no-dir/out.csv")}), 5,
                      "cannot be written");
+    }
+
+    // The summary written at close, listed from the metadata: the analytic indexes of the
+    // walk, the parameters in force last, how it ended; the note and markers added after.
+    void listShowsEachSessionsSummary() {
+        QTemporaryDir folder;
+        const QString walked = folder.filePath(QStringLiteral("b-walked.db"));
+        writeWalk(walked,
+                  {{"gait", "designed"},
+                   {"parameters", "{\"reference\":\"kurt\",\"alpha\":0.2,\"h-mode\":\"constant\","
+                                  "\"h\":0.5,\"controller\":\"pd\"}"}},
+                  "fell");
+        writeWalk(folder.filePath(QStringLiteral("a-plain.db")));
+        writeBytes(folder.filePath(QStringLiteral("c-text.db")), "not a session");
+        writeBytes(folder.filePath(QStringLiteral("notes.txt")), "not listed");
+        SessionWriter open(folder.filePath(QStringLiteral("d-open.db")).toStdString(), {});
+        QCOMPARE(zmpctlSession({"note", walked, "pushed at 1 s"}).exitCode, 0);
+        QCOMPARE(zmpctlSession({"mark", walked, "1.5", "slipped"}).exitCode, 0);
+
+        const Run r = zmpctlSession({"list", folder.path(), "--json"});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        const QJsonArray sessions = json(r).value("sessions").toArray();
+        QCOMPARE(sessions.size(), 4); // by name; notes.txt is no session file
+        const QJsonObject plain = sessions[0].toObject();
+        const QJsonObject fell = sessions[1].toObject();
+        QCOMPARE(fell.value("file").toString(), walked);
+        QCOMPARE(fell.value("ended").toString(), QStringLiteral("fell"));
+        QCOMPARE(fell.value("steps").toInt(), 4);
+        QVERIFY(near(fell.value("duration_s").toDouble(), (kSampleRows - 1) * 0.01));
+        QVERIFY(near(fell.value("xn_rms").toDouble(), (0.1 + 0.2 + 0.05 + 0.3) / 4));
+        QVERIFY(
+            near(fell.value("nm_rms").toDouble(), (2.0 + 4.0 + 6.0 + 8.0) / 4 / std::sqrt(2.0)));
+        QCOMPARE(fell.value("reference").toString(), QStringLiteral("kurt"));
+        QCOMPARE(fell.value("alpha").toDouble(), 0.2);
+        QCOMPARE(fell.value("h").toDouble(), 0.5);
+        QCOMPARE(fell.value("controller").toString(), QStringLiteral("pd"));
+        QCOMPARE(fell.value("gait").toString(), QStringLiteral("designed"));
+        QCOMPARE(fell.value("robot").toString(), QStringLiteral("sim-1"));
+        QCOMPARE(fell.value("note").toString(), QStringLiteral("pushed at 1 s"));
+        QVERIFY(!fell.value("start_utc").toString().isEmpty());
+        QCOMPARE(plain.value("ended").toString(), QStringLiteral("unknown")); // not told
+        QVERIFY(plain.value("reference").isNull());
+        const QJsonObject text = sessions[2].toObject();
+        QCOMPARE(text.value("schema_version").toInt(), 0);
+        QVERIFY(text.value("problem").toString().contains("not an SQLite database"));
+        const QJsonObject stillOpen = sessions[3].toObject();
+        QCOMPARE(stillOpen.value("ended").toString(), QStringLiteral("not_closed"));
+        QVERIFY(stillOpen.value("steps").isNull());
+
+        const Run table = zmpctlSession({"list", folder.path()});
+        QCOMPARE(table.exitCode, 0);
+        QVERIFY(table.out.startsWith("file "));
+        QVERIFY(table.out.contains("b-walked.db"));
+        QVERIFY(table.out.contains("pushed at 1 s"));
+        QVERIFY_EXIT(zmpctlSession({"list", path("no-such-folder")}), 5, "not a folder");
+    }
+
+    void notesAndMarksHaveTheirExitCodes() {
+        const QString file = path("annotated.db");
+        writeWalk(file);
+        QCOMPARE(zmpctlSession({"mark", file, "0.5", "here"}).exitCode, 0);
+        QVERIFY_EXIT(zmpctlSession({"mark", file, "99", "late"}), 2, "outside the session");
+        QVERIFY_EXIT(zmpctlSession({"mark", file, "soon", "x"}), 2, "not a number");
+        QVERIFY_EXIT(zmpctlSession({"mark", file, "1"}), 2, "missing TEXT");
+        QVERIFY_EXIT(zmpctlSession({"note", path("none.db"), "x"}), 5, "no such file");
+        QCOMPARE(SessionReader(file.toStdString()).markers().size(), std::size_t{1});
     }
 
     void usageErrorsExitTwo() {
