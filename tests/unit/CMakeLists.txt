@@ -27,6 +27,7 @@ zmp_add_test(tst_svr_trainer SOURCES control/tst_SvrTrainer.cpp LABEL unit LIBS 
 zmp_add_test(tst_robot_sensing_period SOURCES robot/tst_RobotSensingPeriod.cpp LABEL unit
   LIBS zmp_robot zmp_signal)
 zmp_add_test(tst_performance_metrics SOURCES session/tst_PerformanceMetrics.cpp LABEL unit LIBS zmp_session)
+zmp_add_test(tst_recorded_inputs SOURCES session/tst_RecordedInputs.cpp LABEL unit LIBS zmp_balance)
 zmp_add_test(tst_session_file SOURCES session/tst_SessionFile.cpp LABEL unit
   LIBS zmp_session zmp_version SQLite::SQLite3)
 zmp_add_test(tst_sim_robot SOURCES sim/tst_SimulatedRobot.cpp LABEL unit LIBS zmp_sim)
@@ -37,7 +38,7 @@ zmp_add_test(tst_link_in_process SOURCES link/tst_LinkInProcess.cpp LABEL unit L
 zmp_add_test(tst_link_plausibility SOURCES link/tst_LinkPlausibility.cpp LABEL unit LIBS zmp_link)
 zmp_add_test(tst_protocol_reliability SOURCES link/tst_ProtocolReliability.cpp LABEL unit LIBS zmp_firmware)
 zmp_add_test(tst_protocol_fuzz_corpus SOURCES link/tst_ProtocolFuzzCorpus.cpp ${PROJECT_SOURCE_DIR}/tests/fuzz/fuzz_decoder.cpp LABEL unit LIBS zmp_link_codec)
-zmp_add_test(tst_link_robot_endpoint SOURCES link/tst_LinkRobotEndpoint.cpp LABEL unit LIBS zmp_link_codec)
+zmp_add_test(tst_robot_rules SOURCES link/tst_RobotRules.cpp LABEL unit LIBS zmp_link_codec)
 zmp_add_test(tst_recorded_gait SOURCES gait/tst_RecordedGait.cpp LABEL unit LIBS zmp_gait zmp_robot)
 zmp_add_test(tst_balance_pipeline_gait SOURCES loop/tst_BalancePipelineGait.cpp LABEL unit LIBS zmp_balance)
 zmp_add_test(tst_resource_locator SOURCES resources/tst_ResourceLocator.cpp LABEL unit LIBS zmp_resources)
