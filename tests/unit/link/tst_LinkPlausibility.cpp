@@ -12,6 +12,7 @@
 #include "link/PlausibilityWindow.h"
 
 #include <QSignalSpy>
+#include <QTimer>
 #include <QtTest>
 
 #include <optional>
@@ -136,6 +137,43 @@ private slots:
         QVERIFY(accepted(w, 8, 5u)); // any time: the robot restarted
         QVERIFY(accepted(w, 9, 5u + kPeriodUs));
         QCOMPARE(w.check(102, 1'010'000u), std::optional(Rejection::OutOfSequence));
+    }
+
+    // Rejected frames feed nothing, the watchdog included: a robot gone silent is lost even
+    // while implausible frames keep coming.
+    void implausibleFramesDoNotKeepASilentLinkAlive() {
+        auto pair = InProcessTransport::createPair();
+        InProcessTransport* robotEnd = pair.second.get();
+        Link link(std::move(pair.first));
+        RobotSide robot([&](std::span<const std::uint8_t> b) { robotEnd->write(b); });
+        connect(robotEnd, &Transport::bytesReceived, this, [&](const QByteArray& bytes, qint64) {
+            robot.receive({reinterpret_cast<const std::uint8_t*>(bytes.data()),
+                           static_cast<std::size_t>(bytes.size())});
+        });
+        robotEnd->open();
+        QSignalSpy established(&link, &Link::established);
+        link.open();
+        QVERIFY(established.wait(5000));
+        std::optional<std::uint16_t> last;
+        for (int i = 0; i < 3; ++i) {
+            last = robot.sendOne();
+        }
+        QVERIFY(last);
+        QSignalSpy lost(&link, &Link::linkLost);
+        // Every 5 ms a CRC-valid sensor frame 1000 sequence numbers on from the previous one:
+        // never plausible, never a consistent run.
+        std::uint16_t seq = *last;
+        QTimer spoofer;
+        connect(&spoofer, &QTimer::timeout, this, [&] {
+            seq = static_cast<std::uint16_t>(seq + 1000);
+            Encoder e(seq);
+            robotEnd->write(e.encode(test::frameAt(robot.robotTimeUs)).bytes());
+        });
+        spoofer.start(5);
+        QVERIFY(lost.wait(5000));
+        spoofer.stop();
+        QVERIFY(link.statistics().implausible.outOfSequence >= 1);
+        QCOMPARE(link.statistics().implausible.reanchors, 0u);
     }
 
     // The fault (issue 12): CRC-valid spoofed frames, a fall bit with a far sequence and a robot
