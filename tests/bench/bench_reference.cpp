@@ -1,7 +1,7 @@
 // One (X_ZMP, X_CoM) sample: the closed form against the printed series cut after 1000 terms.
 // Each benchmark also reports, as counters, its worst error against the long-double oracle of
 // tests/support/tst_ReferenceOracle.h over 20001 times (docs/performance.md).
-#include "../unit/tst_ReferenceOracle.h"
+#include "tst_ReferenceOracle.h"
 
 #include "gait/ClosedFormReference.h"
 #include "gait/Reference.h"

@@ -2,7 +2,7 @@
 // whole and in order; a burst of 100 000 samples while the disk is unavailable is queued, not
 // dropped, and the producer is not held up; a crash (SIGKILL of a real process) loses nothing
 // that was committed.
-#include "../unit/tst_SessionTestData.h"
+#include "tst_SessionTestData.h"
 
 #include "session/Recorder.h"
 #include "session/SessionError.h"
