@@ -223,7 +223,7 @@ SessionReader::SessionReader(const std::string& path, Depth depth)
     if (depth == Depth::Full) {
         checkIntegrity();
     }
-    checkTables();
+    checkTables(depth);
     readMetadata();
     if (depth == Depth::Full) {
         readTimeOrigin();
@@ -312,10 +312,13 @@ void SessionReader::checkIntegrity() {
     }
 }
 
-void SessionReader::checkTables() {
+void SessionReader::checkTables(Depth depth) {
     SqliteStatement kind = db_.prepare("SELECT type FROM sqlite_schema WHERE name = ?");
     SqliteStatement columns = db_.prepare("SELECT name, type FROM pragma_table_info(?)");
     for (const TableShape& table : sessionTables(schemaVersion_)) {
+        if (depth == Depth::Metadata && table.name != "metadata") {
+            continue; // what a listing reads; a reader of the samples checks them all
+        }
         kind.bind(1, std::string_view(table.name));
         if (!kind.step() || kind.text(0) != "table") {
             refuse(Kind::NotASession, path(),

@@ -53,8 +53,8 @@ struct SessionSummary {
 class SessionReader {
 public:
     /// How much is checked at opening: everything (the default), or, to list many files
-    /// quickly, all but the integrity check (which reads every page): the file, its identity,
-    /// version and tables, and its metadata.
+    /// quickly, the file, its identity and version, and its metadata table (not the integrity
+    /// check, which reads every page, nor the other tables' shapes): enough for metadata().
     enum class Depth { Full, Metadata };
 
     explicit SessionReader(const std::string& path, Depth depth = Depth::Full);
@@ -98,7 +98,7 @@ private:
     SqliteDatabase open(const std::string& path);
     void checkIdentity();
     void checkIntegrity();
-    void checkTables();
+    void checkTables(Depth depth);
     void readMetadata();
     void readTimeOrigin();
     void noteWarnings();

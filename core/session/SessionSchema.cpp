@@ -232,12 +232,22 @@ std::span<const TableShape> sessionTables() {
     return tables;
 }
 
-std::vector<TableShape> sessionTables(int version) {
-    return makeTables(version);
+std::span<const TableShape> sessionTables(int version) {
+    static const auto byVersion = [] {
+        std::array<std::vector<TableShape>, kSchemaVersion + 1> tables;
+        for (int v = kOldestSchemaVersion; v <= kSchemaVersion; ++v) {
+            tables[static_cast<std::size_t>(v)] = makeTables(v);
+        }
+        return tables;
+    }();
+    if (version < kOldestSchemaVersion || version > kSchemaVersion) {
+        throw std::logic_error("no session schema " + std::to_string(version));
+    }
+    return byVersion[static_cast<std::size_t>(version)];
 }
 
-TableShape sessionTable(const std::string& name, int version) {
-    for (const TableShape& t : makeTables(version)) {
+const TableShape& sessionTable(const std::string& name, int version) {
+    for (const TableShape& t : sessionTables(version)) {
         if (t.name == name) {
             return t;
         }

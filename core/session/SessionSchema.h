@@ -59,8 +59,8 @@ struct TableShape {
 std::span<const TableShape> sessionTables();
 const TableShape& sessionTable(const std::string& name);
 /// The tables of a file of schema `version` (kOldestSchemaVersion..kSchemaVersion).
-std::vector<TableShape> sessionTables(int version);
-TableShape sessionTable(const std::string& name, int version);
+std::span<const TableShape> sessionTables(int version);
+const TableShape& sessionTable(const std::string& name, int version);
 
 /// CREATE TABLE and CREATE INDEX statements of the whole schema, for a new file.
 std::string schemaSql();

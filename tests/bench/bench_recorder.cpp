@@ -1,10 +1,15 @@
 // The recorder against the balance loop's needs (docs/performance.md, "Session recorder"):
 // - what one record() call costs the loop's thread, beside a bare vector push_back;
 // - how many samples a second the recorder sustains end to end (queue, writer thread, SQLite
-//   commits, file closed), beside SessionWriter writing the same rows directly.
+//   commits, file closed), beside SessionWriter writing the same rows directly;
+// - how long listing a folder of 1,000 closed sessions takes (listSessions: metadata only;
+//   target <= 1 s, issue 14).
 // The loop records one sample a period at 100 Hz; the counters give the headroom as a ratio.
 #include "session/Recorder.h"
+#include "session/SessionCatalog.h"
 #include "session/SessionWriter.h"
+
+#include <QFile>
 
 #include <QCoreApplication>
 #include <QTemporaryDir>
@@ -154,6 +159,36 @@ BENCHMARK(BM_WriterDirect)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->Iterations(3);
+
+// A folder of kListed closed sessions of 500 samples each (copies of one), listed whole.
+constexpr int kListed = 1000;
+
+void BM_ListSessions(benchmark::State& state) {
+    QTemporaryDir dir;
+    const QString first = dir.filePath(QStringLiteral("session-0000.db"));
+    {
+        SessionWriter writer(first.toStdString(), {});
+        std::vector<LoopSample> rows;
+        for (int i = 0; i < 500; ++i) {
+            rows.push_back(sample(static_cast<std::uint64_t>(i)));
+        }
+        writer.write(rows, {});
+        writer.close("walked");
+    }
+    for (int i = 1; i < kListed; ++i) {
+        QFile::copy(first,
+                    dir.filePath(QStringLiteral("session-%1.db").arg(i, 4, 10, QLatin1Char('0'))));
+    }
+    for (auto _ : state) {
+        const auto entries = listSessions(dir.path().toStdString());
+        if (entries.size() != kListed || !entries.back().summary) {
+            state.SkipWithError("the listing is incomplete");
+        }
+        benchmark::DoNotOptimize(entries.data());
+    }
+    state.SetItemsProcessed(state.iterations() * kListed);
+}
+BENCHMARK(BM_ListSessions)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 
 } // namespace
 
