@@ -47,7 +47,11 @@ std::string localPath(const QString& path) {
 
 SessionReader openSession(const CliParser& parser) {
     try {
-        return SessionReader(localPath(parser.positional().at(1)));
+        SessionReader reader(localPath(parser.positional().at(1)));
+        for (const std::string& warning : reader.warnings()) { // read, but not all of it
+            std::fprintf(stderr, "zmpctl session: warning: %s\n", printable(warning).c_str());
+        }
+        return reader;
     } catch (const SessionError& e) {
         rethrow(e);
     }

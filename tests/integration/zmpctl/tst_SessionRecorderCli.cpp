@@ -280,6 +280,20 @@ private slots:
         QVERIFY_EXIT(zmpctlSession({"list", path("no-such-folder")}), 5, "not a folder");
     }
 
+    // A recording copied without its -wal: read up to its last checkpoint, and said so.
+    void aSessionWithoutItsLogIsReadWithAWarning() {
+        const QString open = path("recording.db");
+        const QString alone = path("recording-alone.db");
+        SessionWriter writer(open.toStdString(), {});
+        writer.write(std::vector{sampleAt(0, LoopState::Standing, 0, 0, 0)}, {});
+        QVERIFY(QFile::copy(open, alone));
+        const Run r = zmpctlSession({"info", alone, "--json"});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        QVERIFY2(r.err.contains("warning: ") && r.err.contains("recording-alone.db-wal is missing"),
+                 qPrintable(r.err));
+        QCOMPARE(json(r).value("samples").toInt(), 0); // the sample was only in the log
+    }
+
     void notesAndMarksHaveTheirExitCodes() {
         const QString file = path("annotated.db");
         writeWalk(file);
