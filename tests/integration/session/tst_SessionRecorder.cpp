@@ -234,7 +234,7 @@ private:
         QByteArray out;
         QTRY_VERIFY_WITH_TIMEOUT((out += child.readAllStandardOutput()).contains("committed") ||
                                      child.state() == QProcess::NotRunning,
-                                 5000);
+                                 30000); // returns at once when done; long for a loaded machine
         QCOMPARE(child.state(), QProcess::Running);
         child.kill();
         QVERIFY(child.waitForFinished());
