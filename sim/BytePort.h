@@ -31,6 +31,9 @@ public:
     /// Where a console connects ("/dev/pts/3", "127.0.0.1:5760").
     virtual std::string address() const = 0;
 
+    /// The console sent a valid frame (the server saw it decoded): it is using the line.
+    virtual void noteValidFrame() {}
+
     std::uint64_t bytesDropped() const { return dropped_; }
 
 protected:

@@ -69,12 +69,19 @@ void SimServer::run(const std::atomic<bool>& stop) {
     double nextTick = 0;      // real-time pacing: when the next period is due
     double stallDeadline = 0; // lock-step: when a silent console counts as stalled
     bool stalled = false;
+    auto framesSeen = simulator_.endpoint().decoderStats().frames;
     while (!stop.load(std::memory_order_relaxed)) {
         if (config_.durationS > 0 && simulator_.timeS() >= config_.durationS - 1e-9) {
             break;
         }
         const double now = wallNow();
         release(now);
+        // Valid frames decoded (in lock-step as they came, in real time as the line let them
+        // through): the console is at work, its slot stays its own.
+        if (const auto frames = simulator_.endpoint().decoderStats().frames; frames != framesSeen) {
+            framesSeen = frames;
+            port_.noteValidFrame();
+        }
         const bool lockStep = fast && simulator_.endpoint().streaming() && !stalled;
         if (lockStep && simulator_.awaitingAnswer() && now >= stallDeadline) {
             stalled = true;

@@ -22,8 +22,10 @@ std::string systemError(const std::string& what) {
 
 } // namespace
 
-TcpPort::TcpPort(int port, const std::string& bindAddress)
-    : bindAddress_(bindAddress) {
+TcpPort::TcpPort(int port, const std::string& bindAddress, double idleReplaceS)
+    : bindAddress_(bindAddress)
+    , idleReplace_(std::chrono::duration_cast<Clock::duration>(
+          std::chrono::duration<double>(idleReplaceS))) {
     sockaddr_in address{};
     address.sin_family = AF_INET;
     address.sin_port = htons(static_cast<std::uint16_t>(port));
@@ -32,6 +34,7 @@ TcpPort::TcpPort(int port, const std::string& bindAddress)
         throw PortError("cannot listen on '" + bindAddress + ":" + std::to_string(port) +
                         "': not an IPv4 address and port");
     }
+    loopback_ = (ntohl(address.sin_addr.s_addr) >> 24) == 127;
     listener_ = socket(AF_INET, SOCK_STREAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
     if (listener_ < 0) {
         throw PortError(systemError("cannot open a TCP socket"));
@@ -65,12 +68,23 @@ bool TcpPort::accept() {
         return false;
     }
     if (client_ >= 0) {
-        close(fd); // one console at a time
-        return false;
+        if (Clock::now() - lastValid_ < idleReplace_) {
+            close(fd); // one console at a time: this one is at work
+            return false;
+        }
+        disconnect(); // silent for the idle time: the newcomer takes the line
     }
     const int yes = 1;
     setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &yes, sizeof yes);
     client_ = fd;
+    lastValid_ = Clock::now();
+    // The lead-in (docs/protocol.md): a line newly opened starts with a delimiter, so that
+    // this console's decoder is in step from the robot's first frame (its HELLO).
+    const std::uint8_t leadIn = 0x00;
+    if (send(fd, &leadIn, 1, MSG_NOSIGNAL | MSG_DONTWAIT) != 1) {
+        disconnect();
+        return false;
+    }
     return true;
 }
 

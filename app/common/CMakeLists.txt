@@ -1,10 +1,19 @@
+# The command-line layer of the three programs (zmpctl, zmp-console, zmp-robot-sim): options,
+# exit codes, standard streams. Qt Core alone, so the simulator links it without the link.
+zmp_add_library(zmp_cli
+  SOURCES
+    CliOptions.cpp CliOptions.h
+    StandardStreams.cpp StandardStreams.h
+  PUBLIC_LIBS Qt6::Core)
+target_include_directories(zmp_cli PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+
 # What both executables wire the same way: where the robot is, the default SVR model.
 zmp_add_library(zmp_app_common
   SOURCES
     ConnectionTarget.cpp ConnectionTarget.h
     DefaultSvr.cpp DefaultSvr.h
     WalkReport.cpp WalkReport.h
-  PUBLIC_LIBS zmp_link zmp_sim_transport zmp_robot zmp_control zmp_session Qt6::Core)
+  PUBLIC_LIBS zmp_cli zmp_link zmp_sim_transport zmp_robot zmp_control zmp_session Qt6::Core)
 target_include_directories(zmp_app_common PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(zmp_app_common PRIVATE ZMP_SOURCE_RESOURCES="${PROJECT_SOURCE_DIR}/resources")
 install(DIRECTORY "${PROJECT_SOURCE_DIR}/resources/control" DESTINATION share/zmp-console

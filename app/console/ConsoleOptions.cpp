@@ -1,16 +1,14 @@
 #include "ConsoleOptions.h"
 
-#include <QCommandLineParser>
+#include "CliOptions.h"
 
 namespace zmp::app {
 
-std::optional<ConsoleOptions> parseConsoleOptions(const QStringList& arguments, QString* error,
-                                                  QString* helpText) {
-    QCommandLineParser parser;
-    parser.setApplicationDescription(
+std::optional<ConsoleOptions> parseConsoleOptions(const QStringList& arguments) {
+    auto parser = cli::CliParser::forProgram(
+        QStringLiteral("zmp-console"),
         QStringLiteral("Operator console for the sagittal-plane balance of a biped robot. "
                        "Without --port or --tcp it connects to the built-in simulated robot."));
-    const QCommandLineOption help({"h", "help"}, QStringLiteral("Show this help."));
     const QCommandLineOption version({"v", "version"}, QStringLiteral("Show the version."));
     const QCommandLineOption simulate(
         QStringLiteral("simulate"),
@@ -38,7 +36,7 @@ std::optional<ConsoleOptions> parseConsoleOptions(const QStringList& arguments, 
                                        QStringLiteral("Do not connect at start."));
     const QCommandLineOption noRecord(QStringLiteral("no-record"),
                                       QStringLiteral("Do not record the session."));
-    const QCommandLineOption recordTo(
+    const QCommandLineOption record(
         QStringLiteral("record"),
         QStringLiteral("Record the session into this file instead of the sessions folder."),
         QStringLiteral("file.db"));
@@ -62,86 +60,47 @@ std::optional<ConsoleOptions> parseConsoleOptions(const QStringList& arguments, 
         QStringLiteral("Link loss after this long without a valid sensor frame (default: 3 of "
                        "the robot's periods, 30 ms at 100 Hz)."),
         QStringLiteral("ms"));
-    for (const auto& o : {help, version, simulate, port, baud, tcp, robot, gaitFile, noConnect,
-                          noRecord, recordTo, walk, exitAfterWalk, loopPriority, watchdog}) {
+    for (const auto& o : {version, simulate, port, baud, tcp, robot, gaitFile, noConnect, noRecord,
+                          record, walk, exitAfterWalk, loopPriority, watchdog}) {
         parser.addOption(o);
     }
-    if (helpText) {
-        *helpText = parser.helpText();
-    }
+    const auto name = [](const QCommandLineOption& o) {
+        return o.names().constLast();
+    };
+    parser.addExclusive({name(simulate), name(port), name(tcp)});
+    parser.addExclusive({name(record), name(noRecord)});
     if (!parser.parse(arguments)) {
-        *error = parser.errorText();
-        return std::nullopt;
+        return std::nullopt; // --help, printed
     }
-    if (!parser.positionalArguments().isEmpty()) {
-        *error =
-            QStringLiteral("unexpected argument '%1'").arg(parser.positionalArguments().first());
-        return std::nullopt;
+    if (parser.isSet(name(walk)) && parser.isSet(name(noConnect))) {
+        throw cli::UsageError("--walk needs the connection --no-connect leaves out");
     }
-    if (int(parser.isSet(simulate)) + int(parser.isSet(port)) + int(parser.isSet(tcp)) > 1) {
-        *error = QStringLiteral("--simulate, --port and --tcp exclude each other");
-        return std::nullopt;
+    if (parser.isSet(name(exitAfterWalk)) && !parser.isSet(name(walk))) {
+        throw cli::UsageError("--exit-after-walk needs --walk N");
     }
-    if (parser.isSet(noRecord) && parser.isSet(recordTo)) {
-        *error = QStringLiteral("--record and --no-record exclude each other");
-        return std::nullopt;
-    }
-    if (parser.isSet(walk) && parser.isSet(noConnect)) {
-        *error = QStringLiteral("--walk needs the connection --no-connect leaves out");
-        return std::nullopt;
-    }
-    if (parser.isSet(exitAfterWalk) && !parser.isSet(walk)) {
-        *error = QStringLiteral("--exit-after-walk needs --walk N");
-        return std::nullopt;
+    if (parser.isSet(name(baud)) && !parser.isSet(name(port))) {
+        throw cli::UsageError("--baud goes with --port");
     }
     ConsoleOptions options;
-    // A whole number in [min, max] when given; false (with *error naming it) when not one.
-    const auto wholeNumber = [&](const QCommandLineOption& o, int min, int max, const char* what,
-                                 int* value) {
-        if (!parser.isSet(o))
-            return true;
-        bool ok = false;
-        const QString text = parser.value(o);
-        const int v = text.toInt(&ok);
-        if (!ok || v < min || v > max) {
-            *error = QStringLiteral("--%1: '%2' is not %3 from %4 to %5")
-                         .arg(o.names().constFirst(), text, QString::fromUtf8(what))
-                         .arg(min)
-                         .arg(max);
-            return false;
-        }
-        *value = v;
-        return true;
-    };
-    if (!wholeNumber(walk, 1, 10000, "a number of steps", &options.walkSteps) ||
-        !wholeNumber(watchdog, 1, 60000, "a time in ms", &options.watchdogMs) ||
-        !wholeNumber(loopPriority, 0, 99, "a priority", &options.loopPriority)) {
-        return std::nullopt;
-    }
-    options.exitAfterWalk = parser.isSet(exitAfterWalk);
-    options.recordPath = parser.value(recordTo);
-    options.showHelp = parser.isSet(help);
-    options.showVersion = parser.isSet(version);
-    options.connectAtStart = !parser.isSet(noConnect);
-    options.record = !parser.isSet(noRecord);
-    options.robotFile = parser.value(robot);
-    options.gaitFile = parser.value(gaitFile);
-    if (parser.isSet(port)) {
+    options.walkSteps = static_cast<int>(parser.integer(name(walk), 0, 1, 10000));
+    options.watchdogMs = static_cast<int>(parser.integer(name(watchdog), 0, 1, 60000));
+    options.loopPriority = static_cast<int>(parser.integer(name(loopPriority), 20, 0, 99));
+    options.exitAfterWalk = parser.isSet(name(exitAfterWalk));
+    options.recordPath = parser.value(name(record));
+    options.showVersion = parser.isSet(name(version));
+    options.connectAtStart = !parser.isSet(name(noConnect));
+    options.record = !parser.isSet(name(noRecord));
+    options.robotFile = parser.value(name(robot));
+    options.gaitFile = parser.value(name(gaitFile));
+    if (parser.isSet(name(port))) {
         options.target.kind = ConnectionTarget::Kind::Serial;
-        options.target.port = parser.value(port);
-        bool ok = true;
-        options.target.baud = parser.isSet(baud) ? parser.value(baud).toInt(&ok) : 115200;
-        if (!ok || options.target.baud <= 0) {
-            *error = QStringLiteral("--baud: '%1' is not a positive whole number")
-                         .arg(parser.value(baud));
-            return std::nullopt;
-        }
-    } else if (parser.isSet(tcp)) {
+        options.target.port = parser.value(name(port));
+        options.target.baud = static_cast<qint32>(parser.integer(name(baud), 115200, 50, 4000000));
+    } else if (parser.isSet(name(tcp))) {
         try {
-            options.target = tcpTarget(parser.value(tcp));
+            options.target = tcpTarget(parser.value(name(tcp)));
         } catch (const TargetError& e) {
-            *error = QStringLiteral("--tcp: %1").arg(QString::fromUtf8(e.what()));
-            return std::nullopt;
+            throw cli::UsageError(std::string("--tcp: ") + e.what());
         }
     }
     return options;

@@ -11,7 +11,6 @@ namespace zmp::app {
 
 /// What the console was asked to do on its command line.
 struct ConsoleOptions {
-    bool showHelp = false;
     bool showVersion = false;
     ConnectionTarget target; ///< the simulated robot unless --port or --tcp
     bool connectAtStart = true;
@@ -26,8 +25,9 @@ struct ConsoleOptions {
     int watchdogMs = 0;         ///< --watchdog-ms: link loss after this silence (0: 3 periods)
 };
 
-/// Parses zmp-console's command line. On a usage error, returns nullopt and sets *error.
-std::optional<ConsoleOptions> parseConsoleOptions(const QStringList& arguments, QString* error,
-                                                  QString* helpText);
+/// Parses zmp-console's command line (the arguments after the program's name) with the
+/// programs' one parser (CliOptions.h): throws cli::UsageError naming the options for an
+/// unknown, duplicated or contradictory one; nullopt when --help was printed.
+std::optional<ConsoleOptions> parseConsoleOptions(const QStringList& arguments);
 
 } // namespace zmp::app

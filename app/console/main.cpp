@@ -1,7 +1,9 @@
+#include "CliOptions.h"
 #include "ConsoleOptions.h"
 #include "ConsoleSession.h"
 #include "MainWindow.h"
 #include "ScriptedWalk.h"
+#include "StandardStreams.h"
 
 #include "core/Version.h"
 #include "loop/BalanceParameters.h"
@@ -12,32 +14,39 @@
 #include <QJsonObject>
 
 #include <memory>
+#include <optional>
 
 #include <cstdio>
 
 int main(int argc, char** argv) {
+    zmp::cli::guardStandardStreams();
+    // The command line is read before the QApplication is made: --help, --version and a usage
+    // error need no display (the application aborts without one).
+    QStringList arguments;
+    for (int i = 1; i < argc; ++i) {
+        arguments << QString::fromLocal8Bit(argv[i]);
+    }
+    std::optional<zmp::app::ConsoleOptions> options;
+    try {
+        options = zmp::app::parseConsoleOptions(arguments);
+    } catch (const zmp::cli::UsageError& e) {
+        std::fprintf(stderr, "zmp-console: %s\nRun 'zmp-console --help' for the options.\n",
+                     e.what());
+        return zmp::cli::BadInput;
+    }
+    if (!options) {
+        return zmp::cli::finishStandardOutput("zmp-console", zmp::cli::Ok); // --help
+    }
+    if (options->showVersion) {
+        std::printf("zmp-console %s\n", zmp::kVersion);
+        return zmp::cli::finishStandardOutput("zmp-console", zmp::cli::Ok);
+    }
     QApplication app(argc, argv);
     QApplication::setApplicationName(QStringLiteral("zmp-console"));
     QApplication::setApplicationDisplayName(QString::fromUtf8(zmp::kApplicationName));
     QApplication::setApplicationVersion(QString::fromUtf8(zmp::kVersion));
     QApplication::setOrganizationName(QString::fromUtf8(zmp::kOrganisation));
 
-    QString error;
-    QString help;
-    const auto options = zmp::app::parseConsoleOptions(QApplication::arguments(), &error, &help);
-    if (!options) {
-        std::fprintf(stderr, "zmp-console: %s\nRun 'zmp-console --help' for the options.\n",
-                     qPrintable(error));
-        return 2;
-    }
-    if (options->showHelp) {
-        std::fputs(qPrintable(help), stdout);
-        return 0;
-    }
-    if (options->showVersion) {
-        std::printf("zmp-console %s\n", zmp::kVersion);
-        return 0;
-    }
     zmp::robot::RobotDescription robot;
     try {
         robot = options->robotFile.isEmpty()

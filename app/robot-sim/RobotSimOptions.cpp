@@ -1,7 +1,6 @@
 #include "RobotSimOptions.h"
 
 #include "CliOptions.h"
-#include "Command.h"
 
 #include "robot/DescriptionLoader.h"
 
@@ -26,7 +25,12 @@ constexpr OptionSpec kOptions[] = {
     {"tcp", "PORT",
      "Serve on this TCP port instead of a pseudo-terminal (0: any free port; the one taken is "
      "printed)."},
-    {"bind", "ADDRESS", "The address the TCP port listens on (default 127.0.0.1)."},
+    {"bind", "ADDRESS",
+     "The address the TCP port listens on (default 127.0.0.1; another address is warned "
+     "about: the protocol is not authenticated)."},
+    {"idle-client-ms", "MS",
+     "TCP: a new console replaces one that has sent no valid frame for this long (default "
+     "3000)."},
     {"link", "PATH", "Make a symlink of this name to the pseudo-terminal."},
     {"baud", "B", "The line's baud rate, whose byte timing real time respects (default 115200)."},
     {"mode", "MODE",
@@ -60,8 +64,8 @@ constexpr OptionSpec kOptions[] = {
     {"push", "SPEC",
      "A push at the torso: IMPULSE_Ns[@T] or FORCE_N:DURATION_s[@T], positive forward, at "
      "simulated time T (default 0). Repeatable."},
-    {"slope", "SPEC", "The ground's slope, DEG[@T], positive rising ahead."},
-    {"noise", "SPEC", "Extra sensor noise, SIGMA_N[@T]."},
+    {"slope", "SPEC", "The ground's slope, DEG[@T], positive rising ahead. Repeatable."},
+    {"noise", "SPEC", "Extra sensor noise, SIGMA_N[@T]. Repeatable."},
     {"drop", "SPEC", "Drop the link for MS[@T] milliseconds. Repeatable."},
 };
 
@@ -130,18 +134,21 @@ void models(const cli::CliParser& p, sim::SimulatedRobotConfig& c) {
 } // namespace
 
 std::optional<RobotSimOptions> parseRobotSimOptions(const QStringList& arguments) {
-    cli::CliParser p(QStringLiteral("zmp-robot-sim"),
-                     QStringLiteral("The simulated robot (MuJoCo) behind the wire protocol, on a "
-                                    "pseudo-terminal or a TCP port."));
+    auto p = cli::CliParser::forProgram(
+        QStringLiteral("zmp-robot-sim"),
+        QStringLiteral("The simulated robot (MuJoCo) behind the wire protocol, on a "
+                       "pseudo-terminal or a TCP port."));
     addOptions(p);
-    // CliParser reads its first positional argument as the command's own name.
-    QStringList withName = arguments;
-    withName.prepend(QStringLiteral("zmp-robot-sim"));
-    if (!p.parse(withName)) {
+    // Disturbances are events of the run, each at its own time; every other option once.
+    p.allowRepeated({QStringLiteral("push"), QStringLiteral("slope"), QStringLiteral("noise"),
+                     QStringLiteral("drop")});
+    p.addExclusive({QStringLiteral("tcp"), QStringLiteral("link")});
+    if (!p.parse(arguments)) {
         return std::nullopt;
     }
     RobotSimOptions o;
     o.robot = description(p);
+    o.robotFile = p.value(QStringLiteral("robot")).toStdString();
     o.writeMjcf = p.value(QStringLiteral("write-mjcf")).toStdString();
 
     sim::SimulatedRobotConfig& r = o.simulator.robot;
@@ -181,10 +188,12 @@ std::optional<RobotSimOptions> parseRobotSimOptions(const QStringList& arguments
     o.tcpPort = static_cast<int>(p.integer(QStringLiteral("tcp"), 0, 0, 65535));
     o.bindAddress = p.isSet(QStringLiteral("bind")) ? p.value(QStringLiteral("bind")).toStdString()
                                                     : o.bindAddress;
-    o.link = p.value(QStringLiteral("link")).toStdString();
-    if (o.tcp && !o.link.empty()) {
-        throw cli::UsageError("--link names a pseudo-terminal; it does not go with --tcp");
+    o.idleClientS =
+        p.number(QStringLiteral("idle-client-ms"), o.idleClientS * 1e3, 10, 3.6e6) / 1e3;
+    if (!o.tcp && p.isSet(QStringLiteral("idle-client-ms"))) {
+        throw cli::UsageError("--idle-client-ms goes with --tcp");
     }
+    o.link = p.value(QStringLiteral("link")).toStdString();
     if (!o.tcp && p.isSet(QStringLiteral("bind"))) {
         throw cli::UsageError("--bind goes with --tcp");
     }

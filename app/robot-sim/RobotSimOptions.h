@@ -5,6 +5,7 @@
 #include "sim/Disturbance.h"
 #include "sim/SimServer.h"
 #include "sim/Simulator.h"
+#include "sim/TcpPort.h"
 
 #include "robot/RobotDescription.h"
 
@@ -19,6 +20,7 @@ namespace zmp::robotsim {
 
 struct RobotSimOptions {
     robot::RobotDescription robot;
+    std::filesystem::path robotFile; ///< --robot (empty: the paper's robot)
     sim::SimulatorConfig simulator;
     sim::ServerConfig server;
     std::vector<sim::Disturbance> disturbances;
@@ -26,6 +28,8 @@ struct RobotSimOptions {
     bool tcp = false;
     int tcpPort = 0;
     std::string bindAddress = "127.0.0.1";
+    /// TCP: a newcomer replaces a console silent (no valid frame) this long.
+    double idleClientS = sim::TcpPort::kIdleReplaceS;
     std::filesystem::path link;
     /// Only write the MJCF model to this file and exit.
     std::filesystem::path writeMjcf;

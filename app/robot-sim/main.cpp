@@ -1,8 +1,10 @@
 // zmp-robot-sim: the simulated robot as a separate process, on a pseudo-terminal or a TCP port,
 // so that the console connects to it exactly as to the real robot (docs/simulator.md).
-#include "Command.h"
+#include "CliOptions.h"
 #include "RobotSimOptions.h"
+#include "StandardStreams.h"
 
+#include "control/TextFile.h"
 #include "sim/MjcfWriter.h"
 #include "sim/MujocoModel.h"
 #include "sim/PtyPort.h"
@@ -19,7 +21,7 @@
 
 #include <csignal>
 #include <cstdio>
-#include <fstream>
+#include <filesystem>
 #include <memory>
 
 namespace {
@@ -41,13 +43,9 @@ void installSignalHandlers() {
 }
 
 int writeMjcf(const zmp::robotsim::RobotSimOptions& o) {
-    std::ofstream out(o.writeMjcf, std::ios::binary | std::ios::trunc);
-    out << zmp::sim::writeMjcf(o.robot, o.simulator.robot.model);
-    out.close();
-    if (!out) {
-        std::fprintf(stderr, "zmp-robot-sim: cannot write %s\n", o.writeMjcf.c_str());
-        return zmp::cli::IoError;
-    }
+    // Never onto the robot description it was made from; whole or not at all.
+    zmp::control::refuseOutputOnInput(o.writeMjcf, {o.robotFile});
+    zmp::control::writeTextFile(o.writeMjcf, zmp::sim::writeMjcf(o.robot, o.simulator.robot.model));
     return zmp::cli::Ok;
 }
 
@@ -90,8 +88,16 @@ int serve(const zmp::robotsim::RobotSimOptions& o) {
     sim.endpoint().setEventSink(&printEvent);
     std::unique_ptr<zmp::sim::BytePort> port;
     if (o.tcp) {
-        port = std::make_unique<zmp::sim::TcpPort>(o.tcpPort, o.bindAddress);
-        std::printf("tcp %s\n", port->address().c_str());
+        auto tcp = std::make_unique<zmp::sim::TcpPort>(o.tcpPort, o.bindAddress, o.idleClientS);
+        if (!tcp->loopbackOnly()) {
+            std::fprintf(stderr,
+                         "zmp-robot-sim: warning: listening on %s, beyond this machine: the wire "
+                         "protocol is not authenticated, anyone who reaches this port can drive "
+                         "the robot\n",
+                         tcp->address().c_str());
+        }
+        std::printf("tcp %s\n", tcp->address().c_str());
+        port = std::move(tcp);
     } else {
         auto pty = std::make_unique<zmp::sim::PtyPort>(o.server.baud, o.link);
         std::printf("pty %s\n", pty->address().c_str());
@@ -118,10 +124,10 @@ int fail(const std::exception& e, const char* what, int code) {
     return code;
 }
 
-} // namespace
-
-int main(int argc, char** argv) {
+// The program, its standard output checked by main() once it is done.
+int run(int argc, char** argv) {
     QCoreApplication app(argc, argv);
+    zmp::cli::useLocaleFreeNumbers();
     QCoreApplication::setApplicationName(QStringLiteral("zmp-robot-sim"));
     QCoreApplication::setApplicationVersion(QString::fromUtf8(zmp::kVersion));
     QStringList arguments = QCoreApplication::arguments();
@@ -144,6 +150,10 @@ int main(int argc, char** argv) {
         return fail(e, "", zmp::cli::BadInput);
     } catch (const zmp::cli::IoFailure& e) {
         return fail(e, "", zmp::cli::IoError);
+    } catch (const zmp::control::InputError& e) {
+        return fail(e, "--write-mjcf: ", zmp::cli::BadInput);
+    } catch (const zmp::control::FileError& e) {
+        return fail(e, "--write-mjcf: ", zmp::cli::IoError);
     } catch (const zmp::sim::PortError& e) {
         return fail(e, "", zmp::cli::IoError);
     } catch (const zmp::sim::SimError& e) {
@@ -151,4 +161,11 @@ int main(int argc, char** argv) {
     } catch (const std::exception& e) {
         return fail(e, "internal error: ", zmp::cli::Failure);
     }
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    zmp::cli::guardStandardStreams();
+    return zmp::cli::finishStandardOutput("zmp-robot-sim", run(argc, argv));
 }

@@ -1,6 +1,9 @@
 // zmpctl estimate: alpha_e and H_e (eqs. 9-10) from the swing-phase ZMP of a walk in a CSV file.
 #include "CliOptions.h"
 #include "Command.h"
+#include "NumericCsv.h"
+
+#include "control/TextFile.h"
 
 #include "estimation/EstimationError.h"
 #include "estimation/SwingEstimate.h"
@@ -41,7 +44,7 @@ Columns columnsOf(const QString& header, const QString& file) {
     if (c.step < 0 || c.x < 0) {
         throw UsageError(QStringLiteral("%1: the header needs the columns 'step' and 'x_zmp_m' "
                                         "(and optionally 'phase'); it has '%2'")
-                             .arg(file, header.trimmed())
+                             .arg(file, printable(header.trimmed()))
                              .toStdString());
     }
     return c;
@@ -56,12 +59,12 @@ std::vector<estimation::SwingSample> readSwing(const QString& path) {
     }
     QTextStream in(&file);
     QString line;
-    if (!in.readLineInto(&line)) {
+    if (!readLine(in, &line, path, 1)) {
         throw UsageError(QStringLiteral("%1: the file is empty").arg(path).toStdString());
     }
     const Columns c = columnsOf(line, path);
     std::vector<estimation::SwingSample> samples;
-    for (int number = 2; in.readLineInto(&line); ++number) {
+    for (int number = 2; readLine(in, &line, path, number); ++number) {
         if (line.trimmed().isEmpty()) {
             continue;
         }
@@ -77,7 +80,8 @@ std::vector<estimation::SwingSample> readSwing(const QString& path) {
         if (c.phase >= 0) {
             const QString& phase = row.at(c.phase);
             if (phase != QLatin1String("single") && phase != QLatin1String("double")) {
-                throw bad(QStringLiteral("phase '%1' is neither 'single' nor 'double'").arg(phase));
+                throw bad(QStringLiteral("phase '%1' is neither 'single' nor 'double'")
+                              .arg(printable(phase)));
             }
             if (phase == QLatin1String("double")) {
                 continue;
@@ -86,11 +90,16 @@ std::vector<estimation::SwingSample> readSwing(const QString& path) {
         bool ok = false;
         const long long step = row.at(c.step).toLongLong(&ok);
         if (!ok) {
-            throw bad(QStringLiteral("step '%1' is not a whole number").arg(row.at(c.step)));
+            throw bad(
+                QStringLiteral("step '%1' is not a whole number").arg(printable(row.at(c.step))));
         }
         const double x = parseNumber(row.at(c.x), &ok);
         if (!ok) {
-            throw bad(QStringLiteral("x_zmp_m '%1' is not a finite number").arg(row.at(c.x)));
+            throw bad(
+                QStringLiteral("x_zmp_m '%1' is not a finite number").arg(printable(row.at(c.x))));
+        }
+        if (samples.size() >= control::bounds::kCsvRows) {
+            throw bad(QStringLiteral("more than %1 rows").arg(control::bounds::kCsvRows));
         }
         samples.push_back({step, x});
     }

@@ -40,6 +40,7 @@ int runHlaw(const QStringList& arguments) {
                       QStringLiteral("A measured point T_s,H (s, dimensionless); two at least."),
                       QStringLiteral("Ts,H")});
     parser.addOption({QStringLiteral("json"), QStringLiteral("One JSON object.")});
+    parser.allowRepeated({QStringLiteral("point")}); // one --point a measured walk
     if (!parser.parse(arguments)) {
         return Ok;
     }

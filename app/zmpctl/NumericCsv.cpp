@@ -3,6 +3,10 @@
 #include "CliOptions.h"
 #include "Command.h"
 
+#include "control/TextFile.h"
+
+#include <QHash>
+
 #include <charconv>
 
 namespace zmp::cli {
@@ -19,10 +23,28 @@ QStringList cellsOf(const QString& line) {
 
 } // namespace
 
+bool readLine(QTextStream& in, QString* line, const QString& source, int number) {
+    // Within the bound, so that /dev/zero (one endless line) is refused, not read until the
+    // memory runs out.
+    constexpr auto kMax = static_cast<qint64>(control::bounds::kLineBytes);
+    if (!in.readLineInto(line, kMax + 1)) {
+        return false;
+    }
+    if (line->size() > kMax) {
+        throw UsageError(QStringLiteral("%1:%2: the line is longer than %3 MiB: not a CSV table "
+                                        "(a device or a binary file?)")
+                             .arg(source)
+                             .arg(number)
+                             .arg(kMax >> 20)
+                             .toStdString());
+    }
+    return true;
+}
+
 NumericCsvReader::NumericCsvReader(QTextStream& in, QString source)
     : in_(in)
     , source_(std::move(source)) {
-    while (in_.readLineInto(&line_)) {
+    while (readLine(in_, &line_, source_, lineNumber_)) {
         if (!line_.trimmed().isEmpty()) {
             break;
         }
@@ -33,13 +55,22 @@ NumericCsvReader::NumericCsvReader(QTextStream& in, QString source)
             QStringLiteral("%1: no header line (the input is empty)").arg(source_).toStdString());
     }
     header_ = cellsOf(line_);
+    if (static_cast<std::size_t>(header_.size()) > control::bounds::kCsvColumns) {
+        throw errorHere(QStringLiteral("%1 columns: more than %2")
+                            .arg(header_.size())
+                            .arg(control::bounds::kCsvColumns));
+    }
+    // A hash of the names (a scan of those before each took > 30 s for 200,000 columns).
+    index_.reserve(header_.size());
     for (qsizetype i = 0; i < header_.size(); ++i) {
         if (header_.at(i).isEmpty()) {
             throw errorHere(QStringLiteral("column %1 of the header has no name").arg(i + 1));
         }
-        if (header_.indexOf(header_.at(i)) != i) {
-            throw errorHere(QStringLiteral("column '%1' is named twice").arg(header_.at(i)));
+        if (index_.contains(header_.at(i))) {
+            throw errorHere(
+                QStringLiteral("column '%1' is named twice").arg(printable(header_.at(i))));
         }
+        index_.insert(header_.at(i), i);
     }
 }
 
@@ -50,7 +81,7 @@ UsageError NumericCsvReader::errorHere(const QString& what) const {
 
 bool NumericCsvReader::next(std::vector<double>& row) {
     do {
-        if (!in_.readLineInto(&line_)) {
+        if (!readLine(in_, &line_, source_, lineNumber_ + 1)) {
             return false;
         }
         ++lineNumber_;
@@ -67,7 +98,7 @@ bool NumericCsvReader::next(std::vector<double>& row) {
         row[static_cast<std::size_t>(i)] = parseNumber(cells.at(i), &ok);
         if (!ok) {
             throw errorHere(QStringLiteral("column '%1': '%2' is not a finite number")
-                                .arg(header_.at(i), cells.at(i)));
+                                .arg(printable(header_.at(i)), printable(cells.at(i))));
         }
     }
     return true;

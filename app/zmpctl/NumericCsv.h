@@ -4,6 +4,7 @@
 
 #include "Command.h"
 
+#include <QHash>
 #include <QString>
 #include <QStringList>
 #include <QTextStream>
@@ -15,6 +16,10 @@
 
 namespace zmp::cli {
 
+/// Reads a line of at most control::bounds::kLineBytes characters into *line; false at the
+/// end. Throws UsageError "SOURCE:NUMBER: the line is longer than ..." beyond the bound.
+bool readLine(QTextStream& in, QString* line, const QString& source, int number);
+
 class NumericCsvReader {
 public:
     /// Reads the header; throws UsageError when there is none or a column is unnamed or named
@@ -23,7 +28,7 @@ public:
 
     const QStringList& header() const { return header_; }
     /// The column's index, or -1.
-    qsizetype column(const QString& name) const { return header_.indexOf(name); }
+    qsizetype column(const QString& name) const { return index_.value(name, -1); }
 
     /// The next row's cells; false at the end. Blank lines are skipped. Throws UsageError naming
     /// the line and column of a cell that is not a finite number, or a row of the wrong width.
@@ -36,6 +41,7 @@ private:
     QTextStream& in_;
     QString source_;
     QStringList header_;
+    QHash<QString, qsizetype> index_;
     QString line_;
     int lineNumber_ = 1;
 };

@@ -81,6 +81,9 @@ void addOptions(CliParser& parser) {
     parser.addOption({QStringLiteral("frame"),
                       QStringLiteral("world, or foot: the support foot's frame (default world)"),
                       QStringLiteral("frame")});
+    // A constant H (eq. 8 with H fixed) or the H law's line, not both; omega or the height.
+    parser.addExclusive({kConstantH, key(l::hSlope), key(l::hIntercept)});
+    parser.addExclusive({key(l::omega), key(l::comHeight)});
 }
 
 gait::ReferenceParameters parameters(const CliParser& parser) {
@@ -105,17 +108,10 @@ gait::ReferenceParameters parameters(const CliParser& parser) {
     p.terms =
         static_cast<int>(parser.integer(key(l::terms), 0, static_cast<long long>(l::terms.min),
                                         static_cast<long long>(l::terms.max)));
-    const bool law = parser.isSet(key(l::hSlope)) || parser.isSet(key(l::hIntercept));
     if (parser.isSet(kConstantH)) {
-        if (law) {
-            throw UsageError("--h (a constant H) excludes --h-slope and --h-intercept (the H law)");
-        }
         p.constantH = parser.number(kConstantH, 0.0, -DBL_MAX, DBL_MAX);
     }
     const bool height = parser.isSet(key(l::comHeight));
-    if (height && parser.isSet(key(l::omega))) {
-        throw UsageError("give --omega or --com-height, not both");
-    }
     if (!height && parser.isSet(key(l::gravity))) {
         throw UsageError("--gravity only goes with --com-height");
     }

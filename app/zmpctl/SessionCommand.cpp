@@ -8,6 +8,9 @@
 #include "session/SessionError.h"
 #include "session/SessionReader.h"
 
+#include "control/Errors.h"
+#include "control/TextFile.h"
+
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -16,7 +19,7 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
+#include <filesystem>
 #include <iostream>
 #include <optional>
 
@@ -139,16 +142,17 @@ int runInfo(const QStringList& arguments) {
          {"file", "schema_version", "software_version", "start_time_utc", "robot_id", "samples",
           "events", "first_period", "last_period", "duration_s", "steps"}) {
         const QJsonValue v = info.value(QLatin1String(key));
+        // Strings are the recording's: escaped, they cannot drive the terminal.
         std::printf("%-18s %s\n", key,
-                    qPrintable(v.isString() ? v.toString() : number(v.toDouble())));
+                    qPrintable(v.isString() ? printable(v.toString()) : number(v.toDouble())));
     }
     for (auto it = values.begin(); it != values.end(); ++it) {
         // Long values (a robot description) are summarised; --json gives them whole.
         const QString value = it.value().toString();
         const bool shortLine = value.size() <= 60 && !value.contains(QLatin1Char('\n'));
-        std::printf(
-            "%-18s %s\n", qPrintable(it.key()),
-            qPrintable(shortLine ? value : QStringLiteral("(%1 characters)").arg(value.size())));
+        std::printf("%-18s %s\n", qPrintable(printable(it.key())),
+                    qPrintable(shortLine ? printable(value)
+                                         : QStringLiteral("(%1 characters)").arg(value.size())));
     }
     return Ok;
 }
@@ -170,18 +174,35 @@ int runExport(const QStringList& arguments) {
         throw UsageError("--from and --to select samples; --events exports every event");
     }
     const session::SampleRange range = rangeOf(parser);
-    SessionReader reader = openSession(parser);
-    std::ofstream file;
-    std::ostream* out = &std::cout;
+    // The output is never the recording (nor its -wal, -shm or -journal), however it is named:
+    // a symlink or a hard link truncated the session to a CSV header. Checked before opening.
+    std::optional<control::ReplacingFile> file;
     if (parser.isSet(QStringLiteral("output"))) {
-        const QString path = parser.value(QStringLiteral("output"));
-        file.open(localPath(path), std::ios::out | std::ios::trunc);
-        if (!file) {
-            throw IoFailure(qPrintable(path + QStringLiteral(": cannot be written")));
+        const std::filesystem::path output = localPath(parser.value(QStringLiteral("output")));
+        const std::filesystem::path recording = localPath(parser.positional().at(1));
+        try {
+            control::refuseOutputOnInput(output, {recording});
+        } catch (const control::InputError& e) {
+            throw UsageError(std::string("--output: ") + e.what());
         }
-        out = &file;
+        // SQLite's companions, by name: they come and go, and one written over corrupts it.
+        std::error_code error;
+        const auto named = std::filesystem::weakly_canonical(output, error).string();
+        const auto base = std::filesystem::weakly_canonical(recording, error).string();
+        for (const char* suffix : {"-wal", "-shm", "-journal"}) {
+            if (named == base + suffix) {
+                throw UsageError("--output: " + output.string() + " is the recording's " +
+                                 (suffix + 1) + " file: writing it would destroy the recording");
+            }
+        }
     }
+    SessionReader reader = openSession(parser);
+    std::ostream* out = &std::cout;
     try {
+        if (parser.isSet(QStringLiteral("output"))) {
+            file.emplace(localPath(parser.value(QStringLiteral("output"))));
+            out = &file->stream();
+        }
         if (events) {
             session::exportEventsCsv(reader, *out);
         } else {
@@ -191,8 +212,13 @@ int runExport(const QStringList& arguments) {
         if (!*out) {
             throw IoFailure("the CSV could not be written");
         }
+        if (file) {
+            file->commit(); // the whole CSV or, on a failure, none of it
+        }
     } catch (const SessionError& e) {
         rethrow(e);
+    } catch (const control::FileError& e) {
+        throw IoFailure(e.what());
     }
     return Ok;
 }

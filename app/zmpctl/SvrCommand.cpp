@@ -99,7 +99,8 @@ void printSvrRecord(const SvrRecord& record, bool json) {
         const QString text = value.isDouble()
                                  ? QString::fromStdString(control::formatShortest(value.toDouble()))
                                  : value.toVariant().toString();
-        std::printf("%-22s %s\n", qPrintable(name), qPrintable(text));
+        // A sidecar's keys and values are the file's: escaped, they cannot drive the terminal.
+        std::printf("%-22s %s\n", qPrintable(printable(name)), qPrintable(printable(text)));
     }
 }
 

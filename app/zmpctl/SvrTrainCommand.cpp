@@ -98,8 +98,10 @@ int runSvrTrain(const QStringList& arguments) {
     options.parameters.gamma = positive(parser, QStringLiteral("gamma"), 0.5);
     options.folds = static_cast<int>(parser.integer(QStringLiteral("folds"), 5, 2, 100));
 
-    const control::ControlSamples samples = control::loadControlSamples(
-        parser.value(QStringLiteral("input")).toStdString(), control::CsvTargets::Required);
+    const std::filesystem::path input = parser.value(QStringLiteral("input")).toStdString();
+    control::refuseTrainingOverInput(parser.value(QStringLiteral("output")).toStdString(), input);
+    const control::ControlSamples samples =
+        control::loadControlSamples(input, control::CsvTargets::Required);
     options.parameters.epsilon = epsilon >= 0.0 ? epsilon : 0.1 * control::targetSpread(samples);
     if (grid) {
         options.grid = control::defaultGrid(samples);

@@ -169,6 +169,9 @@ int runWalk(const QStringList& arguments) {
                       "file.csv"});
     parser.addOption({"json", "The summary as one JSON object."});
     addParameterOptions(parser, *model);
+    parser.allowRepeated({"push", "slope", "noise", "drop-link"}); // events, each at its time
+    parser.addExclusive({"port", "tcp", "simulate"});
+    parser.addExclusive({kConstantHOption, "h-slope", "h-intercept"});
     if (!parser.parse(renameConstantH(arguments))) {
         return Ok;
     }

@@ -1,5 +1,6 @@
 // zmpctl: the console's core from the command line, for scripts and for tests.
 #include "Command.h"
+#include "StandardStreams.h"
 
 #include "core/Version.h"
 
@@ -21,10 +22,10 @@ void printUsage(std::FILE* out) {
                       "3 the robot fell, 4 link lost, 5 file error.\n");
 }
 
-} // namespace
-
-int main(int argc, char** argv) {
+// The program, its standard output checked by main() once it is done.
+int run(int argc, char** argv) {
     QCoreApplication app(argc, argv);
+    zmp::cli::useLocaleFreeNumbers();
     QCoreApplication::setApplicationName(QStringLiteral("zmpctl"));
     QCoreApplication::setApplicationVersion(QString::fromUtf8(zmp::kVersion));
     QCoreApplication::setOrganizationName(QString::fromUtf8(zmp::kOrganisation));
@@ -62,6 +63,13 @@ int main(int argc, char** argv) {
         }
     }
     std::fprintf(stderr, "zmpctl: unknown command '%s'. Run 'zmpctl --help' for the commands.\n",
-                 qPrintable(first));
+                 qPrintable(zmp::cli::printable(first, 40)));
     return zmp::cli::BadInput;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    zmp::cli::guardStandardStreams();
+    return zmp::cli::finishStandardOutput("zmpctl", run(argc, argv));
 }

@@ -28,7 +28,7 @@ std::optional<std::size_t> column(const std::vector<std::string_view>& header,
 } // namespace
 
 ControlSamples readControlSamples(std::istream& in, const std::string& source, CsvTargets targets) {
-    const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    const std::string bytes = readBounded(in, source); // standard input may be /dev/zero
     std::istringstream text(bytes);
     LineReader reader(text, source);
 

@@ -3,6 +3,7 @@
 #include "control/Errors.h"
 #include "control/SvrModelReader.h"
 #include "control/SvrModelWriter.h"
+#include "control/TextFile.h"
 #include "control/TextInput.h"
 
 #include <libsvm/svm.h>
@@ -49,7 +50,14 @@ LoadedSvr loadSvr(const std::filesystem::path& model,
     } else if (loaded.sidecar) {
         const auto named = loaded.sidecar->get("scale");
         if (named && !named->empty()) {
-            loaded.scalePath = model.parent_path() / *named;
+            // The sidecar is a file anyone may hand over: it names a file beside the model,
+            // never a path elsewhere (scale=/etc/passwd was read and quoted).
+            const std::filesystem::path name(*named);
+            if (name.has_parent_path() || name.is_absolute() || *named == "." || *named == "..") {
+                throw InputError(sidecar.string() + ": scale '" + printable(*named) +
+                                 "' must name a file in the model's folder, not a path");
+            }
+            loaded.scalePath = model.parent_path() / name;
         }
     }
     if (!loaded.scalePath.empty()) {
@@ -111,9 +119,18 @@ Sidecar trainingSidecar(const TrainingResult& result, const ControlSamples& samp
     return s;
 }
 
+void refuseTrainingOverInput(const std::filesystem::path& model,
+                             const std::filesystem::path& input) {
+    // svr train --output equal to --input truncated the training table.
+    for (const auto& output : {model, scalePathFor(model), sidecarPathFor(model)}) {
+        refuseOutputOnInput(output, {input});
+    }
+}
+
 void saveTraining(const TrainingResult& result, const ControlSamples& samples,
                   const TrainerOptions& options, const std::filesystem::path& model) {
     const std::filesystem::path scale = scalePathFor(model);
+    refuseTrainingOverInput(model, samples.source);
     saveSvrModel(result.model, model);
     if (result.scaling) {
         saveFeatureScaling(*result.scaling, scale);

@@ -36,7 +36,12 @@ Sidecar trainingSidecar(const TrainingResult& result, const ControlSamples& samp
                         const TrainerOptions& options, const std::string& modelFile,
                         const std::string& scaleFile);
 
-/// Writes MODEL, MODEL.scale (when the features were scaled) and MODEL.meta.
+/// InputError when MODEL, MODEL.scale or MODEL.meta is the file `input` (links seen through).
+void refuseTrainingOverInput(const std::filesystem::path& model,
+                             const std::filesystem::path& input);
+
+/// Writes MODEL, MODEL.scale (when the features were scaled) and MODEL.meta, each whole or not
+/// at all (ReplacingFile); refuses first when one of them is the training table.
 void saveTraining(const TrainingResult& result, const ControlSamples& samples,
                   const TrainerOptions& options, const std::filesystem::path& model);
 

@@ -3,9 +3,10 @@
 #include "estimation/EstimationError.h"
 #include "gait/ReferenceParameters.h"
 
-#include <Eigen/Dense>
-
+#include <algorithm>
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 #include <string>
 
 namespace zmp::estimation {
@@ -24,28 +25,56 @@ void requirePoint(const HPoint& point, std::size_t index) {
 } // namespace
 
 HLawFit fitHLaw(std::span<const HPoint> points) {
-    const auto n = static_cast<Eigen::Index>(points.size());
-    Eigen::MatrixX2d a(n, 2);
-    Eigen::VectorXd h(n);
-    bool distinct = false;
-    for (std::size_t i = 0; i < points.size(); ++i) {
-        requirePoint(points[i], i);
-        const auto row = static_cast<Eigen::Index>(i);
-        a(row, 0) = points[i].swingTime;
-        a(row, 1) = 1.0;
-        h(row) = points[i].h;
-        distinct = distinct || points[i].swingTime != points[0].swingTime;
-    }
-    if (!distinct) {
+    if (points.size() < 2) {
         throw EstimationError(
             "fitting the H law needs points at two different swing times at least");
     }
-    const Eigen::Vector2d line = a.colPivHouseholderQr().solve(h);
+    double tMin = points[0].swingTime;
+    double tMax = points[0].swingTime;
+    bool flat = true; // every H the same: the line is flat, exactly
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        requirePoint(points[i], i);
+        tMin = std::min(tMin, points[i].swingTime);
+        tMax = std::max(tMax, points[i].swingTime);
+        flat = flat && points[i].h == points[0].h;
+    }
+    if (tMax == tMin) {
+        throw EstimationError(
+            "fitting the H law needs points at two different swing times at least");
+    }
+    if (tMax - tMin < kMinSwingTimeSpread_s) {
+        std::ostringstream message; // the classic locale: '.' whatever the user's is
+        message << "the swing times span " << std::setprecision(3) << (tMax - tMin) * 1e3
+                << " ms only: a line through them is ill-conditioned (its slope is noise); "
+                   "give points at least "
+                << kMinSwingTimeSpread_s * 1e3 << " ms apart";
+        throw EstimationError(message.str());
+    }
+    // Least squares about the means (eq. 11 is the line through two such points): centred,
+    // the normal equations stay well conditioned whatever the magnitude of T_s.
+    const auto n = static_cast<double>(points.size());
+    double tMean = 0;
+    double hMean = 0;
+    for (const HPoint& p : points) {
+        tMean += p.swingTime / n;
+        hMean += p.h / n;
+    }
+    double stt = 0;
+    double sth = 0;
+    for (const HPoint& p : points) {
+        stt += (p.swingTime - tMean) * (p.swingTime - tMean);
+        sth += (p.swingTime - tMean) * (p.h - hMean);
+    }
     HLawFit fit{};
-    fit.law.slope = line(0);
-    fit.law.intercept = line(1);
-    fit.residualRms = std::sqrt((a * line - h).squaredNorm() / static_cast<double>(n));
-    fit.points = static_cast<int>(n);
+    fit.law.slope = flat ? 0.0 : sth / stt;
+    fit.law.intercept = flat ? points[0].h : hMean - fit.law.slope * tMean;
+    double squares = 0;
+    for (const HPoint& p : points) {
+        const double r = p.h - (fit.law.slope * p.swingTime + fit.law.intercept);
+        squares += r * r;
+    }
+    fit.residualRms = std::sqrt(squares / n);
+    fit.points = static_cast<int>(points.size());
     return fit;
 }
 

@@ -18,9 +18,16 @@ struct HLawFit {
     int points;
 };
 
+/// The least span of swing times a line is fitted through (*our choice*: a walk's T_s is known
+/// to a control period, 10 ms; points closer than 1 ms make the slope noise, 1e-12 s apart a
+/// wrong line).
+inline constexpr double kMinSwingTimeSpread_s = 1e-3;
+
 /// The least-squares line H = slope*T_s + intercept through `points` (eq. 11 is the line
-/// through Table 1's two points). Throws EstimationError for fewer than two distinct swing
-/// times, a non-finite value, T_s outside limits::swingTime or H outside [0, 1].
+/// through Table 1's two points); points of one H give a slope of exactly 0. Throws
+/// EstimationError for fewer than two distinct swing times, swing times spanning less than
+/// kMinSwingTimeSpread_s, a non-finite value, T_s outside limits::swingTime or H outside
+/// [0, 1].
 HLawFit fitHLaw(std::span<const HPoint> points);
 
 } // namespace zmp::estimation

@@ -20,3 +20,5 @@ target_sources(zmp_gait PRIVATE ComPath.cpp ComPath.h FlatFeet.cpp FlatFeet.h Ga
 target_sources(zmp_gait PRIVATE GaitCycle.cpp GaitCycle.h PeriodicSpline.cpp PeriodicSpline.h
   RecordedGait.cpp RecordedGait.h)
 target_link_libraries(zmp_gait PUBLIC zmp_robot)
+# The bounded reading of every text input (control/TextFile.h: one home for the bounds).
+target_link_libraries(zmp_gait PRIVATE zmp_control)

@@ -1,12 +1,18 @@
 #include "gait/GaitCycle.h"
 
+#include "control/Errors.h"
+#include "control/TextFile.h"
+#include "control/TextInput.h"
+
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <numbers>
 #include <optional>
 #include <sstream>
+#include <unordered_map>
 #include <vector>
 
 namespace zmp::gait {
@@ -57,8 +63,9 @@ struct Where {
     }
     [[noreturn]] void fail(std::size_t line, std::string_view column,
                            const std::string& what) const {
+        // The column's name is the file's: escaped, a hostile file writes no ESC to a terminal.
         throw GaitFileError(source + ":" + std::to_string(line) + ", column '" +
-                            std::string(column) + "': " + what);
+                            control::printable(column) + "': " + what);
     }
 };
 
@@ -72,10 +79,10 @@ double number(const Where& where, std::size_t line, std::string_view column,
     errno = 0;
     const double v = std::strtod(text.c_str(), &end);
     if (end != text.c_str() + text.size()) {
-        where.fail(line, column, "not a number: '" + text + "'");
+        where.fail(line, column, "not a number: '" + control::printable(text) + "'");
     }
     if (!std::isfinite(v) || errno == ERANGE) {
-        where.fail(line, column, "not a finite number: '" + text + "'");
+        where.fail(line, column, "not a finite number: '" + control::printable(text) + "'");
     }
     return v;
 }
@@ -95,17 +102,27 @@ std::string cycleColumn(robot::JointId joint) {
     return kColumns.at(robot::index(joint));
 }
 
-GaitCycle GaitCycle::read(const std::filesystem::path& path) {
+std::string GaitCycle::readText(const std::filesystem::path& path) {
+    std::error_code error;
+    if (std::filesystem::is_directory(path, error)) {
+        throw GaitFileIoError(path.string() + ": cannot open the gait file: it is a directory");
+    }
     std::ifstream in(path, std::ios::binary);
     if (!in) {
-        throw GaitFileIoError(path.string() + ": cannot open the gait file");
+        throw GaitFileIoError(path.string() +
+                              ": cannot open the gait file: " + std::strerror(errno));
     }
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (in.bad()) {
+    try {
+        return control::readBounded(in, path.string());
+    } catch (const control::InputError& e) {
+        throw GaitFileError(e.what());
+    } catch (const control::FileError&) {
         throw GaitFileIoError(path.string() + ": cannot read the gait file");
     }
-    return parse(text.str(), path.string());
+}
+
+GaitCycle GaitCycle::read(const std::filesystem::path& path) {
+    return parse(readText(path), path.string());
 }
 
 GaitCycle GaitCycle::parse(std::string_view text, const std::string& source) {
@@ -133,11 +150,12 @@ GaitCycle GaitCycle::parse(std::string_view text, const std::string& source) {
         if (!headerLine) {
             headerLine = lineNumber;
             header = fields;
+            // Each name once: a hash of the names, not a scan of all before it (a header of
+            // 200,000 columns took minutes).
+            std::unordered_map<std::string_view, std::size_t> columns;
             for (std::size_t c = 0; c < header.size(); ++c) {
-                for (std::size_t d = 0; d < c; ++d) {
-                    if (header[c] == header[d]) {
-                        where.fail(lineNumber, header[c], "given twice in the header");
-                    }
+                if (!columns.emplace(header[c], c).second) {
+                    where.fail(lineNumber, header[c], "given twice in the header");
                 }
                 if (header[c] == "t_s" || header[c] == "phase") {
                     if (timeColumn) {
@@ -154,16 +172,11 @@ GaitCycle GaitCycle::parse(std::string_view text, const std::string& source) {
             }
             for (std::size_t j = 0; j < kSagittalJoints; ++j) {
                 const std::string name = cycleColumn(static_cast<robot::JointId>(j));
-                std::optional<std::size_t> found;
-                for (std::size_t c = 0; c < header.size(); ++c) {
-                    if (header[c] == name) {
-                        found = c;
-                    }
-                }
-                if (!found) {
+                const auto found = columns.find(name);
+                if (found == columns.end()) {
                     where.fail(lineNumber, name, "missing from the header");
                 }
-                angleColumn[j] = *found;
+                angleColumn[j] = found->second;
             }
             continue;
         }

@@ -44,6 +44,9 @@ public:
     /// Parses the CSV text of a cycle; `source` (e.g. the file's path) starts every message.
     /// Throws GaitFileError.
     static GaitCycle parse(std::string_view text, const std::string& source);
+    /// A gait file's text, read within control::bounds::kTextFileBytes. Throws GaitFileIoError
+    /// (cannot read) or GaitFileError (larger than the bound: /dev/zero).
+    static std::string readText(const std::filesystem::path& path);
     /// Reads and parses a file. Throws GaitFileIoError (cannot read) or GaitFileError.
     static GaitCycle read(const std::filesystem::path& path);
 

@@ -10,22 +10,15 @@ std::string GaitFile::label() const {
 }
 
 GaitFile loadGaitFile(const QString& path) {
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly)) {
-        throw gait::GaitFileIoError(path.toStdString() + ": cannot open the gait file: " +
-                                    file.errorString().toStdString());
-    }
-    const QByteArray bytes = file.readAll();
-    if (file.error() != QFileDevice::NoError) {
-        throw gait::GaitFileIoError(path.toStdString() + ": cannot read the gait file: " +
-                                    file.errorString().toStdString());
-    }
+    // Read within the bound every text input has (GaitCycle::readText): /dev/zero is refused.
+    const std::string text = gait::GaitCycle::readText(QFile::encodeName(path).toStdString());
+    const QByteArray bytes = QByteArray::fromStdString(text);
     GaitFile result;
     result.path = path.toStdString();
     result.sha256 =
         QCryptographicHash::hash(bytes, QCryptographicHash::Sha256).toHex().toStdString();
-    result.cycle = std::make_shared<const gait::GaitCycle>(gait::GaitCycle::parse(
-        std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())), result.path));
+    result.cycle =
+        std::make_shared<const gait::GaitCycle>(gait::GaitCycle::parse(text, result.path));
     return result;
 }
 

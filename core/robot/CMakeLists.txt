@@ -21,6 +21,6 @@ zmp_add_library(zmp_robot
     CenterOfPressure.cpp CenterOfPressure.h
     "${CMAKE_CURRENT_BINARY_DIR}/PaperRobotJson.cpp"
   PUBLIC_LIBS Eigen3::Eigen
-  PRIVATE_LIBS nlohmann_json::nlohmann_json)
+  PRIVATE_LIBS nlohmann_json::nlohmann_json zmp_control)
 
 install(FILES "${paper_robot_json}" DESTINATION share/zmp-console/robot)

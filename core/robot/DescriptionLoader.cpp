@@ -2,7 +2,13 @@
 
 #include "robot/JsonCursor.h"
 
+#include "control/Errors.h"
+#include "control/TextFile.h"
+#include "control/TextInput.h"
+
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <numbers>
 #include <optional>
@@ -42,11 +48,11 @@ void readNamed(const JsonCursor& array, Lookup lookup, ReadOne readOne) {
         const std::string n = nameField.string();
         const auto id = lookup(n);
         if (!id) {
-            nameField.fail("unknown name '" + n + "'");
+            nameField.fail("unknown name '" + control::printable(n) + "'");
         }
         auto& slot = seen[static_cast<std::size_t>(*id)];
         if (slot) {
-            nameField.fail("'" + n + "' given twice");
+            nameField.fail("'" + control::printable(n) + "' given twice");
         }
         slot = n;
         readOne(entry, *id);
@@ -263,6 +269,21 @@ RobotDescription parseRobotDescription(std::string_view json) {
         throw DescriptionError(
             "", "not valid JSON (" + lineAndColumn(json, e.byte == 0 ? 0 : e.byte - 1) +
                     "): " + (pos == std::string::npos ? what : what.substr(pos)));
+    } catch (const nlohmann::json::out_of_range& e) {
+        // A number beyond a double (1e400): the lexer names the literal, not where it stands.
+        const std::string what = e.what();
+        const auto quote = what.find('\'');
+        const std::string literal = quote == std::string::npos
+                                        ? std::string()
+                                        : what.substr(quote + 1, what.rfind('\'') - quote - 1);
+        const auto at = literal.empty() ? std::string_view::npos : json.find(literal);
+        throw DescriptionError("", "not valid JSON (" +
+                                       (at == std::string_view::npos ? std::string("somewhere")
+                                                                     : lineAndColumn(json, at)) +
+                                       "): the number " + control::printable(literal) +
+                                       " is beyond the range of a double");
+    } catch (const nlohmann::json::exception& e) {
+        throw DescriptionError("", std::string("not valid JSON: ") + e.what());
     }
     return read(JsonCursor(document, ""));
 }
@@ -275,14 +296,18 @@ RobotDescription loadRobotDescription(const std::filesystem::path& file) {
     }
     std::ifstream in(file, std::ios::binary);
     if (!in) {
-        throw DescriptionFileError("cannot open robot description '" + file.string() + "'");
+        throw DescriptionFileError("cannot open robot description '" + file.string() +
+                                   "': " + std::strerror(errno));
     }
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (in.bad()) {
-        throw DescriptionFileError("cannot read robot description '" + file.string() + "'");
+    std::string text;
+    try {
+        text = control::readBounded(in, "robot description '" + file.string() + "'");
+    } catch (const control::InputError& e) {
+        throw DescriptionError("", e.what()); // /dev/zero: bad input, not a read failure
+    } catch (const control::FileError& e) {
+        throw DescriptionFileError(e.what());
     }
-    return parseRobotDescription(text.str());
+    return parseRobotDescription(text);
 }
 
 RobotDescription paperRobot() {

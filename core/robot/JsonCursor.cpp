@@ -2,6 +2,8 @@
 
 #include "robot/DescriptionError.h"
 
+#include "control/TextInput.h"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -52,7 +54,7 @@ void JsonCursor::expectObject(std::initializer_list<std::string_view> known) con
             continue;
         }
         if (std::find(known.begin(), known.end(), key) == known.end()) {
-            fail("unknown key '" + key + "'");
+            fail("unknown key '" + control::printable(key) + "'"); // the file's bytes, escaped
         }
     }
 }

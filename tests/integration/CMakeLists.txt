@@ -29,3 +29,21 @@ add_dependencies(tst_svr_cli zmpctl)
 zmp_add_test(tst_zmpctl_gait_file SOURCES zmpctl/tst_ZmpctlGaitFile.cpp LABEL integration TIMEOUT 120)
 target_compile_definitions(tst_zmpctl_gait_file PRIVATE ZMPCTL_PATH="$<TARGET_FILE:zmpctl>")
 add_dependencies(tst_zmpctl_gait_file zmpctl)
+
+# The command-line layer, files, output and input bounds (issue 12): the three programs run.
+function(zmp_programs_test name source)
+  zmp_add_test(${name} SOURCES ${source} LABEL integration LIBS ${ARGN} TIMEOUT 180)
+  target_compile_definitions(${name} PRIVATE ZMPCTL_PATH="$<TARGET_FILE:zmpctl>"
+    ZMP_CONSOLE_PATH="$<TARGET_FILE:zmp-console>"
+    ZMP_ROBOT_SIM_PATH="$<TARGET_FILE:zmp-robot-sim>")
+  add_dependencies(${name} zmpctl zmp-console zmp-robot-sim)
+endfunction()
+zmp_programs_test(tst_cli_options zmpctl/tst_CliOptions.cpp)
+zmp_programs_test(tst_zmpctl_files zmpctl/tst_ZmpctlFiles.cpp zmp_session SQLite::SQLite3)
+zmp_programs_test(tst_zmpctl_output zmpctl/tst_ZmpctlOutput.cpp)
+zmp_programs_test(tst_zmpctl_bounds zmpctl/tst_ZmpctlBounds.cpp)
+zmp_add_test(tst_sim_tcp_slot SOURCES sim/tst_SimTcpSlot.cpp LABEL integration
+  LIBS zmp_link_codec Qt6::Network TIMEOUT 120)
+target_compile_definitions(tst_sim_tcp_slot PRIVATE
+  ZMP_ROBOT_SIM_PATH="$<TARGET_FILE:zmp-robot-sim>")
+add_dependencies(tst_sim_tcp_slot zmp-robot-sim)

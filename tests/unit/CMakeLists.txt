@@ -39,3 +39,8 @@ zmp_add_test(tst_protocol_fuzz_corpus SOURCES link/tst_ProtocolFuzzCorpus.cpp ${
 zmp_add_test(tst_link_robot_endpoint SOURCES link/tst_LinkRobotEndpoint.cpp LABEL unit LIBS zmp_link_codec)
 zmp_add_test(tst_recorded_gait SOURCES gait/tst_RecordedGait.cpp LABEL unit LIBS zmp_gait zmp_robot)
 zmp_add_test(tst_balance_pipeline_gait SOURCES loop/tst_BalancePipelineGait.cpp LABEL unit LIBS zmp_balance)
+# The readers and writers facing hostile input (issue 12, "cli").
+zmp_add_test(tst_text_file SOURCES control/tst_TextFile.cpp LABEL unit LIBS zmp_control)
+zmp_add_test(tst_description_input SOURCES robot/tst_DescriptionInput.cpp LABEL unit LIBS zmp_robot)
+zmp_add_test(tst_gait_cycle_input SOURCES gait/tst_GaitCycleInput.cpp LABEL unit LIBS zmp_gait)
+zmp_add_test(tst_hlaw_fit SOURCES estimation/tst_HLawFit.cpp LABEL unit LIBS zmp_estimation)

@@ -52,7 +52,8 @@ private slots:
             << QStringList{"--exit-after-walk"} << QStringLiteral("--exit-after-walk needs --walk");
         QTest::newRow("steps not a number")
             << QStringList{"--walk", "four"} << QStringLiteral("--walk: 'four'");
-        QTest::newRow("no steps") << QStringList{"--walk", "0"} << QStringLiteral("--walk: '0'");
+        QTest::newRow("no steps") << QStringList{"--walk", "0"}
+                                  << QStringLiteral("--walk: 0 is out of range");
         QTest::newRow("walk without connection") << QStringList{"--walk", "2", "--no-connect"}
                                                  << QStringLiteral("--walk needs the connection");
         QTest::newRow("record and no-record")

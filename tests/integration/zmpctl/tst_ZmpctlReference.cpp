@@ -123,13 +123,13 @@ private slots:
                              << "--h: amplitude parameter H = 2 is out of range [0, 1]";
         QTest::newRow("H and law")
             << QStringList{"reference", "--kind", "proposed", "--h", "0.5", "--h-slope", "-0.1"}
-            << "excludes --h-slope";
+            << "--h and --h-slope exclude each other";
         QTest::newRow("no kind") << QStringList{"reference"} << "--kind is required";
         QTest::newRow("unknown kind")
             << QStringList{"reference", "--kind", "human"} << "'human' is not one of";
         QTest::newRow("omega and height")
             << QStringList{"reference", "--kind", "kurt", "--omega", "6", "--com-height", "0.3"}
-            << "not both";
+            << "--omega and --com-height exclude each other";
         QTest::newRow("too many samples")
             << QStringList{"reference", "--kind", "kurt", "--duration", "3600", "--rate", "100000"}
             << "10 million";
