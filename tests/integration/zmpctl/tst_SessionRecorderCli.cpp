@@ -213,7 +213,7 @@ private slots:
         QVERIFY(QFile::resize(cut, QFileInfo(cut).size() / 2));
         QVERIFY_EXIT(zmpctlSession({"export", cut}), 2, "truncated");
         QVERIFY_EXIT(zmpctlSession({"export", walk_, "--output", path("no-dir/out.csv")}), 5,
-                     "cannot be written");
+                     "no-dir/out.csv: No such file or directory");
     }
 
     void usageErrorsExitTwo() {

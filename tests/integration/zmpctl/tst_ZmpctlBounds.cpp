@@ -108,10 +108,11 @@ private slots:
     }
 
     void aWideHeaderIsReadInLinearTime() {
-        // 200,000 columns, the last named like the first: the duplicate is found by a hash,
-        // not by 2e10 comparisons (which took minutes; the run's limit here is 60 s).
+        // 400,000 columns, the last named like the first: the duplicate is found by a hash, in
+        // a second, not by 8e10 comparisons (200,000 columns took 58 s before the fix on this
+        // machine; the run's limit here is 60 s).
         QByteArray header;
-        for (int i = 0; i < 200000; ++i) {
+        for (int i = 0; i < 400000; ++i) {
             header += "c" + QByteArray::number(i) + ",";
         }
         header += "c0\n";
@@ -195,7 +196,8 @@ private slots:
 
     void hlawFitsAFlatLineExactly_data() {
         QTest::addColumn<QStringList>("points");
-        QTest::newRow("three") << QStringList{"1.7,0.3", "2.3,0.3", "2.9,0.3"};
+        QTest::newRow("three") << QStringList{"1.8,0.4", "2.4,0.4", "3,0.4"}; // was -2.6e-17
+        QTest::newRow("three more") << QStringList{"1.7,0.3", "2.3,0.3", "2.9,0.3"};
         QTest::newRow("two") << QStringList{"1.8,0.7", "2.1,0.7"};
         QTest::newRow("five") << QStringList{"1.55,0.41", "1.9,0.41", "2.35,0.41", "2.6,0.41",
                                              "3.1,0.41"};
@@ -209,7 +211,9 @@ private slots:
         const Run r = zmpctl(arguments);
         QVERIFY2(r.exitCode == 0, r.err.constData());
         const QJsonObject o = QJsonDocument::fromJson(r.out).object();
-        QCOMPARE(o.value("slope_per_s").toDouble(), 0.0);
+        // Exactly (QCOMPARE on doubles is fuzzy: -2.6e-17 would pass it).
+        QVERIFY2(o.value("slope_per_s").toDouble() == 0.0, r.out.constData());
+        QVERIFY2(o.value("zero_swing_time_s").isNull(), r.out.constData()); // not 1.5e16 s
         QCOMPARE(o.value("intercept").toDouble(), points.first().section(',', 1).toDouble());
         QCOMPARE(o.value("residual_rms").toDouble(), 0.0);
     }

@@ -17,15 +17,16 @@ class TestHLawFit : public QObject {
 private slots:
     void aFlatLineIsFlatExactly_data() {
         QTest::addColumn<double>("h");
-        for (const double h : {0.1, 0.3, 0.41, 0.7, 1.0 / 3.0}) {
+        for (const double h : {0.1, 0.3, 0.4, 0.41, 0.7, 1.0 / 3.0}) {
             QTest::newRow(qPrintable(QString::number(h))) << h;
         }
     }
     void aFlatLineIsFlatExactly() {
         QFETCH(double, h);
-        const std::vector<HPoint> points{{1.55, h}, {1.9, h}, {2.35, h}, {2.6, h}, {3.1, h}};
+        const std::vector<HPoint> points{{1.55, h}, {1.9, h}, {2.35, h}, {2.6, h},
+                                         {3.1, h},  {1.8, h}, {2.4, h},  {3.0, h}};
         const HLawFit fit = fitHLaw(points);
-        QCOMPARE(fit.law.slope, 0.0);
+        QVERIFY2(fit.law.slope == 0.0, qPrintable(QString::number(fit.law.slope))); // exactly
         QCOMPARE(fit.law.intercept, h);
         QCOMPARE(fit.residualRms, 0.0);
         QVERIFY(!fit.law.zeroSwingTime());

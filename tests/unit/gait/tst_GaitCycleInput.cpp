@@ -26,10 +26,10 @@ class TestGaitCycleInput : public QObject {
     Q_OBJECT
 private slots:
     void aWideHeaderIsReadInLinearTime() {
-        // 400,000 columns, the last named as the first: 8e10 comparisons before (minutes), a
+        // 600,000 columns, the last named as the first: 1.8e11 comparisons before (minutes), a
         // hash now; the test's limit (60 s) fails the quadratic scan.
         std::string header;
-        for (int i = 0; i < 400000; ++i) {
+        for (int i = 0; i < 600000; ++i) {
             header += "x" + std::to_string(i) + ",";
         }
         header += "x0\n";
