@@ -43,3 +43,8 @@ zmp_add_test(tst_recorded_gait SOURCES gait/tst_RecordedGait.cpp LABEL unit LIBS
 zmp_add_test(tst_balance_pipeline_gait SOURCES loop/tst_BalancePipelineGait.cpp LABEL unit LIBS zmp_balance)
 zmp_add_test(tst_resource_locator SOURCES resources/tst_ResourceLocator.cpp LABEL unit LIBS zmp_resources)
 zmp_add_test(tst_thread_scheduling SOURCES system/tst_ThreadScheduling.cpp LABEL unit LIBS zmp_system)
+# The readers and writers facing hostile input (issue 12, "cli").
+zmp_add_test(tst_text_file SOURCES control/tst_TextFile.cpp LABEL unit LIBS zmp_control)
+zmp_add_test(tst_description_input SOURCES robot/tst_DescriptionInput.cpp LABEL unit LIBS zmp_robot)
+zmp_add_test(tst_gait_cycle_input SOURCES gait/tst_GaitCycleInput.cpp LABEL unit LIBS zmp_gait)
+zmp_add_test(tst_hlaw_fit SOURCES estimation/tst_HLawFit.cpp LABEL unit LIBS zmp_estimation)
