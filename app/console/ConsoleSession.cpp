@@ -22,7 +22,7 @@ ConsoleSession::ConsoleSession(const robot::RobotDescription& robot, const Conso
     if (options_.record) {
         startRecording();
     }
-    thread_ = std::make_unique<loop::LoopThread>(robot_, exchange_, 0.01, options_.loopPriority);
+    thread_ = std::make_unique<loop::LoopThread>(robot_, exchange_, options_.loopPriority);
     scheduling_ = thread_->scheduling().description;
     const ConnectionTarget target = options_.target;
     const robot::RobotDescription description = robot_;
@@ -115,7 +115,11 @@ void ConsoleSession::startRecording() {
     // Every session is recorded (the brief): one file per console run, in the data folder.
     const QString folder = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) +
                            QStringLiteral("/sessions");
-    QDir().mkpath(folder);
+    if (options_.recordPath.isEmpty() && !QDir().mkpath(folder)) {
+        recordingError_ = tr("the data folder %1 cannot be made").arg(folder);
+        qWarning("zmp-console: not recording: %s", qPrintable(recordingError_));
+        return;
+    }
     recordingPath_ = !options_.recordPath.isEmpty()
                          ? options_.recordPath
                          : folder + QStringLiteral("/session-%1.db")
@@ -130,7 +134,8 @@ void ConsoleSession::startRecording() {
         recorder_.open(recordingPath_.toStdString(), metadata);
         sink_ = std::make_unique<loop::RecorderSink>(recorder_);
     } catch (const std::exception& e) {
-        qWarning("zmp-console: not recording: %s", e.what());
+        recordingError_ = tr("%1: %2").arg(recordingPath_, QString::fromUtf8(e.what()));
+        qWarning("zmp-console: not recording: %s", qPrintable(recordingError_));
         recordingPath_.clear();
     }
 }
@@ -141,6 +146,10 @@ void ConsoleSession::drain() {
         if (observer_)
             observer_(s);
     });
+}
+
+void ConsoleSession::letGo(loop::WalkOutcome outcome, const QString& why) {
+    thread_->invokeAndWait([outcome, why](loop::BalanceLoop& l) { l.abandonWalk(outcome, why); });
 }
 
 void ConsoleSession::connectLink() {

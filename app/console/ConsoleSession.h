@@ -32,8 +32,12 @@ public:
     widgets::SampleHistory& history() { return history_; }
     loop::ParameterSet initialParameters() const { return *exchange_->latest(); }
     loop::BalanceLoop* loop() const { return thread_->loop(); }
+    /// The loop's thread, for a loop::WalkRun.
+    loop::LoopThread& loopThread() const { return *thread_; }
     /// The file this session records into; empty when not recording.
     QString recordingPath() const { return recordingPath_; }
+    /// Why the session is not recorded although it was asked to be (empty otherwise).
+    QString recordingError() const { return recordingError_; }
     /// How the loop thread is scheduled (real-time priority granted or why not).
     std::string scheduling() const { return scheduling_; }
     /// Called on the GUI thread with every sample taken off the loop's ring, after the history.
@@ -52,6 +56,11 @@ public:
     /// Stops the loop, then writes what is queued and closes the recording. False when writing
     /// failed (the message in *error). Idempotent; the destructor does it otherwise.
     bool finish(QString* error = nullptr);
+    /// Takes the loop's ring up to now into the history and the observer (also at 50 Hz).
+    void drain();
+    /// The console lets go (e.g. SIGTERM): the loop holds the robot, a walk in progress ends
+    /// as `outcome` (BalanceLoop::abandonWalk). Waits for the loop's thread.
+    void letGo(loop::WalkOutcome outcome, const QString& why);
 
 public slots:
     void connectLink();
@@ -76,7 +85,6 @@ signals:
     void gaitFileRefused(const QString& path, const QString& why);
 
 private:
-    void drain();
     void startRecording();
 
     robot::RobotDescription robot_;
@@ -85,6 +93,7 @@ private:
     session::Recorder recorder_;
     std::unique_ptr<loop::RecorderSink> sink_;
     QString recordingPath_;
+    QString recordingError_;
     std::unique_ptr<loop::LoopThread> thread_;
     widgets::SampleHistory history_;
     QTimer drainTimer_;

@@ -47,10 +47,17 @@ MainWindow::MainWindow(ConsoleSession& session, QWidget* parent)
     linkState_ = new QLabel(tr("Not connected"), this);
     linkState_->setObjectName("linkStateLabel");
     statusBar()->addPermanentWidget(linkState_);
-    statusBar()->showMessage(session.recordingPath().isEmpty()
-                                 ? tr("Not recording")
-                                 : tr("Recording to %1").arg(session.recordingPath()));
     connectSession();
+    if (!session.recordingError().isEmpty()) {
+        // Never silent: the operator sees that this run leaves no recording, and why.
+        const QString text = tr("NOT RECORDING: %1").arg(session.recordingError());
+        statusBar()->showMessage(text);
+        events_->addText(QStringLiteral("recording"), text);
+    } else {
+        statusBar()->showMessage(session.recordingPath().isEmpty()
+                                     ? tr("Not recording")
+                                     : tr("Recording to %1").arg(session.recordingPath()));
+    }
 }
 
 void MainWindow::createMenus() {
@@ -116,6 +123,10 @@ void MainWindow::connectSession() {
                 controls_->setState(to, reason);
                 gait_->setState(to);
                 linkState_->setText(QString::fromLatin1(loop::toString(to)));
+                if (to == session::LoopState::Holding) {
+                    // Whose hold and why (the operator's, a fall, the robot's own watchdog).
+                    statusBar()->showMessage(tr("Holding: %1").arg(reason));
+                }
             });
     connect(loop, &loop::BalanceLoop::eventOccurred, events_, &widgets::EventLog::addEvent);
     connect(loop, &loop::BalanceLoop::refused, this, &MainWindow::showRefusal);
@@ -132,9 +143,12 @@ void MainWindow::connectSession() {
                                      .arg(nm, 0, 'f', 2)
                                      .arg(samples));
             });
-    connect(loop, &loop::BalanceLoop::walkEnded, this, [this](const QString& how) {
-        events_->addText(QStringLiteral("walk"), tr("walk ended: %1").arg(how));
-    });
+    connect(loop, &loop::BalanceLoop::walkEnded, this,
+            [this](loop::WalkOutcome outcome, const QString& reason) {
+                events_->addText(QStringLiteral("walk"),
+                                 tr("walk ended: %1 (%2)")
+                                     .arg(QString::fromLatin1(loop::machineName(outcome)), reason));
+            });
     connectGait();
 }
 

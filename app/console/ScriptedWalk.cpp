@@ -3,61 +3,44 @@
 #include "ConsoleSession.h"
 
 #include <QCoreApplication>
-#include <QTimer>
 
 namespace zmp::app {
+
+namespace {
+
+loop::WalkRunSettings settingsFor(int steps, bool exitAfterWalk, int connectTimeout_ms) {
+    loop::WalkRunSettings s;
+    s.steps = steps;
+    // Without --exit-after-walk an operator is there: the console waits for its robot.
+    s.connectTimeout = std::chrono::milliseconds(exitAfterWalk ? connectTimeout_ms : 0);
+    return s;
+}
+
+} // namespace
 
 ScriptedWalk::ScriptedWalk(ConsoleSession& session, int steps, bool exitAfterWalk,
                            int connectTimeout_ms, QObject* parent)
     : QObject(parent)
     , session_(session)
-    , report_(steps)
+    , run_(session.loopThread(), settingsFor(steps, exitAfterWalk, connectTimeout_ms),
+           [&session] { session.drain(); })
     , exitAfterWalk_(exitAfterWalk) {
-    loop::BalanceLoop* loop = session.loop();
-    // The loop lives on its own thread: these arrive queued, on the GUI thread.
-    connect(loop, &loop::BalanceLoop::stateChanged, this,
-            [this, steps](session::LoopState, session::LoopState to, const QString&) {
-                if (to == session::LoopState::Connected && !connected_) {
-                    connected_ = true;
-                    session_.stand();
-                    session_.walk(steps); // taken as soon as the standing posture is reached
-                }
-            });
-    connect(loop, &loop::BalanceLoop::stepFinished, this,
-            [this](int step, double xn, double nm, qulonglong samples) {
-                report_.addStep(step, xn, nm, samples);
-            });
-    connect(loop, &loop::BalanceLoop::walkEnded, this, [this](const QString& how) {
-        report_.setEnded(how);
-        if (exitAfterWalk_) {
-            // The last step's indexes come with the sample after it: let them arrive.
-            QTimer::singleShot(200, this, &ScriptedWalk::finish);
+    session.setSampleObserver([this](const session::LoopSample& s) { run_.addSample(s); });
+    connect(&run_, &loop::WalkRun::finished, this, [this] {
+        if (exitAfterWalk_ || interrupted_) {
+            QCoreApplication::exit(run_.result().status());
         }
     });
-    session.setSampleObserver([this](const session::LoopSample& s) { report_.addSample(s); });
-    if (exitAfterWalk_) {
-        QTimer::singleShot(connectTimeout_ms, this, [this] {
-            if (!connected_) {
-                report_.setEnded(QStringLiteral("no robot answered"));
-                finish();
-            }
-        });
-    }
+    run_.start();
 }
 
 ScriptedWalk::~ScriptedWalk() {
     session_.setSampleObserver({});
 }
 
-void ScriptedWalk::finish() {
-    if (finishing_) {
-        return;
-    }
-    finishing_ = true;
-    const auto [link, drops] = session_.linkStatistics();
-    report_.setLinkStatistics(link);
-    report_.setRingDrops(drops);
-    QCoreApplication::exit(report_.status());
+void ScriptedWalk::interrupt(const QString& why) {
+    interrupted_ = true;
+    run_.interrupt(why);
 }
 
 } // namespace zmp::app

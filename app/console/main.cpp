@@ -2,6 +2,7 @@
 #include "ConsoleSession.h"
 #include "MainWindow.h"
 #include "ScriptedWalk.h"
+#include "TerminationSignals.h"
 
 #include "core/Version.h"
 #include "loop/BalanceParameters.h"
@@ -83,9 +84,21 @@ int main(int argc, char** argv) {
                                                             options->exitAfterWalk);
     }
     window->show();
-    if (options->connectAtStart) {
-        session.connectLink();
+    if (options->connectAtStart && !scripted) {
+        session.connectLink(); // a scripted walk connects itself
     }
+    // SIGTERM / SIGINT: the robot holds, the recording is closed, the status says interrupted.
+    zmp::app::TerminationSignals terminate;
+    QObject::connect(&terminate, &zmp::app::TerminationSignals::received, &session,
+                     [&](int, const QString& name) {
+                         const QString why = QStringLiteral("interrupted: %1").arg(name);
+                         if (scripted && !scripted->run().isFinished()) {
+                             scripted->interrupt(name); // quits when the robot holds
+                             return;
+                         }
+                         session.letGo(zmp::loop::WalkOutcome::Interrupted, why);
+                         QApplication::exit(zmp::loop::exitCode(zmp::loop::WalkOutcome::Interrupted));
+                     });
     const int status = QApplication::exec();
     if (!options->exitAfterWalk) {
         return status;
@@ -93,19 +106,21 @@ int main(int argc, char** argv) {
     // The recording is closed (every sample written) before the summary says so; the window,
     // which watches the loop, goes first.
     window.reset();
-    QString recordError;
+    QString recordError = session.recordingError(); // the default recording could not start
     const bool recorded = !session.recordingPath().isEmpty();
-    const bool recordOk = session.finish(&recordError);
+    const bool recordOk = session.finish(&recordError) && recordError.isEmpty();
     const QJsonObject summary = scripted->report().toJson(QJsonObject{
         {"recording", session.recordingPath()},
+        {"recording_error", recordError.isEmpty() ? QJsonValue() : QJsonValue(recordError)},
         {"loop_scheduling", QString::fromStdString(session.scheduling())},
-        {"recorded", recorded ? QJsonValue(recordOk) : QJsonValue()},
+        {"recorded", recorded || options->record ? QJsonValue(recordOk) : QJsonValue()},
         {"gait",
          gaitFile.cycle ? QString::fromStdString(gaitFile.path) : QStringLiteral("designed")},
     });
     std::printf("%s\n", QJsonDocument(summary).toJson(QJsonDocument::Compact).constData());
-    if (recorded && !recordOk) {
-        std::fprintf(stderr, "zmp-console: recording failed: %s\n", qPrintable(recordError));
+    if (options->record && !recordOk) {
+        std::fprintf(stderr, "zmp-console: %s: %s\n",
+                     recorded ? "recording failed" : "not recorded", qPrintable(recordError));
         return 5;
     }
     return status;

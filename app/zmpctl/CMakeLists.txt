@@ -24,7 +24,7 @@ target_sources(zmpctl PRIVATE SessionCommand.cpp)
 target_link_libraries(zmpctl PRIVATE zmp_session)
 
 # walk (issue 8)
-target_sources(zmpctl PRIVATE WalkCommand.cpp)
+target_sources(zmpctl PRIVATE WalkCommand.cpp WalkOptions.cpp WalkOptions.h)
 target_link_libraries(zmpctl PRIVATE zmp_balance zmp_app_common zmp_session)
 # svr: SVR controller models (core/control).
 target_sources(zmpctl PRIVATE SvrCommand.cpp SvrCommand.h SvrInfoCommand.cpp SvrPredictCommand.cpp SvrTrainCommand.cpp)

@@ -4,7 +4,8 @@
 #include "Command.h"
 #include "ConnectionTarget.h"
 #include "DefaultSvr.h"
-#include "WalkReport.h"
+#include "TerminationSignals.h"
+#include "WalkOptions.h"
 
 #include "control/Errors.h"
 #include "control/SvrController.h"
@@ -14,13 +15,13 @@
 #include "loop/GaitFile.h"
 #include "loop/LoopThread.h"
 #include "loop/RecorderSink.h"
+#include "loop/WalkRun.h"
 #include "robot/DescriptionLoader.h"
 #include "session/Recorder.h"
 
 #include <QCoreApplication>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QTimer>
 
 #include <chrono>
 #include <cmath>
@@ -28,107 +29,15 @@
 
 namespace zmp::cli {
 
-namespace {
-
-QString optionName(const loop::ParameterSpec& spec) {
-    return spec.name == "h" ? kConstantHOption : QString::fromStdString(spec.name);
-}
-
-void addParameterOptions(CliParser& parser, const loop::ParameterModel& model) {
-    for (const auto& spec : model.specs()) {
-        QString help = QString::fromStdString(spec.description);
-        if (spec.isChoice()) {
-            QStringList names;
-            for (const auto& c : spec.choices)
-                names << QString::fromStdString(c);
-            help += QStringLiteral(" One of %1 (default %2).")
-                        .arg(names.join(QStringLiteral(", ")),
-                             names.at(static_cast<int>(spec.defaultValue)));
-        } else {
-            help += QStringLiteral(" [%1, %2] %3 (default %4).")
-                        .arg(spec.min)
-                        .arg(spec.max)
-                        .arg(QString::fromStdString(spec.unit))
-                        .arg(spec.defaultValue);
-        }
-        parser.addOption({optionName(spec), help, QStringLiteral("value")});
-    }
-}
-
-loop::ParameterSet parametersFrom(const CliParser& parser,
-                                  std::shared_ptr<const loop::ParameterModel> model) {
-    auto set = loop::ParameterSet::defaults(model);
-    try {
-        for (const auto& spec : model->specs()) {
-            const QString name = optionName(spec);
-            if (!parser.isSet(name))
-                continue;
-            if (spec.isChoice()) {
-                set = set.withChoice(spec.name, parser.value(name).toStdString());
-            } else {
-                set = set.with(spec.name, parser.number(name, spec.defaultValue, -1e300, 1e300));
-            }
-        }
-        if (parser.isSet(kConstantHOption)) {
-            set = set.withChoice(loop::param::kHMode, "constant");
-        }
-    } catch (const loop::ParameterError& e) {
-        throw UsageError(std::string("--") + e.what());
-    }
-    return set;
-}
-
-app::ConnectionTarget targetFrom(const CliParser& parser) {
-    const int given =
-        int(parser.isSet("port")) + int(parser.isSet("tcp")) + int(parser.isSet("simulate"));
-    if (given != 1) {
-        throw UsageError(
-            "say where the robot is: exactly one of --port DEV, --tcp HOST:PORT, --simulate");
-    }
-    app::ConnectionTarget t;
-    if (parser.isSet("port")) {
-        t.kind = app::ConnectionTarget::Kind::Serial;
-        t.port = parser.value("port");
-        t.baud = static_cast<qint32>(parser.integer("baud", 115200, 50, 4000000));
-    } else if (parser.isSet("tcp")) {
-        try {
-            t = app::tcpTarget(parser.value("tcp"));
-        } catch (const app::TargetError& e) {
-            throw UsageError(std::string("--tcp: ") + e.what());
-        }
-    } else {
-        t.kind = app::ConnectionTarget::Kind::Simulator;
-        t.realTime = parser.isSet("realtime");
-        t.seed = static_cast<std::uint64_t>(parser.integer("seed", 1, 0, 1LL << 53));
-        try {
-            for (const QString& p : parser.values("push"))
-                t.disturbances.push_back(sim::parsePush(p.toStdString()));
-            for (const QString& p : parser.values("slope"))
-                t.disturbances.push_back(sim::parseSlope(p.toStdString()));
-            for (const QString& p : parser.values("noise"))
-                t.disturbances.push_back(sim::parseSensorNoise(p.toStdString()));
-            for (const QString& p : parser.values("drop-link"))
-                t.disturbances.push_back(sim::parseLinkDrop(p.toStdString()));
-        } catch (const std::invalid_argument& e) {
-            throw UsageError(e.what());
-        }
-    }
-    const bool disturbed = parser.isSet("push") || parser.isSet("slope") || parser.isSet("noise") ||
-                           parser.isSet("drop-link");
-    if (disturbed && t.kind != app::ConnectionTarget::Kind::Simulator) {
-        throw UsageError("--push, --slope, --noise and --drop-link need --simulate");
-    }
-    return t;
-}
-
-} // namespace
 
 int runWalk(const QStringList& arguments) {
     auto model = loop::makeBalanceParameterModel();
     CliParser parser(
         QStringLiteral("walk"),
         QStringLiteral("Stands the robot up, walks it and prints how it went. Exit codes: "
-                       "0 walked, 3 fell, 4 link lost, 2 usage or bad input."));
+                       "0 walked, 3 fell, 4 link lost, timed out or no robot, 6 the robot held "
+                       "by itself, 7 stopped, 8 emergency stop, 130 interrupted (SIGINT, "
+                       "SIGTERM), 2 usage or bad input, 5 a file error."));
     parser.addOption(
         {"port", "Serial port of the robot (name or path; pseudo-terminals by path).", "dev"});
     parser.addOption({"baud", "Serial baud rate (default 115200).", "rate"});
@@ -254,13 +163,15 @@ int runWalk(const QStringList& arguments) {
     }
 
     auto exchange = std::make_shared<loop::ParameterExchange>(parameters);
-    app::WalkReport report(steps);
+    loop::WalkRunSettings settings;
+    settings.steps = steps;
+    settings.connectTimeout = std::chrono::milliseconds(std::llround(connectTimeout_s * 1000));
+    settings.timeout = std::chrono::milliseconds(std::llround(timeout_s * 1000));
+    std::optional<loop::WalkResult> result;
     std::string scheduling;
-    bool connected = false;
     {
-        loop::LoopThread thread(robot, exchange, 0.01, loopPriority);
+        loop::LoopThread thread(robot, exchange, loopPriority);
         scheduling = thread.scheduling().description;
-        loop::BalanceLoop* balance = thread.loop();
         thread.setTransport([&] { return app::makeTransport(target, robot); }, linkSettings);
         thread.invokeAndWait([&](loop::BalanceLoop& l) {
             l.setSink(sink.get());
@@ -269,49 +180,20 @@ int runWalk(const QStringList& arguments) {
                 l.setGait(gaitFile); // checked above; its event goes into the recording
             }
         });
-        QTimer drain;
-        QObject::connect(&drain, &QTimer::timeout, [&] {
-            balance->ring().drain([&](const session::LoopSample& s) { report.addSample(s); });
-        });
-        drain.start(10);
-        QObject::connect(balance, &loop::BalanceLoop::stateChanged, &drain,
-                         [&](session::LoopState, session::LoopState to, const QString&) {
-                             if (to == session::LoopState::Connected) {
-                                 connected = true;
-                                 thread.invoke([steps](loop::BalanceLoop& l) {
-                                     l.stand();
-                                     l.walk(steps);
-                                 });
-                             }
-                         });
-        QObject::connect(balance, &loop::BalanceLoop::stepFinished, &drain,
-                         [&](int step, double x, double n, qulonglong samples) {
-                             report.addStep(step, x, n, samples);
-                         });
-        QObject::connect(balance, &loop::BalanceLoop::walkEnded, &drain, [&](const QString& how) {
-            report.setEnded(how);
-            // Let the metrics of the last step arrive (the next sample closes it), then stop.
-            QTimer::singleShot(200, QCoreApplication::instance(), &QCoreApplication::quit);
-        });
-        QTimer::singleShot(static_cast<int>(timeout_s * 1000), QCoreApplication::instance(),
-                           &QCoreApplication::quit);
-        QTimer::singleShot(static_cast<int>(connectTimeout_s * 1000), &drain, [&] {
-            if (!connected) {
-                report.setEnded(QStringLiteral("no robot answered"));
-                QCoreApplication::quit();
-            }
-        });
-        thread.invoke([](loop::BalanceLoop& l) { l.connectLink(); });
-        QCoreApplication::exec();
-        thread.invokeAndWait([&](loop::BalanceLoop& l) {
-            if (l.link())
-                report.setLinkStatistics(l.link()->statistics());
-            report.setRingDrops(l.ring().dropped());
-            l.setSink(nullptr);
-        });
-        drain.stop();
-        balance->ring().drain([&](const session::LoopSample& s) { report.addSample(s); });
+        loop::WalkRun run(thread, settings); // it drains the loop's ring itself
+        app::TerminationSignals terminate;
+        QObject::connect(&terminate, &app::TerminationSignals::received, &run,
+                         [&run](int, const QString& name) { run.interrupt(name); });
+        QObject::connect(&run, &loop::WalkRun::finished, QCoreApplication::instance(),
+                         &QCoreApplication::quit);
+        run.start();
+        if (!run.isFinished()) {
+            QCoreApplication::exec();
+        }
+        thread.invokeAndWait([](loop::BalanceLoop& l) { l.setSink(nullptr); });
+        result = run.result();
     }
+    const loop::WalkResult& report = *result;
     const bool recorded = recorder.isOpen();
     const bool recordOk = recorder.close();
 

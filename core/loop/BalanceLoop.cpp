@@ -15,6 +15,8 @@ namespace zmp::loop {
 namespace {
 
 constexpr std::size_t kGuiRingCapacity = 8192; // 80 s at 100 Hz: a stalled GUI loses nothing soon
+// Only until the robot's HELLO names its period (onEstablished): no period runs before it.
+constexpr double kPeriodBeforeHello_s = 0.01;
 
 std::string describe(const ParameterSet& set, const std::vector<std::size_t>& indices) {
     std::string text;
@@ -30,19 +32,19 @@ std::string describe(const ParameterSet& set, const std::vector<std::size_t>& in
 } // namespace
 
 BalanceLoop::BalanceLoop(const robot::RobotDescription& description,
-                         std::shared_ptr<ParameterExchange> parameters, double period_s,
-                         QObject* parent)
+                         std::shared_ptr<ParameterExchange> parameters, QObject* parent)
     : QObject(parent)
     , description_(description)
     , parameters_(std::move(parameters))
     , active_(parameters_->latest())
-    , pipeline_(description, period_s)
+    , pipeline_(description, kPeriodBeforeHello_s)
     , ring_(kGuiRingCapacity)
     , metrics_(description.normalisation.xZmpM)
     , lastMeasured_(description.homePosture()) {
     qRegisterMetaType<zmp::session::LoopState>();
     qRegisterMetaType<zmp::session::SessionEvent>();
     qRegisterMetaType<zmp::link::LinkStatistics>();
+    qRegisterMetaType<zmp::loop::WalkOutcome>();
     pipeline_.configure(active_);
     statisticsTimer_.setParent(this); // moves to the loop's thread with it
     connect(&statisticsTimer_, &QTimer::timeout, this, [this] {
@@ -143,21 +145,74 @@ void BalanceLoop::disconnectLink() {
     if (!link_) {
         return;
     }
-    const bool wasWalking =
-        machine_.state() == LoopState::Walking || machine_.state() == LoopState::Stopping;
+    if (commanding()) {
+        link_->engageHold(); // the robot is left holding, never walking, when the console lets go
+    }
     link_->close();
     statisticsTimer_.stop();
     take(machine_.linkClosed("closed by the operator"), "disconnect");
     pipeline_.reset();
-    if (wasWalking) {
-        emit walkEnded(QStringLiteral("disconnected"));
+    endWalk(abandoned_ ? abandoned_->outcome : WalkOutcome::Stopped,
+            abandoned_ ? abandoned_->reason : "disconnected by the operator");
+}
+
+WalkOutcome BalanceLoop::refusalOutcome() const {
+    switch (machine_.state()) {
+    case LoopState::Holding:
+        return holdCause_.outcome;
+    case LoopState::Disconnected:
+        return WalkOutcome::LinkLost;
+    default:
+        return WalkOutcome::Stopped;
     }
+}
+
+bool BalanceLoop::commanding() const {
+    const LoopState s = machine_.state();
+    return s == LoopState::Standing || s == LoopState::Walking || s == LoopState::Stopping;
+}
+
+void BalanceLoop::endWalk(WalkOutcome outcome, const std::string& reason) {
+    if (!walkActive_) {
+        return;
+    }
+    walkActive_ = false;
+    walkPending_.reset();
+    abandoned_.reset();
+    // The step in progress ends with the walk: its indexes come before walkEnded, so that
+    // whoever waits for the end has every step (eqs. 12-13).
+    if (const auto last = metrics_.finish()) {
+        emit stepFinished(last->step, last->xnRms, last->nmRms_deg, last->samples);
+    }
+    emitEvent(session::SessionEvent::Kind::State,
+              std::string("walk ended: ") + machineName(outcome) + " (" + reason + ")");
+    emit walkEnded(outcome, QString::fromStdString(reason));
 }
 
 void BalanceLoop::onEstablished(const link::Hello& robot) {
     emitEvent(session::SessionEvent::Kind::Link,
               "robot " + std::to_string(robot.robotId) + " answered, protocol " +
                   std::to_string(robot.versionMajor) + "." + std::to_string(robot.versionMinor));
+    // The control period is the robot's (its HELLO): the filter and the controller are designed
+    // for it before the first period runs.
+    if (robot.periodUs > 0) {
+        const double period_s = static_cast<double>(robot.periodUs) * 1e-6;
+        try {
+            pipeline_.setPeriod(period_s);
+            pipeline_.configure(active_);
+            emitEvent(session::SessionEvent::Kind::Link,
+                      "control period " + std::to_string(robot.periodUs) +
+                          " us, from the robot's HELLO");
+        } catch (const std::exception& e) {
+            emitEvent(session::SessionEvent::Kind::Link,
+                      "the robot's period of " + std::to_string(robot.periodUs) +
+                          " us is refused: " + e.what());
+        }
+    } else {
+        emitEvent(session::SessionEvent::Kind::Link,
+                  "the robot's HELLO names no period: the control period stays " +
+                      std::to_string(std::lround(pipeline_.periodS() * 1e6)) + " us");
+    }
     if (machine_.state() == LoopState::Disconnected) {
         take(machine_.linkUp(), "link up");
     }
@@ -167,26 +222,42 @@ void BalanceLoop::onLinkState(link::Link::State state, const QString& reason) {
     if (state == link::Link::State::Connecting && machine_.state() == LoopState::Connected) {
         // The transport went away before anything was commanded: back to disconnected.
         take(machine_.linkClosed(reason.toStdString()), "link state");
+        endWalk(WalkOutcome::LinkLost, "link lost: " + reason.toStdString());
     }
 }
 
 void BalanceLoop::onLinkLost(const QString& reason) {
-    const bool wasWalking =
-        machine_.state() == LoopState::Walking || machine_.state() == LoopState::Stopping;
     if (machine_.state() == LoopState::Connected) {
         take(machine_.linkClosed(reason.toStdString()), "link lost");
-        return;
+    } else {
+        take(machine_.linkLost(reason.toStdString()), "link lost");
+        holdCause_ = {WalkOutcome::LinkLost, "link lost: " + reason.toStdString()};
     }
-    take(machine_.linkLost(reason.toStdString()), "link lost");
-    if (wasWalking) {
-        emit walkEnded(QStringLiteral("link lost"));
+    // Walking, or still standing up for it: the walk is over either way.
+    if (abandoned_) {
+        endWalk(abandoned_->outcome, abandoned_->reason + "; the link was lost (" +
+                                         reason.toStdString() +
+                                         ") before the robot reported its hold");
+    } else {
+        endWalk(WalkOutcome::LinkLost, "link lost: " + reason.toStdString());
     }
 }
 
 void BalanceLoop::stand() {
     const LoopState before = machine_.state();
-    take(before == LoopState::Holding ? machine_.resume() : machine_.stand(), "stand");
+    if (before == LoopState::Holding) {
+        resume();
+        return;
+    }
+    take(machine_.stand(), "stand");
     if (machine_.state() == LoopState::Standing && before != LoopState::Standing) {
+        if ((lastStatus_ & link::StatusBit::HoldActive) && link_) {
+            // Left holding by a console before this one: standing takes the robot back.
+            emitEvent(session::SessionEvent::Kind::Link,
+                      "the robot was holding: HOLD RELEASE to stand");
+            link_->releaseHold();
+            awaitingRelease_ = true;
+        }
         pipeline_.beginStanding(lastRobotTime_, lastMeasured_);
     }
 }
@@ -194,12 +265,24 @@ void BalanceLoop::stand() {
 void BalanceLoop::walk(int steps) {
     if (machine_.state() == LoopState::Standing && !pipeline_.settled(lastRobotTime_)) {
         walkPending_ = steps; // begins in the first period the posture is reached
+        if (!walkActive_) {
+            walkActive_ = true; // a fall or a loss while standing up ends it (endWalk)
+            stopRequested_ = false;
+        }
         return;
     }
     walkPending_.reset();
     const auto t = machine_.walk();
     take(t, "walk");
+    if (!t) {
+        // Refused (not standing): the walk asked for ends here, as what stands in its way.
+        walkActive_ = true;
+        endWalk(refusalOutcome(), "the walk was refused: " + machine_.refusal());
+        return;
+    }
     if (t) {
+        walkActive_ = true;
+        stopRequested_ = false;
         applyParameters(true);
         stepsWanted_ = std::max(steps, 0);
         pipeline_.startWalk(lastRobotTime_, stepsWanted_);
@@ -207,24 +290,57 @@ void BalanceLoop::walk(int steps) {
 }
 
 void BalanceLoop::stop() {
+    if (walkPending_) {
+        // Stopped while still standing up for it: the walk never begins.
+        walkPending_.reset();
+        endWalk(WalkOutcome::Stopped, "stopped by the operator before the walk began");
+        return;
+    }
     const auto t = machine_.stop("stop requested");
     take(t, "stop");
     if (t) {
+        stopRequested_ = true;
         pipeline_.stopWalk();
     }
 }
 
 void BalanceLoop::emergencyStop() {
-    const bool wasWalking =
-        machine_.state() == LoopState::Walking || machine_.state() == LoopState::Stopping;
     emitEvent(session::SessionEvent::Kind::Operator, "emergency stop");
     take(machine_.emergencyStop(), "emergency stop");
+    holdCause_ = {WalkOutcome::EmergencyStop, "emergency stop by the operator"};
     if (link_) {
         link_->engageHold(); // the robot holds its posture at once; no command follows
     }
-    if (wasWalking) {
-        emit walkEnded(QStringLiteral("emergency stop"));
+    awaitingRelease_ = false;
+    endWalk(WalkOutcome::EmergencyStop, "emergency stop by the operator");
+}
+
+bool BalanceLoop::abandonWalk(WalkOutcome outcome, const QString& reason) {
+    const std::string why = reason.toStdString();
+    emitEvent(session::SessionEvent::Kind::Operator, "the console lets go: " + why);
+    const bool wasCommanding = commanding();
+    if (wasCommanding) {
+        take(machine_.consoleHold(why), "hold");
+        holdCause_ = {outcome, why};
     }
+    awaitingRelease_ = false;
+    if (!walkActive_) {
+        if (wasCommanding && link_) {
+            link_->engageHold();
+        }
+        return false;
+    }
+    if (!wasCommanding || !link_ || link_->state() != link::Link::State::Established) {
+        endWalk(outcome, why); // nothing to hold (not commanding, or no link)
+        return true;
+    }
+    link_->engageHold();
+    if (lastStatus_ & link::StatusBit::HoldActive) {
+        endWalk(outcome, why);
+    } else {
+        abandoned_ = WalkEnd{outcome, why}; // ends when a frame shows the hold (onSensorFrame)
+    }
+    return true;
 }
 
 void BalanceLoop::resume() {
@@ -233,6 +349,7 @@ void BalanceLoop::resume() {
     if (t) {
         if (link_) {
             link_->releaseHold();
+            awaitingRelease_ = true; // its hold bits are the console's until the robot lets go
         }
         pipeline_.reset();
         pipeline_.beginStanding(lastRobotTime_, lastMeasured_);
@@ -294,6 +411,10 @@ void BalanceLoop::onSensorFrame(const link::ReceivedSensorFrame& frame) {
     in.arrival_ns = frame.arrivalNs;
     in.sensorSequence = frame.seq;
     lastRobotTime_ = in.robotTime_s;
+    lastStatus_ = frame.frame.status;
+    if (awaitingRelease_ && !frame.frame.has(link::StatusBit::HoldActive)) {
+        awaitingRelease_ = false; // the release reached the robot
+    }
 
     // Parameters: at once when standing, at the step boundary when walking (before the new
     // step is planned, so the gait and the reference take them together).
@@ -314,17 +435,28 @@ void BalanceLoop::onSensorFrame(const link::ReceivedSensorFrame& frame) {
     sample.state = state;
     sample.latency_s = static_cast<double>(link::monotonicNs() - frame.arrivalNs) * 1e-9;
 
-    bool walkFinishedNow = false;
+    std::optional<WalkEnd> ended;
     if (frame.frame.has(link::StatusBit::Fallen) && state != LoopState::Holding &&
         state != LoopState::Disconnected) {
         emitEvent(session::SessionEvent::Kind::Robot, "the robot reports a fall");
         take(machine_.fell(), "fall");
+        holdCause_ = {WalkOutcome::Fell, "the robot fell"};
         if (link_) {
             link_->engageHold();
         }
-        if (walking) {
-            emit walkEnded(QStringLiteral("fell"));
+        ended = WalkEnd{WalkOutcome::Fell, "the robot fell"};
+    } else if (const auto held = robotHold(frame.frame)) {
+        // The robot's own hold (its command watchdog): it ignores every command from now on,
+        // so the walk is over and the loop holds with it (docs/reliability.md).
+        emitEvent(session::SessionEvent::Kind::Robot, *held);
+        take(machine_.robotHeld(*held), "robot hold");
+        holdCause_ = {WalkOutcome::RobotHeld, *held};
+        if (link_) {
+            link_->engageHold(); // the console's hold too: resume() releases it
         }
+        ended = WalkEnd{WalkOutcome::RobotHeld, *held};
+    } else if (abandoned_ && frame.frame.has(link::StatusBit::HoldActive)) {
+        ended = abandoned_; // the robot holds: the console may let go
     } else if (walking) {
         if (state == LoopState::Walking && pipeline_.closingStep()) {
             take(machine_.stop(stepsWanted_ > 0 ? "the last step began" : "stop requested"),
@@ -333,7 +465,15 @@ void BalanceLoop::onSensorFrame(const link::ReceivedSensorFrame& frame) {
         if (pipeline_.walkFinished()) {
             take(machine_.stepFinished(), "walk finished");
             sample.state = machine_.state(); // standing: this sample closes the last step
-            walkFinishedNow = true;
+            if (stopRequested_ && stepsWanted_ > 0) {
+                ended = WalkEnd{WalkOutcome::Stopped, "stopped by the operator before the " +
+                                                          std::to_string(stepsWanted_) +
+                                                          " steps asked for"};
+            } else {
+                ended = WalkEnd{WalkOutcome::Walked, stepsWanted_ > 0
+                                                         ? "every step asked for was walked"
+                                                         : "walked until stopped"};
+            }
         }
     }
 
@@ -351,9 +491,22 @@ void BalanceLoop::onSensorFrame(const link::ReceivedSensorFrame& frame) {
     if (sink_) {
         sink_->record(sample);
     }
-    if (walkFinishedNow) {
-        emit walkEnded(QStringLiteral("walked"));
+    if (ended) {
+        endWalk(ended->outcome, ended->reason);
     }
+}
+
+std::optional<std::string> BalanceLoop::robotHold(const link::SensorFrame& frame) const {
+    // Only while the console commands and has not itself asked for the hold or its release
+    // (both take a period or two to reach the robot).
+    if (!commanding() || awaitingRelease_ || !frame.has(link::StatusBit::HoldActive)) {
+        return std::nullopt;
+    }
+    return std::string(frame.has(link::StatusBit::CommandTimeout)
+                           ? "the robot holds by itself: its watchdog saw no command in time "
+                             "(HOLD_ACTIVE + COMMAND_TIMEOUT); it ignores commands until resumed"
+                           : "the robot holds by itself (HOLD_ACTIVE): it ignores commands until "
+                             "resumed");
 }
 
 } // namespace zmp::loop

@@ -7,6 +7,7 @@
 #include "loop/LoopStateMachine.h"
 #include "loop/ParameterExchange.h"
 #include "loop/SampleRing.h"
+#include "loop/WalkOutcome.h"
 #include "session/LoopSample.h"
 #include "session/PerformanceIndexes.h"
 #include "session/SessionEvent.h"
@@ -42,9 +43,10 @@ public:
 class BalanceLoop : public QObject {
     Q_OBJECT
 public:
+    /// The control period is the robot's: the pipeline is configured for the period its HELLO
+    /// names when the link is established (periodS() until then is only a placeholder).
     BalanceLoop(const robot::RobotDescription& description,
-                std::shared_ptr<ParameterExchange> parameters, double period_s = 0.01,
-                QObject* parent = nullptr);
+                std::shared_ptr<ParameterExchange> parameters, QObject* parent = nullptr);
     ~BalanceLoop() override;
 
     /// Before connectLink(), on the loop's thread: the way to the robot.
@@ -70,6 +72,10 @@ public:
     link::Link* link() const { return link_.get(); }
     const BalancePipeline& pipeline() const { return pipeline_; }
     std::uint64_t periods() const { return period_; }
+    /// The control period in force, seconds (the robot's, once it said it in its HELLO).
+    double periodS() const { return pipeline_.periodS(); }
+    /// Whether a walk is asked for and has not ended (pending the standing posture included).
+    bool walkActive() const { return walkActive_; }
 
 public slots:
     void connectLink();
@@ -81,6 +87,11 @@ public slots:
     void stop();
     void emergencyStop();
     void resume();
+    /// The console lets go of the walk (interrupted, timed out): it ends with `outcome` once the
+    /// robot reports its hold (or the link is lost), so that the robot is left holding. False
+    /// when no walk was active (then nothing is emitted, but the hold is asked for all the same
+    /// when the loop was commanding).
+    bool abandonWalk(zmp::loop::WalkOutcome outcome, const QString& reason);
 
 signals:
     void stateChanged(zmp::session::LoopState from, zmp::session::LoopState to,
@@ -89,8 +100,9 @@ signals:
     /// A step of the walk ended, with its performance indexes (eqs. 12-13 before the mean
     /// over steps): XN_RMS (no unit) and NM_RMS (degrees) of its `samples` samples.
     void stepFinished(int step, double xnRms, double nmRmsDeg, qulonglong samples);
-    /// Walking ended: finished its steps, stopped, fell, or lost the link (then holding).
-    void walkEnded(const QString& how);
+    /// The walk asked by walk() ended, once, on every path (the standing-up before it
+    /// included): after the stepFinished() of its last step, so that its metrics are in.
+    void walkEnded(zmp::loop::WalkOutcome outcome, const QString& reason);
     /// A command was refused (e.g. walk while not standing), with the reason.
     void refused(const QString& what, const QString& reason);
     /// The gait in use changed (its description).
@@ -109,6 +121,12 @@ private:
     void take(const std::optional<Transition>& t, const char* what);
     void emitEvent(session::SessionEvent::Kind kind, std::string text);
     void applyParameters(bool atBoundary);
+    void endWalk(WalkOutcome outcome, const std::string& reason);
+    /// The outcome of a walk refused now (holding: its cause; disconnected: the link).
+    WalkOutcome refusalOutcome() const;
+    bool commanding() const;
+    /// Why the robot holds by itself, when this frame says it does while the loop commands.
+    std::optional<std::string> robotHold(const link::SensorFrame& frame) const;
 
     robot::RobotDescription description_;
     std::shared_ptr<ParameterExchange> parameters_;
@@ -121,9 +139,15 @@ private:
     std::uint64_t period_ = 0;
     int stepsWanted_ = 0;
     std::optional<int> walkPending_;
+    bool walkActive_ = false;          ///< walk() taken or pending, walkEnded() not yet emitted
+    bool stopRequested_ = false;       ///< the operator's stop() during this walk
+    bool awaitingRelease_ = false;     ///< HOLD RELEASE sent, the robot still reports its hold
+    std::optional<WalkEnd> abandoned_; ///< abandonWalk(): ends once the robot holds
+    WalkEnd holdCause_;                ///< why the loop holds, as a walk's end
     session::PerformanceAccumulator metrics_;
     QTimer statisticsTimer_;
     double lastRobotTime_ = 0;
+    std::uint16_t lastStatus_ = 0; ///< the last sensor frame's StatusBit
     std::vector<std::string> systemNotes_;
     robot::JointAngles lastMeasured_{};
 };

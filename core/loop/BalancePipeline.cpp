@@ -47,6 +47,20 @@ BalancePipeline::BalancePipeline(const robot::RobotDescription& description, dou
 
 BalancePipeline::~BalancePipeline() = default;
 
+bool BalancePipeline::setPeriod(double period_s) {
+    if (!(period_s > 0)) {
+        throw std::invalid_argument("BalancePipeline: the control period must be > 0");
+    }
+    if (period_s == period_s_) {
+        return false;
+    }
+    period_s_ = period_s;
+    filter_.reset();        // designed for 1 / period_s_ (eq. 11's filter)
+    ownController_.reset(); // its derivative filter's time constant is in periods
+    controller_ = nullptr;
+    return true;
+}
+
 void BalancePipeline::configure(const ActiveParameters& p) {
     // Reference: eqs. 2, 4-5, 7-8 with this walk's timing and the robot's half foot length.
     gait::ReferenceParameters r;

@@ -46,6 +46,12 @@ public:
     /// Rebuilds what `changed` parameters (indices of `p`'s model) affect; all when empty.
     /// Throws ParameterError / gait::ParameterError when the combination is refused.
     void configure(const ActiveParameters& p);
+    /// The control period from now on (the robot's, from its HELLO). False when it is the one in
+    /// force; true when it changed: then what depends on it (the force filter's design, the PD's
+    /// derivative filter) is rebuilt by the next configure(), which the caller must make.
+    /// Throws std::invalid_argument unless period_s > 0.
+    bool setPeriod(double period_s);
+    double periodS() const { return period_s_; }
     /// The gait to walk from now on (the designed one, gait::WalkingGait, by default). Taken only
     /// while not walking and when it can walk the current step plan; otherwise throws
     /// std::invalid_argument saying why, and the gait in use stays.

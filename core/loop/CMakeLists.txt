@@ -7,6 +7,7 @@ zmp_add_library(zmp_loop
     ParameterExchange.h
     ParameterSet.cpp ParameterSet.h ParameterSpec.h
     SampleRing.h
+    WalkOutcome.cpp WalkOutcome.h
   PUBLIC_LIBS zmp_session_types Qt6::Core)
 
 # The pipeline and the loop itself (they need every other part of core).
@@ -17,4 +18,6 @@ zmp_add_library(zmp_balance
     RecorderSink.h
     BalancePipeline.cpp BalancePipeline.h
     GaitFile.cpp GaitFile.h
+    WalkResult.cpp WalkResult.h
+    WalkRun.cpp WalkRun.h
   PUBLIC_LIBS zmp_loop zmp_gait zmp_robot zmp_signal zmp_control zmp_link zmp_session zmp_system Qt6::Core)

@@ -108,6 +108,14 @@ std::optional<Transition> LoopStateMachine::fell() {
     return hold("the robot fell");
 }
 
+std::optional<Transition> LoopStateMachine::robotHeld(const std::string& reason) {
+    return hold(reason);
+}
+
+std::optional<Transition> LoopStateMachine::consoleHold(const std::string& reason) {
+    return hold("the console lets go: " + reason);
+}
+
 std::optional<Transition> LoopStateMachine::resume() {
     if (state_ != LoopState::Holding) {
         return refuse("not holding");

@@ -22,7 +22,8 @@ struct Transition {
 ///
 ///   disconnected --link up--> connected --stand--> standing --walk--> walking
 ///   walking --stop / last step begun--> stopping --step finished--> standing
-///   connected, standing, walking, stopping --emergency stop / link lost / fell--> holding
+///   connected, standing, walking, stopping --emergency stop / link lost / fell / the robot's
+///       own hold / the console letting go--> holding
 ///   holding --resume (link up, not fallen)--> standing
 ///   any --link closed--> disconnected
 ///
@@ -43,6 +44,10 @@ public:
     std::optional<Transition> emergencyStop();
     std::optional<Transition> linkLost(const std::string& reason);
     std::optional<Transition> fell();
+    /// The robot holds by itself (e.g. its command watchdog): `reason` says what it reported.
+    std::optional<Transition> robotHeld(const std::string& reason);
+    /// The console lets go (interrupted, timed out) and holds the robot: `reason` says why.
+    std::optional<Transition> consoleHold(const std::string& reason);
     std::optional<Transition> resume();
 
 private:

@@ -5,10 +5,9 @@
 namespace zmp::loop {
 
 LoopThread::LoopThread(const robot::RobotDescription& description,
-                       std::shared_ptr<ParameterExchange> parameters, double period_s,
-                       int realtimePriority) {
+                       std::shared_ptr<ParameterExchange> parameters, int realtimePriority) {
     thread_.setObjectName(QStringLiteral("balance-loop"));
-    loop_ = new BalanceLoop(description, std::move(parameters), period_s);
+    loop_ = new BalanceLoop(description, std::move(parameters));
     loop_->moveToThread(&thread_);
     QObject::connect(&thread_, &QThread::finished, loop_, &QObject::deleteLater);
     // Qt's priorities do nothing under Linux's normal policy: the loop asks for SCHED_FIFO

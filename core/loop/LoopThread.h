@@ -18,10 +18,10 @@ public:
     using TransportFactory = std::function<std::unique_ptr<link::Transport>()>;
 
     /// `realtimePriority` > 0 asks for SCHED_FIFO at that priority for the loop's thread
-    /// (requestRealtimeScheduling); the outcome is scheduling() and an event of the loop.
+    /// (requestRealtimeScheduling); the outcome is scheduling() and an event of the loop. The
+    /// control period is the robot's (BalanceLoop: from its HELLO).
     LoopThread(const robot::RobotDescription& description,
-               std::shared_ptr<ParameterExchange> parameters, double period_s = 0.01,
-               int realtimePriority = 0);
+               std::shared_ptr<ParameterExchange> parameters, int realtimePriority = 0);
     /// Stops the loop (closing its link) and joins the thread.
     ~LoopThread();
     LoopThread(const LoopThread&) = delete;

@@ -1,6 +1,7 @@
 # Unit tests: one suite per core folder, no processes, no devices.
 zmp_add_test(tst_sample_ring SOURCES loop/tst_SampleRing.cpp LABEL unit LIBS zmp_loop)
 zmp_add_test(tst_loop_state_machine SOURCES loop/tst_LoopStateMachine.cpp LABEL unit LIBS zmp_loop)
+zmp_add_test(tst_walk_outcome SOURCES loop/tst_WalkOutcome.cpp LABEL unit LIBS zmp_loop)
 zmp_add_test(tst_parameters SOURCES loop/tst_Parameters.cpp LABEL unit LIBS zmp_loop)
 zmp_add_test(tst_robot_description SOURCES robot/tst_RobotDescription.cpp LABEL unit
   LIBS zmp_robot nlohmann_json::nlohmann_json)

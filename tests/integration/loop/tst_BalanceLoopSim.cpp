@@ -2,7 +2,9 @@
 // path (issue 8): standing holds; the paper's gaits walk 4 steps with every reference and the PD,
 // SVR and no controller; an emergency stop holds within one period; a cut link goes to holding
 // within the watchdog's time; a parameter edit mid-walk takes effect as its metadata says and is
-// recorded as an event.
+// recorded as an event. Issue 12: every walk ends once, with its outcome, on every path (a fall
+// or a loss while standing up, the robot's own hold), after its last step's metrics; the control
+// period is the robot's.
 #include "control/SvrController.h"
 #include "control/SvrTrainer.h"
 #include "link/MonotonicClock.h"
@@ -21,13 +23,27 @@ using session::LoopState;
 
 namespace {
 
+/// The simulator in lock-step whose console can be made to fall silent: while `muted`, what the
+/// console writes never reaches the robot (as when the console's process stalls), and the robot
+/// runs on its own real-time ticks.
+class MutableSimTransport : public sim::SimTransport {
+public:
+    using sim::SimTransport::SimTransport;
+    bool write(std::span<const std::uint8_t> bytes) override {
+        return muted || sim::SimTransport::write(bytes);
+    }
+    bool muted = false;
+};
+
 struct Rig {
-    explicit Rig(loop::ParameterSet parameters, std::vector<sim::Disturbance> disturbances = {})
+    explicit Rig(loop::ParameterSet parameters, std::vector<sim::Disturbance> disturbances = {},
+                 sim::SimulatorConfig config = {})
         : exchange(std::make_shared<loop::ParameterExchange>(std::move(parameters)))
         , balance(robot::paperRobot(), exchange) {
-        auto transport = std::make_unique<sim::SimTransport>(
-            robot::paperRobot(), sim::SimulatorConfig{}, sim::SimTransport::Pacing::LockStep);
+        auto transport = std::make_unique<MutableSimTransport>(
+            robot::paperRobot(), config, sim::SimTransport::Pacing::LockStep);
         transport->setDisturbances(std::move(disturbances));
+        sim = transport.get();
         balance.setTransport(std::move(transport));
         QObject::connect(&balance, &loop::BalanceLoop::eventOccurred,
                          [this](const session::SessionEvent& e) { events.push_back(e); });
@@ -44,13 +60,14 @@ struct Rig {
         return balance.state() == LoopState::Standing;
     }
 
-    /// Runs the event loop until the walk ends; its end ("walked", "fell", ...).
+    /// Runs the event loop until the walk ends; its outcome's name ("walked", "fell", ...).
     QString walk(int steps) {
         QSignalSpy ended(&balance, &loop::BalanceLoop::walkEnded);
         balance.walk(steps);
         if (!ended.wait(20000))
-            return QStringLiteral("timed out");
-        return ended.first().first().toString();
+            return QStringLiteral("no end within 20 s");
+        return QString::fromLatin1(
+            loop::machineName(ended.first().first().value<loop::WalkOutcome>()));
     }
 
     std::vector<session::LoopSample> drain() {
@@ -59,8 +76,22 @@ struct Rig {
         return out;
     }
 
+    /// Connects, then stands and walks at once (as loop::WalkRun does); the walk's outcome.
+    loop::WalkOutcome connectStandAndWalk(int steps) {
+        QSignalSpy ended(&balance, &loop::BalanceLoop::walkEnded);
+        balance.connectLink();
+        if (!QTest::qWaitFor([&] { return balance.state() != LoopState::Disconnected; }, 5000))
+            return loop::WalkOutcome::NoRobot;
+        balance.stand();
+        balance.walk(steps);
+        if (!ended.wait(20000))
+            return loop::WalkOutcome::TimedOut; // no end at all: the fault
+        return ended.first().first().value<loop::WalkOutcome>();
+    }
+
     std::shared_ptr<loop::ParameterExchange> exchange;
     loop::BalanceLoop balance;
+    MutableSimTransport* sim = nullptr;
     std::vector<session::SessionEvent> events;
     std::vector<double> xnRms;
 };
@@ -206,7 +237,7 @@ private slots:
                          [&] { lostNs = link::monotonicNs(); });
         rig.balance.walk(0);
         QVERIFY(ended.wait(20000));
-        QCOMPARE(ended.first().first().toString(), QStringLiteral("link lost"));
+        QCOMPARE(ended.first().first().value<loop::WalkOutcome>(), loop::WalkOutcome::LinkLost);
         QCOMPARE(rig.balance.state(), LoopState::Holding);
         const double watchdog_s =
             1e-6 * static_cast<double>(rig.balance.link()->watchdogTimeout().count());
@@ -219,6 +250,104 @@ private slots:
         for (const auto& e : rig.events)
             said = said || e.text.find("link lost") != std::string::npos;
         QVERIFY(said);
+    }
+
+    void aFallOrALossWhileStandingUpEndsTheWalk_data() {
+        QTest::addColumn<QString>("kind");
+        QTest::addColumn<QString>("spec");
+        QTest::addColumn<loop::WalkOutcome>("outcome");
+        // All within the 1.5 s ramp into the standing posture, before walking begins.
+        QTest::newRow("push 5@1") << "push" << "5@1" << loop::WalkOutcome::Fell;
+        QTest::newRow("slope 44") << "slope" << "44" << loop::WalkOutcome::Fell;
+        QTest::newRow("drop-link 1000@1") << "drop" << "1000@1" << loop::WalkOutcome::LinkLost;
+    }
+    void aFallOrALossWhileStandingUpEndsTheWalk() {
+        QFETCH(QString, kind);
+        QFETCH(QString, spec);
+        QFETCH(loop::WalkOutcome, outcome);
+        const std::string text = spec.toStdString();
+        const sim::Disturbance d = kind == "push"    ? sim::parsePush(text)
+                                   : kind == "slope" ? sim::parseSlope(text)
+                                                     : sim::parseLinkDrop(text);
+        Rig rig(parameters("proposed", "pd"), {d});
+        const auto ended = rig.connectStandAndWalk(4);
+        QCOMPARE(QString::fromLatin1(loop::machineName(ended)),
+                 QString::fromLatin1(loop::machineName(outcome)));
+        QVERIFY(rig.xnRms.empty()); // no step was walked
+        QCOMPARE(rig.balance.state(), LoopState::Holding);
+        QVERIFY(!rig.balance.walkActive());
+    }
+
+    void theRobotsOwnHoldEndsTheWalk() {
+        Rig rig(parameters("proposed", "pd"));
+        QVERIFY(rig.standUp());
+        QSignalSpy ended(&rig.balance, &loop::BalanceLoop::walkEnded);
+        rig.balance.walk(4);
+        QVERIFY(QTest::qWaitFor(
+            [&] {
+                return rig.balance.state() == LoopState::Walking && rig.balance.periods() > 300;
+            },
+            10000));
+        // The console falls silent for longer than the robot's 500 ms command timeout; it
+        // speaks again as soon as the robot says it holds by itself (and ignores commands).
+        bool robotHeld = false;
+        QObject::connect(rig.balance.link(), &link::Link::sensorFrameReceived,
+                         [&](const link::ReceivedSensorFrame& f) {
+                             if (f.frame.has(link::StatusBit::CommandTimeout)) {
+                                 robotHeld = true;
+                                 rig.sim->muted = false;
+                             }
+                         });
+        rig.sim->muted = true;
+        QVERIFY(ended.wait(30000));
+        QVERIFY(robotHeld);
+        QCOMPARE(ended.first().first().value<loop::WalkOutcome>(), loop::WalkOutcome::RobotHeld);
+        QCOMPARE(rig.balance.state(), LoopState::Holding);
+        QVERIFY2(rig.balance.holdReason().find("holds by itself") != std::string::npos,
+                 rig.balance.holdReason().c_str());
+        bool recorded = false;
+        for (const auto& e : rig.events) {
+            recorded = recorded || (e.kind == session::SessionEvent::Kind::Robot &&
+                                    e.text.find("COMMAND_TIMEOUT") != std::string::npos);
+        }
+        QVERIFY(recorded);
+    }
+
+    void theStepInProgressIsMeasuredBeforeTheWalkEnds() {
+        Rig rig(parameters("proposed", "pd"));
+        QVERIFY(rig.standUp());
+        QSignalSpy ended(&rig.balance, &loop::BalanceLoop::walkEnded);
+        std::size_t stepsAtEnd = 0;
+        QObject::connect(&rig.balance, &loop::BalanceLoop::walkEnded,
+                         [&] { stepsAtEnd = rig.xnRms.size(); });
+        rig.balance.walk(4);
+        QVERIFY(QTest::qWaitFor(
+            [&] {
+                return rig.balance.state() == LoopState::Walking && rig.balance.periods() > 400;
+            },
+            10000));
+        const std::size_t before = rig.xnRms.size();
+        rig.balance.emergencyStop();
+        QCOMPARE(ended.count(), 1);
+        QCOMPARE(ended.first().first().value<loop::WalkOutcome>(),
+                 loop::WalkOutcome::EmergencyStop);
+        QCOMPARE(stepsAtEnd, before + 1); // the interrupted step's indexes came first
+        QTRY_VERIFY(rig.balance.periods() > 420);
+        QCOMPARE(rig.xnRms.size(), before + 1); // and no other after the end
+    }
+
+    void theControlPeriodIsTheRobots() {
+        sim::SimulatorConfig config;
+        config.endpoint.periodUs = 20000; // a 50 Hz robot
+        Rig rig(parameters("proposed", "pd"), {}, config);
+        QVERIFY(rig.standUp());
+        QCOMPARE(rig.balance.periodS(), 0.02);
+        bool recorded = false;
+        for (const auto& e : rig.events) {
+            recorded = recorded || e.text.find("control period 20000 us") != std::string::npos;
+        }
+        QVERIFY(recorded);
+        QCOMPARE(rig.walk(2), QStringLiteral("walked"));
     }
 
     void parameterEditsTakeEffectAsTheirMetadataSays() {

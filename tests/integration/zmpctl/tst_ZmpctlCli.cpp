@@ -82,7 +82,7 @@ private slots:
             zmpctl({"walk", "--port", "/nonexistent/tty", "--connect-timeout", "0.5", "--json"});
         QCOMPARE(r.exitCode, 4);
         const QJsonObject o = QJsonDocument::fromJson(r.out.toUtf8()).object();
-        QCOMPARE(o.value(QStringLiteral("ended")).toString(), QStringLiteral("no robot answered"));
+        QCOMPARE(o.value(QStringLiteral("ended")).toString(), QStringLiteral("no_robot"));
         QCOMPARE(o.value(QStringLiteral("steps_done")).toInt(), 0);
     }
 

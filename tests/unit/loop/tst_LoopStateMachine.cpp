@@ -25,6 +25,24 @@ private slots:
         QCOMPARE(m.state(), LoopState::Standing);
     }
 
+    void theRobotsOwnHoldAndTheConsoleLettingGoHoldAndMayBeResumed() {
+        LoopStateMachine m;
+        m.linkUp();
+        m.stand();
+        m.walk();
+        auto t = m.robotHeld("the robot holds by itself");
+        QVERIFY(t && t->from == LoopState::Walking && t->to == LoopState::Holding);
+        QCOMPARE(m.holdReason(), std::string("the robot holds by itself"));
+        QVERIFY(!m.walk());
+        QVERIFY(m.resume()); // neither fallen nor lost: the operator may take it back
+        QCOMPARE(m.state(), LoopState::Standing);
+        t = m.consoleHold("interrupted: SIGTERM");
+        QVERIFY(t && t->to == LoopState::Holding);
+        QVERIFY(m.holdReason().find("interrupted: SIGTERM") != std::string::npos);
+        LoopStateMachine idle;
+        QVERIFY(!idle.robotHeld("no link")); // nothing to hold while disconnected
+    }
+
     void emergencyStopHoldsFromAnyActiveState() {
         for (int start = 0; start < 4; ++start) {
             LoopStateMachine m;

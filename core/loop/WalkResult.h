@@ -1,39 +1,40 @@
 #pragma once
 
 #include "link/LinkStatistics.h"
+#include "loop/WalkOutcome.h"
 #include "session/LoopSample.h"
 
 #include <QJsonArray>
 #include <QJsonObject>
 #include <QString>
 
+#include <utility>
 #include <vector>
 
-namespace zmp::app {
+namespace zmp::loop {
 
-/// How a walk went, as zmpctl walk and zmp-console --walk report it (docs/cli.md): the steps
-/// with their indexes (eqs. 12-13), how it ended, the link's statistics and the loop's latency
-/// (sensor frame arrival to command written) over the samples taken while walking.
-class WalkReport {
+/// How a walk went (WalkRun's result; zmpctl walk and zmp-console --walk print it, docs/cli.md):
+/// the steps with their indexes (eqs. 12-13), how it ended and why, the link's statistics and
+/// the loop's latency (sensor frame arrival to command written) over the samples taken while
+/// walking.
+class WalkResult {
 public:
-    /// The exit statuses both programs give (zmpctl's ExitCode: never renumber).
-    enum Status : int { Walked = 0, Failed = 1, Fell = 3, LinkLost = 4 };
-
-    explicit WalkReport(int stepsWanted)
+    explicit WalkResult(int stepsWanted)
         : stepsWanted_(stepsWanted) {}
 
     /// A loop sample off the GUI ring: its latency counts when it was walking or stopping.
     void addSample(const session::LoopSample& sample);
     /// BalanceLoop::stepFinished.
     void addStep(int step, double xnRms, double nmRmsDeg, qulonglong samples);
-    /// BalanceLoop::walkEnded ("walked", "fell", "link lost", ...), or why it never walked.
-    void setEnded(const QString& how) { ended_ = how; }
+    /// How the walk ended (BalanceLoop::walkEnded), or why it never walked.
+    void setEnded(WalkEnd end) { end_ = std::move(end); }
     void setLinkStatistics(const link::LinkStatistics& statistics) { link_ = statistics; }
     void setRingDrops(quint64 drops) { ringDrops_ = drops; }
 
-    const QString& ended() const { return ended_; }
+    const WalkEnd& ended() const { return end_; }
     int stepsDone() const { return static_cast<int>(xn_.size()); }
-    Status status() const;
+    /// The exit status of the outcome (loop::exitCode).
+    int status() const { return exitCode(end_.outcome); }
     /// The latency percentile p in [0, 1] in seconds (NaN without samples).
     double latencyPercentile(double p) const;
     std::size_t latencySamples() const { return latencies_.size(); }
@@ -45,7 +46,7 @@ public:
 
 private:
     int stepsWanted_;
-    QString ended_ = QStringLiteral("timed out");
+    WalkEnd end_{WalkOutcome::TimedOut, "the walk has not ended"};
     QJsonArray perStep_;
     std::vector<double> xn_;
     std::vector<double> nm_;
@@ -54,4 +55,4 @@ private:
     quint64 ringDrops_ = 0;
 };
 
-} // namespace zmp::app
+} // namespace zmp::loop

@@ -1,9 +1,9 @@
-#include "WalkReport.h"
+#include "loop/WalkResult.h"
 
 #include <algorithm>
 #include <cmath>
 
-namespace zmp::app {
+namespace zmp::loop {
 
 namespace {
 
@@ -22,13 +22,13 @@ double mean(const std::vector<double>& v) {
 
 } // namespace
 
-void WalkReport::addSample(const session::LoopSample& s) {
+void WalkResult::addSample(const session::LoopSample& s) {
     if (s.state == session::LoopState::Walking || s.state == session::LoopState::Stopping) {
         latencies_.push_back(s.latency_s);
     }
 }
 
-void WalkReport::addStep(int step, double xnRms, double nmRmsDeg, qulonglong samples) {
+void WalkResult::addStep(int step, double xnRms, double nmRmsDeg, qulonglong samples) {
     xn_.push_back(xnRms);
     nm_.push_back(nmRmsDeg);
     perStep_.append(QJsonObject{{"step", step},
@@ -37,18 +37,7 @@ void WalkReport::addStep(int step, double xnRms, double nmRmsDeg, qulonglong sam
                                 {"samples", qint64(samples)}});
 }
 
-WalkReport::Status WalkReport::status() const {
-    if (ended_ == QLatin1String("walked"))
-        return Walked;
-    if (ended_ == QLatin1String("fell"))
-        return Fell;
-    if (ended_ == QLatin1String("link lost") || ended_ == QLatin1String("timed out") ||
-        ended_ == QLatin1String("no robot answered"))
-        return LinkLost;
-    return Failed;
-}
-
-double WalkReport::latencyPercentile(double p) const {
+double WalkResult::latencyPercentile(double p) const {
     if (latencies_.empty())
         return std::nan("");
     // The nearest-rank percentile: the smallest sample with at least p of them at or below it.
@@ -60,11 +49,12 @@ double WalkReport::latencyPercentile(double p) const {
     return v[k];
 }
 
-QJsonObject WalkReport::toJson(const QJsonObject& extra) const {
+QJsonObject WalkResult::toJson(const QJsonObject& extra) const {
     QJsonObject summary{
         {"steps_done", stepsDone()},
         {"steps_wanted", stepsWanted_},
-        {"ended", ended_},
+        {"ended", QString::fromLatin1(machineName(end_.outcome))},
+        {"reason", QString::fromStdString(end_.reason)},
         {"xn_rms", number(mean(xn_))},
         {"nm_rms", number(mean(nm_))},
         {"per_step", perStep_},
@@ -87,10 +77,11 @@ QJsonObject WalkReport::toJson(const QJsonObject& extra) const {
     return summary;
 }
 
-QString WalkReport::toText() const {
-    QString text = QStringLiteral("ended        %1\nsteps        %2 of %3\nXN_RMS       %4\n"
-                                  "NM_RMS       %5 deg\n")
-                       .arg(ended_)
+QString WalkResult::toText() const {
+    QString text = QStringLiteral("ended        %1 (%2)\nsteps        %3 of %4\nXN_RMS       %5\n"
+                                  "NM_RMS       %6 deg\n")
+                       .arg(QString::fromLatin1(machineName(end_.outcome)),
+                            QString::fromStdString(end_.reason))
                        .arg(stepsDone())
                        .arg(stepsWanted_)
                        .arg(mean(xn_), 0, 'f', 4)
@@ -118,4 +109,4 @@ QString WalkReport::toText() const {
     return text;
 }
 
-} // namespace zmp::app
+} // namespace zmp::loop

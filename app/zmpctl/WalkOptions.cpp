@@ -1,0 +1,108 @@
+// zmpctl walk's options that say where the robot is and which parameters to walk with.
+#include "WalkOptions.h"
+
+#include "Command.h"
+
+#include "loop/BalanceParameters.h"
+
+#include <stdexcept>
+
+namespace zmp::cli {
+
+namespace {
+
+QString optionName(const loop::ParameterSpec& spec) {
+    return spec.name == "h" ? kConstantHOption : QString::fromStdString(spec.name);
+}
+
+} // namespace
+
+void addParameterOptions(CliParser& parser, const loop::ParameterModel& model) {
+    for (const auto& spec : model.specs()) {
+        QString help = QString::fromStdString(spec.description);
+        if (spec.isChoice()) {
+            QStringList names;
+            for (const auto& c : spec.choices)
+                names << QString::fromStdString(c);
+            help += QStringLiteral(" One of %1 (default %2).")
+                        .arg(names.join(QStringLiteral(", ")),
+                             names.at(static_cast<int>(spec.defaultValue)));
+        } else {
+            help += QStringLiteral(" [%1, %2] %3 (default %4).")
+                        .arg(spec.min)
+                        .arg(spec.max)
+                        .arg(QString::fromStdString(spec.unit))
+                        .arg(spec.defaultValue);
+        }
+        parser.addOption({optionName(spec), help, QStringLiteral("value")});
+    }
+}
+
+loop::ParameterSet parametersFrom(const CliParser& parser,
+                                  std::shared_ptr<const loop::ParameterModel> model) {
+    auto set = loop::ParameterSet::defaults(model);
+    try {
+        for (const auto& spec : model->specs()) {
+            const QString name = optionName(spec);
+            if (!parser.isSet(name))
+                continue;
+            if (spec.isChoice()) {
+                set = set.withChoice(spec.name, parser.value(name).toStdString());
+            } else {
+                set = set.with(spec.name, parser.number(name, spec.defaultValue, -1e300, 1e300));
+            }
+        }
+        if (parser.isSet(kConstantHOption)) {
+            set = set.withChoice(loop::param::kHMode, "constant");
+        }
+    } catch (const loop::ParameterError& e) {
+        throw UsageError(std::string("--") + e.what());
+    }
+    return set;
+}
+
+app::ConnectionTarget targetFrom(const CliParser& parser) {
+    const int given =
+        int(parser.isSet("port")) + int(parser.isSet("tcp")) + int(parser.isSet("simulate"));
+    if (given != 1) {
+        throw UsageError(
+            "say where the robot is: exactly one of --port DEV, --tcp HOST:PORT, --simulate");
+    }
+    app::ConnectionTarget t;
+    if (parser.isSet("port")) {
+        t.kind = app::ConnectionTarget::Kind::Serial;
+        t.port = parser.value("port");
+        t.baud = static_cast<qint32>(parser.integer("baud", 115200, 50, 4000000));
+    } else if (parser.isSet("tcp")) {
+        try {
+            t = app::tcpTarget(parser.value("tcp"));
+        } catch (const app::TargetError& e) {
+            throw UsageError(std::string("--tcp: ") + e.what());
+        }
+    } else {
+        t.kind = app::ConnectionTarget::Kind::Simulator;
+        t.realTime = parser.isSet("realtime");
+        t.seed = static_cast<std::uint64_t>(parser.integer("seed", 1, 0, 1LL << 53));
+        try {
+            for (const QString& p : parser.values("push"))
+                t.disturbances.push_back(sim::parsePush(p.toStdString()));
+            for (const QString& p : parser.values("slope"))
+                t.disturbances.push_back(sim::parseSlope(p.toStdString()));
+            for (const QString& p : parser.values("noise"))
+                t.disturbances.push_back(sim::parseSensorNoise(p.toStdString()));
+            for (const QString& p : parser.values("drop-link"))
+                t.disturbances.push_back(sim::parseLinkDrop(p.toStdString()));
+        } catch (const std::invalid_argument& e) {
+            throw UsageError(e.what());
+        }
+    }
+    const bool disturbed = parser.isSet("push") || parser.isSet("slope") || parser.isSet("noise") ||
+                           parser.isSet("drop-link");
+    if (disturbed && t.kind != app::ConnectionTarget::Kind::Simulator) {
+        throw UsageError("--push, --slope, --noise and --drop-link need --simulate");
+    }
+    return t;
+}
+
+
+} // namespace zmp::cli

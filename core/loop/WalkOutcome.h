@@ -1,0 +1,34 @@
+#pragma once
+
+#include <string>
+
+namespace zmp::loop {
+
+/// How one walk ended (issue 12): every path a walk can take ends in exactly one of these.
+enum class WalkOutcome {
+    Walked,        ///< every step asked for was walked (or, walking until stopped, it stopped)
+    Fell,          ///< the robot reported a fall
+    LinkLost,      ///< the link to the robot was lost
+    RobotHeld,     ///< the robot engaged its hold by itself (its command watchdog)
+    Stopped,       ///< the operator stopped or disconnected before the steps asked for
+    EmergencyStop, ///< the operator's emergency stop
+    TimedOut,      ///< the run's own time limit passed
+    Interrupted,   ///< the program was asked to end (SIGINT, SIGTERM)
+    NoRobot,       ///< no robot answered within the connect timeout
+};
+
+/// The stable machine name (the JSON summary's `ended`): walked, fell, link_lost, robot_held,
+/// stopped, emergency_stop, timed_out, interrupted, no_robot.
+const char* machineName(WalkOutcome outcome);
+
+/// The exit status zmpctl walk and zmp-console --exit-after-walk give for it (docs/cli.md; never
+/// renumber: scripts rely on them).
+int exitCode(WalkOutcome outcome);
+
+/// How a walk ended and why, in words (e.g. "the robot held by itself: ...").
+struct WalkEnd {
+    WalkOutcome outcome = WalkOutcome::TimedOut;
+    std::string reason;
+};
+
+} // namespace zmp::loop
