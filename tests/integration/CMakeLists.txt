@@ -2,6 +2,11 @@
 zmp_add_test(tst_zmpctl_cli SOURCES zmpctl/tst_ZmpctlCli.cpp LABEL integration LIBS zmp_version)
 target_compile_definitions(tst_zmpctl_cli PRIVATE ZMPCTL_PATH="$<TARGET_FILE:zmpctl>")
 add_dependencies(tst_zmpctl_cli zmpctl)
+zmp_add_test(tst_zmpctl_walk SOURCES zmpctl/tst_ZmpctlWalk.cpp LABEL integration
+  LIBS zmp_session zmp_link_codec TIMEOUT 240)
+target_compile_definitions(tst_zmpctl_walk PRIVATE ZMPCTL_PATH="$<TARGET_FILE:zmpctl>"
+  ZMP_ROBOT_SIM_PATH="$<TARGET_FILE:zmp-robot-sim>")
+add_dependencies(tst_zmpctl_walk zmpctl zmp-robot-sim)
 zmp_add_test(tst_zmpctl_reference SOURCES zmpctl/tst_ZmpctlReference.cpp LABEL integration)
 target_compile_definitions(tst_zmpctl_reference PRIVATE ZMPCTL_PATH="$<TARGET_FILE:zmpctl>")
 add_dependencies(tst_zmpctl_reference zmpctl)

@@ -7,7 +7,11 @@
 
 #include "tst_ProgramRun.h"
 
+#include "zmp_wire.h"
+
 #include <QCryptographicHash>
+#include <QElapsedTimer>
+#include <QFileInfo>
 #include <QFile>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -16,18 +20,26 @@
 
 #include <algorithm>
 #include <cmath>
+#include <csignal>
 
 namespace {
 
 using Run = zmp::test::ProgramRun;
 
-Run console(const QStringList& arguments, int timeout_ms = 20000) {
+/// zmp-console's environment: offscreen, and its own data folder (`dataHome`, or a fresh one),
+/// so that no recording lands in the user's sessions.
+QProcessEnvironment consoleEnvironment(const QString& dataHome) {
+    QProcessEnvironment e = QProcessEnvironment::systemEnvironment();
+    e.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
+    e.insert(QStringLiteral("XDG_DATA_HOME"), dataHome);
+    return e;
+}
+
+Run console(const QStringList& arguments, int timeout_ms = 20000, QString dataHome = {}) {
     zmp::test::ProgramOptions options;
     options.timeout_ms = timeout_ms;
-    options.environment.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
-    // Its own data folder, so that no recording lands in the user's sessions.
     QTemporaryDir home;
-    options.environment.insert(QStringLiteral("XDG_DATA_HOME"), home.path());
+    options.environment = consoleEnvironment(dataHome.isEmpty() ? home.path() : dataHome);
     return zmp::test::runProgram(QStringLiteral(ZMP_CONSOLE_PATH), arguments, options);
 }
 
@@ -75,6 +87,66 @@ private slots:
         QCOMPARE(r.exitCode, 5);
         QVERIFY2(r.err.contains("--record: cannot record into /nonexistent-folder/x.db"),
                  qPrintable(r.err));
+    }
+
+    void anUnusableDataFolderIsSaidAndExitsWithFive() {
+        // The data folder's place is taken by a file: the default recording cannot start
+        // (whoever runs the test, root included).
+        QTemporaryDir dir;
+        const QString blocked = dir.filePath("not-a-folder");
+        QFile file(blocked);
+        QVERIFY(file.open(QIODevice::WriteOnly));
+        file.close();
+        const Run r = console({"--walk", "1", "--exit-after-walk"}, 60000, blocked);
+        QCOMPARE(r.exitCode, 5);
+        const QJsonObject summary = QJsonDocument::fromJson(r.out).object();
+        QCOMPARE(summary["ended"].toString(), QStringLiteral("walked"));
+        QCOMPARE(summary["recorded"].toBool(true), false);
+        QVERIFY(summary["recording_error"].toString().contains(blocked));
+        QVERIFY2(r.err.contains(QStringLiteral("not recorded")), qPrintable(r.err));
+    }
+
+    void sigtermHoldsTheRobotAndSaysInterrupted_data() {
+        QTest::addColumn<bool>("exitAfterWalk");
+        QTest::newRow("--exit-after-walk") << true;
+        QTest::newRow("window only") << false;
+    }
+    void sigtermHoldsTheRobotAndSaysInterrupted() {
+        QFETCH(bool, exitAfterWalk);
+        QTemporaryDir dir;
+        const QString db = dir.filePath("walk.db");
+        QStringList arguments{"--walk", "10000", "--record", db};
+        if (exitAfterWalk)
+            arguments << "--exit-after-walk";
+        QProcess p;
+        p.setProcessEnvironment(consoleEnvironment(dir.path()));
+        p.start(QStringLiteral(ZMP_CONSOLE_PATH), arguments);
+        QVERIFY(p.waitForStarted());
+        // Recording, so standing or walking (polled: whatever the machine's speed).
+        QElapsedTimer timer;
+        timer.start();
+        while (QFileInfo(db + QStringLiteral("-wal")).size() < 256 * 1024 &&
+               timer.elapsed() < 30000 && p.state() == QProcess::Running) {
+            p.waitForFinished(50);
+        }
+        QVERIFY(p.state() == QProcess::Running);
+        ::kill(static_cast<pid_t>(p.processId()), SIGTERM);
+        QVERIFY(p.waitForFinished(30000));
+        QCOMPARE(p.exitStatus(), QProcess::NormalExit);
+        QCOMPARE(p.exitCode(), 130);
+        if (exitAfterWalk) {
+            const QJsonObject summary = QJsonDocument::fromJson(p.readAllStandardOutput()).object();
+            QCOMPARE(summary["ended"].toString(), QStringLiteral("interrupted"));
+            QCOMPARE(summary["recorded"].toBool(), true);
+        }
+        zmp::session::SessionReader reader(db.toStdString()); // closed properly: it opens
+        const auto samples = reader.samples();
+        QVERIFY(!samples.empty());
+        QVERIFY(samples.back().robotStatus & ZMP_STATUS_HOLD_ACTIVE); // left holding
+        bool said = false;
+        for (const auto& e : reader.events())
+            said = said || QString::fromStdString(e.text).contains("interrupted: SIGTERM");
+        QVERIFY(said);
     }
 
     void aMalformedGaitFileExitsWithTwoNamingItsLine() {

@@ -17,6 +17,7 @@
 #include <QPlainTextEdit>
 #include <QPushButton>
 #include <QStandardPaths>
+#include <QStatusBar>
 #include <QtTest>
 
 using namespace zmp;
@@ -78,17 +79,30 @@ private slots:
 
     // --walk N without --exit-after-walk: the scripted walk may end before the session (the
     // window closed mid-walk); the session then drains on without it (the asan preset checks
-    // that nothing of it is touched after it is gone).
+    // that nothing of it is touched after it is gone). The walk is far longer than the test, on
+    // any machine: 1000 steps of 2 s (robot time) cannot end while 20 samples are taken.
     void aScriptedWalkWalksAndMayGoBeforeItsSession() {
         app::ConsoleSession session(robot::paperRobot(), simulated(false));
         {
-            app::ScriptedWalk walk(session, 1, false);
-            session.connectLink();
+            app::ScriptedWalk walk(session, 1000, false); // it connects by itself
             QTRY_VERIFY_WITH_TIMEOUT(walk.report().latencySamples() > 20, 20000);
-            QCOMPARE(walk.report().ended(), QStringLiteral("timed out")); // still walking
+            QVERIFY(!walk.run().isFinished()); // still walking
         }
         const auto before = session.history().size();
         QTRY_VERIFY_WITH_TIMEOUT(session.history().size() > before + 20, 5000);
+    }
+
+    void aRecordingThatCannotStartIsSaidInTheWindow() {
+        app::ConsoleOptions options = simulated(true);
+        options.recordPath = QStringLiteral("/nonexistent-folder/x.db");
+        app::ConsoleSession session(robot::paperRobot(), options);
+        QVERIFY(session.recordingPath().isEmpty());
+        QVERIFY(session.recordingError().contains(QStringLiteral("/nonexistent-folder/x.db")));
+        app::MainWindow window(session);
+        window.show();
+        QVERIFY(window.statusBar()->currentMessage().startsWith(QStringLiteral("NOT RECORDING")));
+        auto* log = window.findChild<QPlainTextEdit*>(QStringLiteral("eventLog"));
+        QVERIFY(log->toPlainText().contains(QStringLiteral("NOT RECORDING")));
     }
 
     void controlsDriveTheLoopOnTheSimulator() {

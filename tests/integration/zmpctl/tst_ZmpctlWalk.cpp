@@ -1,0 +1,129 @@
+// zmpctl walk as a script runs it, on the real simulator (issue 12): a fall or a loss while
+// standing up ends the walk with its own outcome and exit code; the robot's own hold after a
+// console stall (the zmpctl process stopped with SIGSTOP, the robot a separate zmp-robot-sim
+// process) ends it as robot_held; SIGTERM holds the robot, closes the recording and exits as
+// interrupted. Oracles: docs/cli.md's table of outcomes, the recording read back, the robot's
+// own account of what it did (its standard error).
+#include "session/SessionReader.h"
+#include "zmp_wire.h"
+
+#include "tst_ProgramRun.h"
+#include "tst_RobotSimProcess.h"
+
+#include <QElapsedTimer>
+#include <QFileInfo>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <csignal>
+
+namespace {
+
+using Run = zmp::test::ProgramRun;
+
+Run zmpctl(const QStringList& arguments, int timeout_ms = 60000) {
+    zmp::test::ProgramOptions options;
+    options.timeout_ms = timeout_ms;
+    return zmp::test::runProgram(QStringLiteral(ZMPCTL_PATH), arguments, options);
+}
+
+QJsonObject summaryOf(const QByteArray& out) {
+    return QJsonDocument::fromJson(out).object();
+}
+
+/// Waits until the recording's write-ahead log holds this many bytes: the loop is recording,
+/// i.e. it stands or walks (polled, whatever the machine's speed).
+bool recordingGrew(const QString& db, qint64 bytes, QProcess& process) {
+    QElapsedTimer timer;
+    timer.start();
+    while (timer.elapsed() < 30000 && process.state() == QProcess::Running) {
+        if (QFileInfo(db + QStringLiteral("-wal")).size() >= bytes)
+            return true;
+        process.waitForFinished(50);
+    }
+    return false;
+}
+
+} // namespace
+
+class TestZmpctlWalk : public QObject {
+    Q_OBJECT
+private slots:
+    void aFallOrALossWhileStandingUpEndsTheWalk_data() {
+        QTest::addColumn<QStringList>("disturbance");
+        QTest::addColumn<QString>("ended");
+        QTest::addColumn<int>("code");
+        QTest::newRow("push 5@1") << QStringList{"--push", "5@1"} << "fell" << 3;
+        QTest::newRow("slope 44") << QStringList{"--slope", "44"} << "fell" << 3;
+        QTest::newRow("drop-link 1000@1")
+            << QStringList{"--drop-link", "1000@1"} << "link_lost" << 4;
+    }
+    void aFallOrALossWhileStandingUpEndsTheWalk() {
+        QFETCH(QStringList, disturbance);
+        QFETCH(QString, ended);
+        QFETCH(int, code);
+        const Run r = zmpctl(QStringList{"walk", "--simulate", "--steps", "4", "--timeout", "30",
+                                         "--json"} +
+                             disturbance);
+        const QJsonObject summary = summaryOf(r.out);
+        QCOMPARE(summary["ended"].toString(), ended);
+        QCOMPARE(r.exitCode, code);
+        QCOMPARE(summary["steps_done"].toInt(), 0);
+        QVERIFY(!summary["reason"].toString().isEmpty());
+    }
+
+    void sigtermHoldsTheRobotClosesTheRecordingAndSaysInterrupted() {
+        QTemporaryDir dir;
+        const QString db = dir.filePath("walk.db");
+        QProcess p;
+        p.start(QStringLiteral(ZMPCTL_PATH),
+                {"walk", "--simulate", "--steps", "10000", "--record", db, "--json"});
+        QVERIFY(p.waitForStarted());
+        QVERIFY(recordingGrew(db, 256 * 1024, p));
+        ::kill(static_cast<pid_t>(p.processId()), SIGTERM);
+        QVERIFY(p.waitForFinished(30000));
+        QCOMPARE(p.exitStatus(), QProcess::NormalExit);
+        QCOMPARE(p.exitCode(), 130);
+        const QJsonObject summary = summaryOf(p.readAllStandardOutput());
+        QCOMPARE(summary["ended"].toString(), QStringLiteral("interrupted"));
+        QVERIFY(summary["reason"].toString().contains(QStringLiteral("SIGTERM")));
+        QCOMPARE(summary["recorded"].toBool(), true);
+
+        // The recording is whole (it opens: closed properly), says why it ended, and its last
+        // sample shows the robot holding: the HOLD reached it before the console let go.
+        zmp::session::SessionReader reader(db.toStdString());
+        const auto samples = reader.samples();
+        QVERIFY(!samples.empty());
+        QVERIFY(samples.back().robotStatus & ZMP_STATUS_HOLD_ACTIVE);
+        bool said = false;
+        for (const auto& e : reader.events())
+            said = said || QString::fromStdString(e.text).contains("interrupted: SIGTERM");
+        QVERIFY(said);
+    }
+
+    void theRobotsOwnHoldAfterAConsoleStallEndsTheWalk() {
+        zmp::test::RobotSimProcess robot(QStringLiteral(ZMP_ROBOT_SIM_PATH), {});
+        const QString pty = robot.line(QStringLiteral("pty"));
+        QVERIFY2(!pty.isEmpty(), robot.err.constData());
+        QProcess walk;
+        walk.start(QStringLiteral(ZMPCTL_PATH),
+                   {"walk", "--port", pty, "--steps", "4", "--timeout", "60", "--json"});
+        QVERIFY(walk.waitForStarted());
+        QVERIFY2(robot.waitForError(QStringLiteral("console hello")), robot.err.constData());
+        // The console stalls (stopped) until the robot's watchdog has engaged its hold.
+        ::kill(static_cast<pid_t>(walk.processId()), SIGSTOP);
+        const bool held = robot.waitForError(QStringLiteral("command timeout"));
+        ::kill(static_cast<pid_t>(walk.processId()), SIGCONT);
+        QVERIFY2(held, robot.err.constData());
+        QVERIFY(walk.waitForFinished(60000));
+        const QByteArray out = walk.readAllStandardOutput();
+        const QJsonObject summary = summaryOf(out);
+        QVERIFY2(summary["ended"].toString() == QStringLiteral("robot_held"), out.constData());
+        QCOMPARE(walk.exitCode(), 6);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestZmpctlWalk)
+#include "tst_ZmpctlWalk.moc"
