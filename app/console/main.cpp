@@ -97,7 +97,8 @@ int main(int argc, char** argv) {
                              return;
                          }
                          session.letGo(zmp::loop::WalkOutcome::Interrupted, why);
-                         QApplication::exit(zmp::loop::exitCode(zmp::loop::WalkOutcome::Interrupted));
+                         QApplication::exit(
+                             zmp::loop::exitCode(zmp::loop::WalkOutcome::Interrupted));
                      });
     const int status = QApplication::exec();
     if (!options->exitAfterWalk) {

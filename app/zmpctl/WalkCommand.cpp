@@ -29,7 +29,6 @@
 
 namespace zmp::cli {
 
-
 int runWalk(const QStringList& arguments) {
     auto model = loop::makeBalanceParameterModel();
     CliParser parser(

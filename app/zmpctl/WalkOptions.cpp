@@ -104,5 +104,4 @@ app::ConnectionTarget targetFrom(const CliParser& parser) {
     return t;
 }
 
-
 } // namespace zmp::cli

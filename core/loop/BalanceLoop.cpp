@@ -200,13 +200,13 @@ void BalanceLoop::onEstablished(const link::Hello& robot) {
         try {
             pipeline_.setPeriod(period_s);
             pipeline_.configure(active_);
-            emitEvent(session::SessionEvent::Kind::Link,
-                      "control period " + std::to_string(robot.periodUs) +
-                          " us, from the robot's HELLO");
+            emitEvent(session::SessionEvent::Kind::Link, "control period " +
+                                                             std::to_string(robot.periodUs) +
+                                                             " us, from the robot's HELLO");
         } catch (const std::exception& e) {
-            emitEvent(session::SessionEvent::Kind::Link,
-                      "the robot's period of " + std::to_string(robot.periodUs) +
-                          " us is refused: " + e.what());
+            emitEvent(session::SessionEvent::Kind::Link, "the robot's period of " +
+                                                             std::to_string(robot.periodUs) +
+                                                             " us is refused: " + e.what());
         }
     } else {
         emitEvent(session::SessionEvent::Kind::Link,

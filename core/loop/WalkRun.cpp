@@ -110,7 +110,10 @@ void WalkRun::letGo(WalkOutcome outcome, const QString& why) {
         // The loop had no walk any more (its walkEnded is on its way and finishes us first, or
         // the walk never began): ours ends here.
         QMetaObject::invokeMethod(
-            this, [this, outcome, why] { finish({outcome, why.toStdString()}); },
+            this,
+            [this, outcome, why] {
+                finish({outcome, why.toStdString()});
+            },
             Qt::QueuedConnection);
     }
     // Otherwise the loop's walkEnded(outcome) comes once the robot reports its hold.

@@ -1,8 +1,8 @@
 // The console's window on the real built-in simulator (lock-step), offscreen: it opens, shows
 // what it is, and its controls drive the balance loop through connect, stand and emergency stop.
 #include "ConsoleSession.h"
-#include "ScriptedWalk.h"
 #include "MainWindow.h"
+#include "ScriptedWalk.h"
 
 #include "core/Version.h"
 #include "robot/DescriptionLoader.h"

@@ -40,8 +40,8 @@ struct Rig {
                  sim::SimulatorConfig config = {})
         : exchange(std::make_shared<loop::ParameterExchange>(std::move(parameters)))
         , balance(robot::paperRobot(), exchange) {
-        auto transport = std::make_unique<MutableSimTransport>(
-            robot::paperRobot(), config, sim::SimTransport::Pacing::LockStep);
+        auto transport = std::make_unique<MutableSimTransport>(robot::paperRobot(), config,
+                                                               sim::SimTransport::Pacing::LockStep);
         transport->setDisturbances(std::move(disturbances));
         sim = transport.get();
         balance.setTransport(std::move(transport));
@@ -257,9 +257,12 @@ private slots:
         QTest::addColumn<QString>("spec");
         QTest::addColumn<loop::WalkOutcome>("outcome");
         // All within the 1.5 s ramp into the standing posture, before walking begins.
-        QTest::newRow("push 5@1") << "push" << "5@1" << loop::WalkOutcome::Fell;
-        QTest::newRow("slope 44") << "slope" << "44" << loop::WalkOutcome::Fell;
-        QTest::newRow("drop-link 1000@1") << "drop" << "1000@1" << loop::WalkOutcome::LinkLost;
+        QTest::newRow("push 5@1") << "push"
+                                  << "5@1" << loop::WalkOutcome::Fell;
+        QTest::newRow("slope 44") << "slope"
+                                  << "44" << loop::WalkOutcome::Fell;
+        QTest::newRow("drop-link 1000@1") << "drop"
+                                          << "1000@1" << loop::WalkOutcome::LinkLost;
     }
     void aFallOrALossWhileStandingUpEndsTheWalk() {
         QFETCH(QString, kind);

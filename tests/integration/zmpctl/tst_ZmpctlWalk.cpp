@@ -64,9 +64,9 @@ private slots:
         QFETCH(QStringList, disturbance);
         QFETCH(QString, ended);
         QFETCH(int, code);
-        const Run r = zmpctl(QStringList{"walk", "--simulate", "--steps", "4", "--timeout", "30",
-                                         "--json"} +
-                             disturbance);
+        const Run r =
+            zmpctl(QStringList{"walk", "--simulate", "--steps", "4", "--timeout", "30", "--json"} +
+                   disturbance);
         const QJsonObject summary = summaryOf(r.out);
         QCOMPARE(summary["ended"].toString(), ended);
         QCOMPARE(r.exitCode, code);
