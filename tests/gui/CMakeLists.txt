@@ -3,7 +3,8 @@ zmp_add_test(tst_main_window SOURCES console/tst_MainWindow.cpp LABEL gui LIBS z
 zmp_add_test(tst_live_plots SOURCES widgets/tst_LivePlots.cpp LABEL gui LIBS zmp_widgets)
 zmp_add_test(tst_parameter_panel SOURCES widgets/tst_ParameterPanel.cpp LABEL gui LIBS zmp_widgets)
 zmp_add_test(tst_console_cli SOURCES console/tst_ConsoleCli.cpp LABEL gui LIBS zmp_session zmp_link_codec TIMEOUT 180)
-target_compile_definitions(tst_console_cli PRIVATE ZMP_CONSOLE_PATH="$<TARGET_FILE:zmp-console>")
-add_dependencies(tst_console_cli zmp-console)
+target_compile_definitions(tst_console_cli PRIVATE ZMP_CONSOLE_PATH="$<TARGET_FILE:zmp-console>"
+  ZMP_ROBOT_SIM_PATH="$<TARGET_FILE:zmp-robot-sim>")
+add_dependencies(tst_console_cli zmp-console zmp-robot-sim)
 zmp_add_test(tst_gait_selector SOURCES widgets/tst_GaitSelector.cpp LABEL gui LIBS zmp_widgets)
 zmp_add_test(tst_console_gait SOURCES console/tst_ConsoleGait.cpp LABEL gui LIBS zmp_console_app TIMEOUT 120)

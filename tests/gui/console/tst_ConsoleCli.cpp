@@ -6,6 +6,7 @@
 #include "tst_GaitFileSamples.h"
 
 #include "tst_ProgramRun.h"
+#include "tst_RobotSimProcess.h"
 
 #include "zmp_wire.h"
 
@@ -104,6 +105,20 @@ private slots:
         QCOMPARE(summary["recorded"].toBool(true), false);
         QVERIFY(summary["recording_error"].toString().contains(blocked));
         QVERIFY2(r.err.contains(QStringLiteral("not recorded")), qPrintable(r.err));
+    }
+
+    void aFallWhileStandingUpEndsTheWalkAndTheConsole() {
+        // The robot a zmp-robot-sim process, pushed over 1 s into its time: before the walk
+        // began (or before the console even connected), either way the walk ends as a fall.
+        zmp::test::RobotSimProcess robot(QStringLiteral(ZMP_ROBOT_SIM_PATH), {"--push", "5@1"});
+        const QString pty = robot.line(QStringLiteral("pty"));
+        QVERIFY2(!pty.isEmpty(), robot.err.constData());
+        const Run r =
+            console({"--port", pty, "--walk", "4", "--exit-after-walk", "--no-record"}, 60000);
+        QCOMPARE(r.exitCode, 3);
+        const QJsonObject summary = QJsonDocument::fromJson(r.out).object();
+        QCOMPARE(summary["ended"].toString(), QStringLiteral("fell"));
+        QCOMPARE(summary["steps_done"].toInt(), 0);
     }
 
     void sigtermHoldsTheRobotAndSaysInterrupted_data() {
