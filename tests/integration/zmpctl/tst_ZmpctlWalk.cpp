@@ -33,13 +33,18 @@ QJsonObject summaryOf(const QByteArray& out) {
     return QJsonDocument::fromJson(out).object();
 }
 
-/// Waits until the recording's write-ahead log holds this many bytes: the loop is recording,
-/// i.e. it stands or walks (polled, whatever the machine's speed).
+/// Waits until the recording's write-ahead log has grown by this many bytes past what opening
+/// it wrote: the loop is recording samples, i.e. it stands or walks (polled, whatever the
+/// machine's speed).
 bool recordingGrew(const QString& db, qint64 bytes, QProcess& process) {
     QElapsedTimer timer;
     timer.start();
+    qint64 first = 0;
     while (timer.elapsed() < 30000 && process.state() == QProcess::Running) {
-        if (QFileInfo(db + QStringLiteral("-wal")).size() >= bytes)
+        const qint64 size = QFileInfo(db + QStringLiteral("-wal")).size();
+        if (first == 0)
+            first = size;
+        else if (size >= first + bytes)
             return true;
         process.waitForFinished(50);
     }
@@ -107,11 +112,15 @@ private slots:
         zmp::test::RobotSimProcess robot(QStringLiteral(ZMP_ROBOT_SIM_PATH), {});
         const QString pty = robot.line(QStringLiteral("pty"));
         QVERIFY2(!pty.isEmpty(), robot.err.constData());
+        QTemporaryDir dir;
+        const QString db = dir.filePath("walk.db");
         QProcess walk;
-        walk.start(QStringLiteral(ZMPCTL_PATH),
-                   {"walk", "--port", pty, "--steps", "4", "--timeout", "60", "--json"});
+        walk.start(QStringLiteral(ZMPCTL_PATH), {"walk", "--port", pty, "--steps", "4", "--timeout",
+                                                 "60", "--record", db, "--json"});
         QVERIFY(walk.waitForStarted());
         QVERIFY2(robot.waitForError(QStringLiteral("console hello")), robot.err.constData());
+        // Recording for a while: the console commands (standing, or walking) when it stalls.
+        QVERIFY(recordingGrew(db, 128 * 1024, walk));
         // The console stalls (stopped) until the robot's watchdog has engaged its hold.
         ::kill(static_cast<pid_t>(walk.processId()), SIGSTOP);
         const bool held = robot.waitForError(QStringLiteral("command timeout"));
