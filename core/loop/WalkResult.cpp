@@ -1,5 +1,7 @@
 #include "loop/WalkResult.h"
 
+#include "link/LinkStatisticsJson.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -58,13 +60,7 @@ QJsonObject WalkResult::toJson(const QJsonObject& extra) const {
         {"xn_rms", number(mean(xn_))},
         {"nm_rms", number(mean(nm_))},
         {"per_step", perStep_},
-        {"link", QJsonObject{{"frames_in", qint64(link_.received.frames)},
-                             {"frames_out", qint64(link_.framesSent)},
-                             {"crc_errors", qint64(link_.received.crcFailures)},
-                             {"seq_gaps", qint64(link_.received.seqGaps)},
-                             {"resyncs", qint64(link_.received.resyncs)},
-                             {"losses", qint64(link_.linkLosses)},
-                             {"console_stalls", qint64(link_.consoleStalls)}}},
+        {"link", link::toJson(link_)}, // one key per reason a frame was rejected
         {"latency_us", QJsonObject{{"p50", number(latencyPercentile(0.5) * 1e6)},
                                    {"p99", number(latencyPercentile(0.99) * 1e6)},
                                    {"max", number(latencyPercentile(1.0) * 1e6)},
@@ -94,11 +90,13 @@ QString WalkResult::toText() const {
                     .arg(o["nm_rms"].toDouble(std::nan("")), 0, 'f', 3)
                     .arg(o["samples"].toInteger());
     }
-    text += QStringLiteral("link         %1 frames in, %2 out, %3 CRC errors, %4 sequence gaps\n")
+    text += QStringLiteral("link         %1 frames in, %2 out, %3 CRC errors, %4 sequence gaps, "
+                           "%5 implausible frames dropped\n")
                 .arg(link_.received.frames)
                 .arg(link_.framesSent)
                 .arg(link_.received.crcFailures)
-                .arg(link_.received.seqGaps);
+                .arg(link_.received.seqGaps)
+                .arg(link_.implausible.outOfSequence + link_.implausible.outOfWindow);
     text += QStringLiteral("latency      p50 %1 us, p99 %2 us, max %3 us\n")
                 .arg(latencyPercentile(0.5) * 1e6, 0, 'f', 1)
                 .arg(latencyPercentile(0.99) * 1e6, 0, 'f', 1)
