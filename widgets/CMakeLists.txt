@@ -11,4 +11,4 @@ zmp_add_library(zmp_widgets
     LivePlots.cpp LivePlots.h
     ParameterPanel.cpp ParameterPanel.h
     SampleHistory.cpp SampleHistory.h
-  PUBLIC_LIBS Qt6::Widgets Qwt::Qwt zmp_version zmp_loop zmp_link)
+  PUBLIC_LIBS Qt6::Widgets Qwt::Qwt zmp_version zmp_loop zmp_link zmp_robot)

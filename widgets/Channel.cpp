@@ -28,20 +28,20 @@ double Channel::si(const session::LoopSample& s) const {
 
 std::vector<Channel> zmpChannels(const Normalisation& n) {
     return {
-        {Channel::Id::XZmp, QStringLiteral("X_ZMP"), QStringLiteral("mm"), 1000.0, n.xs_m},
+        {Channel::Id::XZmp, QStringLiteral("X_ZMP"), QStringLiteral("mm"), 1000.0, n.xZmpM},
         {Channel::Id::XZmpRef, QStringLiteral("X_ZMP reference"), QStringLiteral("mm"), 1000.0,
-         n.xs_m},
+         n.xZmpM},
     };
 }
 
 std::vector<Channel> angleChannels(const Normalisation& n) {
     return {
         {Channel::Id::ThetaLateral, QStringLiteral("θ lateral"), QStringLiteral("°"), kDegPerRad,
-         n.lateral_rad},
+         n.lateralRad},
         {Channel::Id::ThetaTorso, QStringLiteral("θ torso"), QStringLiteral("°"), kDegPerRad,
-         n.torso_rad},
+         n.torsoRad},
         {Channel::Id::ThetaAnkle, QStringLiteral("θ ankle"), QStringLiteral("°"), kDegPerRad,
-         n.ankle_rad},
+         n.ankleRad},
     };
 }
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "robot/RobotDescription.h"
 #include "session/LoopSample.h"
 
 #include <QString>
@@ -7,14 +8,9 @@
 
 namespace zmp::widgets {
 
-/// The scale the paper plots its signals on (section V): each unit is that many degrees or
-/// metres. The robot description supplies the values; these defaults are the paper's.
-struct Normalisation {
-    double torso_rad = 25.0 * 3.14159265358979323846 / 180.0;
-    double ankle_rad = 10.0 * 3.14159265358979323846 / 180.0;
-    double lateral_rad = 55.0 * 3.14159265358979323846 / 180.0;
-    double xs_m = 0.047; ///< X_S: the largest X_ZMP the sensors can see
-};
+/// The scale the paper plots its signals on (section V) has one home: the robot description's
+/// normalisation (robot::Normalisation), e.g. robot::paperRobot().normalisation.
+using robot::Normalisation;
 
 /// One plottable quantity of a loop sample, in SI, with what divides it for the normalised
 /// view and what multiplies it for the physical view (degrees, millimetres at this edge).

@@ -23,15 +23,6 @@
 
 namespace zmp::app {
 
-namespace {
-
-widgets::Normalisation normalisationOf(const robot::RobotDescription& r) {
-    return {r.normalisation.torsoRad, r.normalisation.ankleRad, r.normalisation.lateralRad,
-            r.normalisation.xZmpM};
-}
-
-} // namespace
-
 MainWindow::MainWindow(ConsoleSession& session, QWidget* parent)
     : QMainWindow(parent)
     , session_(session) {
@@ -40,7 +31,7 @@ MainWindow::MainWindow(ConsoleSession& session, QWidget* parent)
                        .arg(QString::fromUtf8(kApplicationName), QString::fromUtf8(kVersion),
                             session.target().describe()));
     resize(1400, 900);
-    plots_ = new widgets::LivePlots(session.history(), normalisationOf(session.robot()), this);
+    plots_ = new widgets::LivePlots(session.history(), session.robot().normalisation, this);
     setCentralWidget(plots_);
     createMenus();
     createDocks();

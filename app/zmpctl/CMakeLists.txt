@@ -19,7 +19,8 @@ target_sources(zmpctl PRIVATE NumericCsv.cpp NumericCsv.h FilterCommand.cpp CopC
 target_link_libraries(zmpctl PRIVATE zmp_signal zmp_robot)
 
 # session (recording)
-target_sources(zmpctl PRIVATE SessionCommand.cpp SessionSubcommands.h SessionListCommand.cpp
+target_sources(zmpctl PRIVATE SessionCommand.cpp SessionSubcommands.h SessionSubcommands.cpp
+  SessionInfoCommand.cpp SessionExportCommand.cpp SessionMetricsCommand.cpp SessionListCommand.cpp
   SessionNoteCommand.cpp)
 target_link_libraries(zmpctl PRIVATE zmp_session)
 

@@ -12,10 +12,6 @@ namespace zmp::cli {
 
 namespace {
 
-std::string localPath(const QString& path) {
-    return QFile::encodeName(path).toStdString();
-}
-
 // FILE and the other positionals `names`; false when --help.
 bool parseAnnotation(CliParser& parser, const QStringList& arguments, const QStringList& names) {
     parser.addPositional(QStringLiteral("FILE"), QStringLiteral("The session file (.db)."));
@@ -34,24 +30,6 @@ bool parseAnnotation(CliParser& parser, const QStringList& arguments, const QStr
 }
 
 } // namespace
-
-void throwAsExitCode(const session::SessionError& e) {
-    if (e.kind() == session::SessionError::Kind::Io) {
-        throw IoFailure(e.what());
-    }
-    throw UsageError(e.what());
-}
-
-std::string printable(const std::string& text) {
-    std::string out = text;
-    for (char& c : out) {
-        const auto u = static_cast<unsigned char>(c);
-        if (u < 0x20 || u == 0x7f) {
-            c = '?';
-        }
-    }
-    return out;
-}
 
 int runSessionNote(const QStringList& arguments) {
     CliParser parser(QStringLiteral("session note"),

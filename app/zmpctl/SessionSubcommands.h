@@ -2,7 +2,15 @@
 // zmpctl session's subcommands that live in files of their own (registered in
 // SessionCommand.cpp), and what they share.
 
+#include "CliOptions.h"
+
 #include "session/SessionError.h"
+#include "session/SessionReader.h"
+
+#include <QCommandLineOption>
+#include <QJsonObject>
+#include <QJsonValue>
+#include <QList>
 
 #include <QString>
 #include <QStringList>
@@ -11,6 +19,9 @@
 
 namespace zmp::cli {
 
+int runSessionInfo(const QStringList& arguments);
+int runSessionExport(const QStringList& arguments);
+int runSessionMetrics(const QStringList& arguments);
 int runSessionList(const QStringList& arguments);
 int runSessionNote(const QStringList& arguments);
 int runSessionMark(const QStringList& arguments);
@@ -19,8 +30,29 @@ int runSessionMark(const QStringList& arguments);
 /// the file or the request is bad input, 2 (UsageError).
 [[noreturn]] void throwAsExitCode(const session::SessionError& e);
 
+extern const QString kJsonOption; ///< --json
+extern const QString kFromOption; ///< --from S
+extern const QString kToOption;   ///< --to S
+
+/// A path as the file system names it (the user's encoding).
+std::string localPath(const QString& path);
+/// Opens the session FILE (the first positional argument), its warnings on standard error.
+session::SessionReader openSession(const CliParser& parser);
+/// The parser of `zmpctl session <sub>`: FILE plus the given options; false when --help.
+bool parseSub(CliParser& parser, const QStringList& arguments,
+              const QList<QCommandLineOption>& options);
+/// --from and --to, and the range of samples they select.
+QList<QCommandLineOption> rangeOptions();
+session::SampleRange rangeOf(const CliParser& parser);
+/// Shortest round-trip text of a number (locale-free).
+QString number(double v);
+/// A number in JSON, null where it is not finite.
+QJsonValue jsonNumber(double v);
+/// One compact JSON object on a line of standard output.
+void printJson(const QJsonObject& object);
+
 /// `text` safe to print on a terminal: control characters (ESC sequences in a file's name or a
-/// note) shown as '?'.
+/// note) escaped as cli::printable does.
 std::string printable(const std::string& text);
 
 } // namespace zmp::cli

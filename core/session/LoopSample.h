@@ -1,12 +1,16 @@
 #pragma once
 
+#include "robot/Topology.h" // the counts' one home (header only: no library dependency)
+
 #include <array>
 #include <cstdint>
 
 namespace zmp::session {
 
-inline constexpr int kForceSensorCount = 8; ///< 4 under each foot: l0..l3, r0..r3
-inline constexpr int kJointCount = 7;       ///< hip, knee, ankle left; same right; lateral pendulum
+/// 4 under each foot: l0..l3, r0..r3 (robot/Topology.h; the wire's count is asserted against it).
+inline constexpr int kForceSensorCount = static_cast<int>(robot::kSensorCount);
+/// Hip, knee, ankle left; the same right; the lateral pendulum (robot/Topology.h).
+inline constexpr int kJointCount = static_cast<int>(robot::kJointCount);
 
 /// The balance loop's states (core/loop's state machine); stored as their number.
 enum class LoopState : std::uint8_t {

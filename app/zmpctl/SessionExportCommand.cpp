@@ -1,0 +1,84 @@
+// zmpctl session export: a session's samples or events as CSV (docs/cli.md), never onto the
+// recording itself.
+#include "CliOptions.h"
+#include "Command.h"
+#include "SessionSubcommands.h"
+
+#include "session/CsvExport.h"
+
+#include "control/Errors.h"
+#include "control/TextFile.h"
+
+#include <filesystem>
+#include <iostream>
+#include <optional>
+
+namespace zmp::cli {
+
+int runSessionExport(const QStringList& arguments) {
+    CliParser parser(QStringLiteral("session export"),
+                     QStringLiteral("A session's samples (or events) as CSV, angles in degrees."));
+    QList<QCommandLineOption> options = rangeOptions();
+    options.append({QStringLiteral("output"),
+                    QStringLiteral("Write the CSV to this file, not to standard output."),
+                    QStringLiteral("OUT.csv")});
+    options.append(
+        {QStringLiteral("events"), QStringLiteral("Export the events, not the samples.")});
+    if (!parseSub(parser, arguments, options)) {
+        return Ok;
+    }
+    const bool events = parser.isSet(QStringLiteral("events"));
+    if (events && (parser.isSet(kFromOption) || parser.isSet(kToOption))) {
+        throw UsageError("--from and --to select samples; --events exports every event");
+    }
+    const session::SampleRange range = rangeOf(parser);
+    // The output is never the recording (nor its -wal, -shm or -journal), however it is named:
+    // a symlink or a hard link truncated the session to a CSV header. Checked before opening.
+    std::optional<control::ReplacingFile> file;
+    if (parser.isSet(QStringLiteral("output"))) {
+        const std::filesystem::path output = localPath(parser.value(QStringLiteral("output")));
+        const std::filesystem::path recording = localPath(parser.positional().at(1));
+        try {
+            control::refuseOutputOnInput(output, {recording});
+        } catch (const control::InputError& e) {
+            throw UsageError(std::string("--output: ") + e.what());
+        }
+        // SQLite's companions, by name: they come and go, and one written over corrupts it.
+        std::error_code error;
+        const auto named = std::filesystem::weakly_canonical(output, error).string();
+        const auto base = std::filesystem::weakly_canonical(recording, error).string();
+        for (const char* suffix : {"-wal", "-shm", "-journal"}) {
+            if (named == base + suffix) {
+                throw UsageError("--output: " + output.string() + " is the recording's " +
+                                 (suffix + 1) + " file: writing it would destroy the recording");
+            }
+        }
+    }
+    session::SessionReader reader = openSession(parser);
+    std::ostream* out = &std::cout;
+    try {
+        if (parser.isSet(QStringLiteral("output"))) {
+            file.emplace(localPath(parser.value(QStringLiteral("output"))));
+            out = &file->stream();
+        }
+        if (events) {
+            session::exportEventsCsv(reader, *out);
+        } else {
+            session::exportSamplesCsv(reader, range, *out);
+        }
+        out->flush();
+        if (!*out) {
+            throw IoFailure("the CSV could not be written");
+        }
+        if (file) {
+            file->commit(); // the whole CSV or, on a failure, none of it
+        }
+    } catch (const session::SessionError& e) {
+        throwAsExitCode(e);
+    } catch (const control::FileError& e) {
+        throw IoFailure(e.what());
+    }
+    return Ok;
+}
+
+} // namespace zmp::cli
