@@ -8,6 +8,7 @@ zmp_add_library(zmp_widgets
     GaitSelector.cpp GaitSelector.h
     LinkStatusPanel.cpp LinkStatusPanel.h
     WalkControls.cpp WalkControls.h
+    WalkSummary.cpp WalkSummary.h
     LivePlots.cpp LivePlots.h
     ParameterPanel.cpp ParameterPanel.h
     SampleHistory.cpp SampleHistory.h

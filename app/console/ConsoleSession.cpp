@@ -54,7 +54,7 @@ ConsoleSession::~ConsoleSession() {
 bool ConsoleSession::finish(QString* error) {
     drainTimer_.stop();
     if (thread_) {
-        drain(); // what the loop left in the ring still reaches the history and the observer
+        drain(); // what the loop left in the ring still reaches the history and the walk
     }
     thread_
         .reset(); // the loop stops (its last events recorded) and joins before the recorder closes
@@ -141,11 +141,32 @@ void ConsoleSession::startRecording() {
 }
 
 void ConsoleSession::drain() {
-    thread_->loop()->ring().drain([this](const session::LoopSample& s) {
+    if (!thread_) {
+        return; // finished: the loop is gone
+    }
+    // The last run too: its final drain (WalkRun::finish) comes after it is marked finished;
+    // it counts only the samples taken while walking, and the next run replaces it.
+    loop::WalkRun* run = run_.get();
+    thread_->loop()->ring().drain([this, run](const session::LoopSample& s) {
         history_.append(s);
-        if (observer_)
-            observer_(s);
+        if (run)
+            run->addSample(s); // the walk's latency
     });
+}
+
+std::shared_ptr<loop::WalkRun> ConsoleSession::startWalk(const loop::WalkRunSettings& settings) {
+    if (!thread_ || walkInProgress()) {
+        emit walkRefused(thread_ ? tr("a walk is in progress already")
+                                 : tr("the session has finished"));
+        return nullptr;
+    }
+    // The ring has one consumer, the history: the run takes its samples from drain().
+    run_ = std::make_shared<loop::WalkRun>(*thread_, settings, [this] { drain(); });
+    loop::WalkRun* run = run_.get();
+    connect(run, &loop::WalkRun::finished, this, [this, run] { emit walkFinished(run->result()); });
+    emit walkStarted(settings.steps);
+    run->start();
+    return run_;
 }
 
 void ConsoleSession::letGo(loop::WalkOutcome outcome, const QString& why) {
@@ -162,7 +183,9 @@ void ConsoleSession::stand() {
     thread_->invoke([](loop::BalanceLoop& l) { l.stand(); });
 }
 void ConsoleSession::walk(int steps) {
-    thread_->invoke([steps](loop::BalanceLoop& l) { l.walk(steps); });
+    loop::WalkRunSettings settings;
+    settings.steps = steps; // the robot stands already (the button needs it), no time limit
+    startWalk(settings);
 }
 void ConsoleSession::stop() {
     thread_->invoke([](loop::BalanceLoop& l) { l.stop(); });

@@ -5,13 +5,13 @@
 #include "loop/GaitFile.h"
 #include "loop/LoopThread.h"
 #include "loop/RecorderSink.h"
+#include "loop/WalkRun.h"
 #include "session/Recorder.h"
 #include "widgets/SampleHistory.h"
 
 #include <QObject>
 #include <QTimer>
 
-#include <functional>
 #include <memory>
 #include <utility>
 
@@ -40,9 +40,15 @@ public:
     QString recordingError() const { return recordingError_; }
     /// How the loop thread is scheduled (real-time priority granted or why not).
     std::string scheduling() const { return scheduling_; }
-    /// Called on the GUI thread with every sample taken off the loop's ring, after the history.
-    void setSampleObserver(std::function<void(const session::LoopSample&)> observer) {
-        observer_ = std::move(observer);
+    /// Starts a walk (issue 12: a loop::WalkRun, the same as zmpctl walk's), one at a time: it
+    /// connects the link when it is not up, stands the robot and walks; walkStarted() now, and
+    /// walkFinished() with its result when it ends, on every path (stop, emergency stop,
+    /// disconnect, a fall, letGo()). While a walk is in progress another is refused
+    /// (walkRefused(), nullptr). The run is the session's; it stays readable until the next.
+    std::shared_ptr<loop::WalkRun> startWalk(const loop::WalkRunSettings& settings);
+    /// The walk in progress, or nullptr.
+    loop::WalkRun* walkInProgress() const {
+        return run_ && !run_->isFinished() ? run_.get() : nullptr;
     }
     /// The link's statistics and the samples the GUI ring dropped, now (asks the loop's thread).
     std::pair<link::LinkStatistics, quint64> linkStatistics() const;
@@ -56,16 +62,18 @@ public:
     /// Stops the loop, then writes what is queued and closes the recording. False when writing
     /// failed (the message in *error). Idempotent; the destructor does it otherwise.
     bool finish(QString* error = nullptr);
-    /// Takes the loop's ring up to now into the history and the observer (also at 50 Hz).
+    /// Takes the loop's ring up to now into the history and the walk's result (also at 50 Hz).
     void drain();
     /// The console lets go (e.g. SIGTERM): the loop holds the robot, a walk in progress ends
-    /// as `outcome` (BalanceLoop::abandonWalk). Waits for the loop's thread.
+    /// as `outcome` (BalanceLoop::abandonWalk; its WalkRun's finished() follows once the robot
+    /// holds). Waits for the loop's thread.
     void letGo(loop::WalkOutcome outcome, const QString& why);
 
 public slots:
     void connectLink();
     void disconnectLink();
     void stand();
+    /// The Walk button: startWalk() of `steps` steps (0: until stopped).
     void walk(int steps);
     void stop();
     void emergencyStop();
@@ -83,6 +91,12 @@ public slots:
 signals:
     /// The gait file at `path` was not read or cannot walk the step; the gait in use stays.
     void gaitFileRefused(const QString& path, const QString& why);
+    /// A walk of `steps` steps (0: until stopped) began (startWalk()).
+    void walkStarted(int steps);
+    /// The walk ended: its WalkRun's finished(), with the result complete.
+    void walkFinished(const zmp::loop::WalkResult& result);
+    /// startWalk() refused a walk, saying why (one is in progress).
+    void walkRefused(const QString& why);
 
 private:
     void startRecording();
@@ -98,7 +112,7 @@ private:
     widgets::SampleHistory history_;
     QTimer drainTimer_;
     std::string scheduling_;
-    std::function<void(const session::LoopSample&)> observer_;
+    std::shared_ptr<loop::WalkRun> run_; ///< the walk in progress or the last one
 };
 
 } // namespace zmp::app

@@ -11,6 +11,7 @@
 #include "widgets/LivePlots.h"
 #include "widgets/ParameterPanel.h"
 #include "widgets/WalkControls.h"
+#include "widgets/WalkSummary.h"
 
 #include <QAction>
 #include <QApplication>
@@ -77,12 +78,14 @@ void MainWindow::createDocks() {
     auto* side = new QWidget(this);
     auto* sideLayout = new QVBoxLayout(side);
     controls_ = new widgets::WalkControls(side);
+    walk_ = new widgets::WalkSummary(side);
     gait_ = new widgets::GaitSelector(side);
     parameters_ = new widgets::ParameterPanel(session_.initialParameters(), side);
     auto* scroll = new QScrollArea(side);
     scroll->setWidget(parameters_);
     scroll->setWidgetResizable(true);
     sideLayout->addWidget(controls_);
+    sideLayout->addWidget(walk_);
     sideLayout->addWidget(gait_);
     sideLayout->addWidget(scroll, 1);
     auto* sideDock = new QDockWidget(tr("Walk and parameters"), this);
@@ -143,13 +146,24 @@ void MainWindow::connectSession() {
                                      .arg(nm, 0, 'f', 2)
                                      .arg(samples));
             });
-    connect(loop, &loop::BalanceLoop::walkEnded, this,
-            [this](loop::WalkOutcome outcome, const QString& reason) {
-                events_->addText(QStringLiteral("walk"),
-                                 tr("walk ended: %1 (%2)")
-                                     .arg(QString::fromLatin1(loop::machineName(outcome)), reason));
-            });
+    connectWalk();
     connectGait();
+}
+
+void MainWindow::connectWalk() {
+    // The walk is the session's loop::WalkRun (the button's and --walk's alike): its start, its
+    // steps as they end, and its typed outcome with the result from WalkRun::finished.
+    connect(&session_, &ConsoleSession::walkStarted, walk_, &widgets::WalkSummary::showStarted);
+    connect(session_.loop(), &loop::BalanceLoop::stepFinished, walk_,
+            &widgets::WalkSummary::showStepEnded);
+    connect(&session_, &ConsoleSession::walkFinished, this, [this](const loop::WalkResult& r) {
+        walk_->showResult(r);
+        const QString line = walk_->text().replace(QLatin1Char('\n'), QStringLiteral(" — "));
+        events_->addText(QStringLiteral("walk"), line);
+        statusBar()->showMessage(line);
+    });
+    connect(&session_, &ConsoleSession::walkRefused, this,
+            [this](const QString& why) { showRefusal(QStringLiteral("walk"), why); });
 }
 
 void MainWindow::connectGait() {

@@ -11,6 +11,7 @@ class LinkStatusPanel;
 class LivePlots;
 class ParameterPanel;
 class WalkControls;
+class WalkSummary;
 } // namespace zmp::widgets
 
 namespace zmp::app {
@@ -32,6 +33,7 @@ private:
     void createMenus();
     void createDocks();
     void connectSession();
+    void connectWalk();
     void connectGait();
     /// A request the loop or the session refused: in the event log and the status bar.
     void showRefusal(const QString& what, const QString& why);
@@ -39,6 +41,7 @@ private:
     ConsoleSession& session_;
     widgets::LivePlots* plots_ = nullptr;
     widgets::WalkControls* controls_ = nullptr;
+    widgets::WalkSummary* walk_ = nullptr;
     widgets::GaitSelector* gait_ = nullptr;
     widgets::ParameterPanel* parameters_ = nullptr;
     widgets::LinkStatusPanel* link_ = nullptr;

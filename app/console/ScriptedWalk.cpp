@@ -4,6 +4,8 @@
 
 #include <QCoreApplication>
 
+#include <stdexcept>
+
 namespace zmp::app {
 
 namespace {
@@ -21,26 +23,14 @@ loop::WalkRunSettings settingsFor(int steps, bool exitAfterWalk, int connectTime
 ScriptedWalk::ScriptedWalk(ConsoleSession& session, int steps, bool exitAfterWalk,
                            int connectTimeout_ms, QObject* parent)
     : QObject(parent)
-    , session_(session)
-    , run_(session.loopThread(), settingsFor(steps, exitAfterWalk, connectTimeout_ms),
-           [&session] { session.drain(); })
-    , exitAfterWalk_(exitAfterWalk) {
-    session.setSampleObserver([this](const session::LoopSample& s) { run_.addSample(s); });
-    connect(&run_, &loop::WalkRun::finished, this, [this] {
-        if (exitAfterWalk_ || interrupted_) {
-            QCoreApplication::exit(run_.result().status());
-        }
-    });
-    run_.start();
-}
-
-ScriptedWalk::~ScriptedWalk() {
-    session_.setSampleObserver({});
-}
-
-void ScriptedWalk::interrupt(const QString& why) {
-    interrupted_ = true;
-    run_.interrupt(why);
+    , run_(session.startWalk(settingsFor(steps, exitAfterWalk, connectTimeout_ms))) {
+    if (!run_) {
+        throw std::logic_error("zmp-console --walk: the session has a walk in progress already");
+    }
+    if (exitAfterWalk) {
+        connect(run_.get(), &loop::WalkRun::finished, this,
+                [this] { QCoreApplication::exit(run_->result().status()); });
+    }
 }
 
 } // namespace zmp::app

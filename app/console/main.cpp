@@ -98,17 +98,21 @@ int main(int argc, char** argv) {
     }
     // SIGTERM / SIGINT: the robot holds, the recording is closed, the status says interrupted.
     zmp::app::TerminationSignals terminate;
-    QObject::connect(&terminate, &zmp::app::TerminationSignals::received, &session,
-                     [&](int, const QString& name) {
-                         const QString why = QStringLiteral("interrupted: %1").arg(name);
-                         if (scripted && !scripted->run().isFinished()) {
-                             scripted->interrupt(name); // quits when the robot holds
-                             return;
-                         }
-                         session.letGo(zmp::loop::WalkOutcome::Interrupted, why);
-                         QApplication::exit(
-                             zmp::loop::exitCode(zmp::loop::WalkOutcome::Interrupted));
-                     });
+    QObject::connect(
+        &terminate, &zmp::app::TerminationSignals::received, &session,
+        [&](int, const QString& name) {
+            const QString why = QStringLiteral("interrupted: %1").arg(name);
+            if (auto* run = session.walkInProgress()) {
+                // --walk's or the button's: quits once the robot holds, with the
+                // outcome's status (interrupted, or what ended it first).
+                QObject::connect(run, &zmp::loop::WalkRun::finished, &app,
+                                 [run] { QApplication::exit(run->result().status()); });
+                run->interrupt(name);
+                return;
+            }
+            session.letGo(zmp::loop::WalkOutcome::Interrupted, why);
+            QApplication::exit(zmp::loop::exitCode(zmp::loop::WalkOutcome::Interrupted));
+        });
     const int status = QApplication::exec();
     if (!options->exitAfterWalk) {
         return status;

@@ -6,6 +6,7 @@
 #include "MainWindow.h"
 
 #include "robot/DescriptionLoader.h"
+#include "tst_ConsoleWindow.h"
 #include "tst_GaitFileSamples.h"
 
 #include <QFile>
@@ -18,23 +19,13 @@
 #include <QtTest>
 
 using namespace zmp;
+using test::simulated;
+using test::stateText;
 
 namespace {
 
-app::ConsoleOptions simulated() {
-    app::ConsoleOptions o;
-    o.target.kind = app::ConnectionTarget::Kind::Simulator;
-    o.target.realTime = false;
-    o.connectAtStart = false;
-    o.record = false;
-    return o;
-}
-
 QString gaitShown(QWidget& w) {
     return w.findChild<QLabel*>(QStringLiteral("gaitLabel"))->text();
-}
-QString stateText(QWidget& w) {
-    return w.findChild<QLabel*>(QStringLiteral("stateLabel"))->text();
 }
 QString eventLog(QWidget& w) {
     return w.findChild<QPlainTextEdit*>(QStringLiteral("eventLog"))->toPlainText();

@@ -6,6 +6,7 @@
 
 #include "core/Version.h"
 #include "robot/DescriptionLoader.h"
+#include "tst_ConsoleWindow.h"
 #include "widgets/AboutDialog.h"
 #include "widgets/LinkStatusPanel.h"
 #include "widgets/LivePlots.h"
@@ -22,26 +23,9 @@
 
 using namespace zmp;
 
-namespace {
-
-app::ConsoleOptions simulated(bool record) {
-    app::ConsoleOptions o;
-    o.target.kind = app::ConnectionTarget::Kind::Simulator;
-    o.target.realTime = false;
-    o.connectAtStart = false;
-    o.record = record;
-    return o;
-}
-
-QPushButton* button(QWidget& w, const char* name) {
-    return w.findChild<QPushButton*>(QString::fromLatin1(name));
-}
-
-QString stateText(QWidget& w) {
-    return w.findChild<QLabel*>(QStringLiteral("stateLabel"))->text();
-}
-
-} // namespace
+using test::button;
+using test::simulated;
+using test::stateText;
 
 class TestMainWindow : public QObject {
     Q_OBJECT
