@@ -62,8 +62,9 @@ bool CliParser::parse(const QStringList& arguments, int maxPositional) {
     // A subcommand's first positional argument is its own name.
     const QStringList rest = parser_.positionalArguments().mid(skipCommandName_ ? 1 : 0);
     if (rest.size() > maxPositional) {
-        throw UsageError(
-            QStringLiteral("unexpected argument '%1'").arg(printable(rest.at(maxPositional), 80)).toStdString());
+        throw UsageError(QStringLiteral("unexpected argument '%1'")
+                             .arg(printable(rest.at(maxPositional), 80))
+                             .toStdString());
     }
     return true;
 }
@@ -80,14 +81,13 @@ void CliParser::refuseDuplicates() const {
         }
         if (seen.contains(name) && !repeatable_.contains(name)) {
             const QStringList values = parser_.values(name);
-            const QString which =
-                values.size() > 1
-                    ? QStringLiteral(" ('%1', then '%2')").arg(printable(values.at(0), 40), printable(values.at(1), 40))
-                    : QString();
-            throw UsageError(
-                QStringLiteral("%1 given more than once%2: give it once")
-                    .arg(optionLabel(name), which)
-                    .toStdString());
+            const QString which = values.size() > 1 ? QStringLiteral(" ('%1', then '%2')")
+                                                          .arg(printable(values.at(0), 40),
+                                                               printable(values.at(1), 40))
+                                                    : QString();
+            throw UsageError(QStringLiteral("%1 given more than once%2: give it once")
+                                 .arg(optionLabel(name), which)
+                                 .toStdString());
         }
         seen.append(name);
     }

@@ -197,7 +197,8 @@ int runWalk(const QStringList& arguments) {
     }
     const loop::WalkResult& report = *result;
     const bool recorded = recorder.isOpen();
-    const bool recordOk = recorder.close(loop::machineName(report.ended().outcome)); // into its summary
+    const bool recordOk =
+        recorder.close(loop::machineName(report.ended().outcome)); // into its summary
 
     const QJsonObject summary = report.toJson(QJsonObject{
         {"reference", QString::fromStdString(parameters.choice(loop::param::kReference))},

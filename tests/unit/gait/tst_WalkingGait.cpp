@@ -19,8 +19,10 @@ private slots:
         const gait::Quintic q(1.0, {0.1, -0.2, 0.3}, 3.0, {0.5, 0.4, -0.1});
         const auto a = q.at(1.0);
         const auto b = q.at(3.0 - 1e-12);
-        QVERIFY(std::abs(a.x - 0.1) < 1e-12 && std::abs(a.v + 0.2) < 1e-12 && std::abs(a.a - 0.3) < 1e-12);
-        QVERIFY(std::abs(b.x - 0.5) < 1e-9 && std::abs(b.v - 0.4) < 1e-9 && std::abs(b.a + 0.1) < 1e-8);
+        QVERIFY(std::abs(a.x - 0.1) < 1e-12 && std::abs(a.v + 0.2) < 1e-12 &&
+                std::abs(a.a - 0.3) < 1e-12);
+        QVERIFY(std::abs(b.x - 0.5) < 1e-9 && std::abs(b.v - 0.4) < 1e-9 &&
+                std::abs(b.a + 0.1) < 1e-8);
         // Its derivative is its velocity (central difference).
         const double h = 1e-5;
         const double v = (q.at(2.0 + h).x - q.at(2.0 - h).x) / (2 * h);
@@ -45,8 +47,10 @@ private slots:
             // In the support sole's frame: the other sole at its designed offset, flat.
             const Side other = robot::other(support);
             const auto& sole = pose.soles[robot::index(other)];
-            const double dx = targets.soleX[robot::index(other)] - targets.soleX[robot::index(support)];
-            QVERIFY2(std::abs(sole.positionM.x() - dx) < 1e-6, qPrintable(QString("t = %1").arg(t)));
+            const double dx =
+                targets.soleX[robot::index(other)] - targets.soleX[robot::index(support)];
+            QVERIFY2(std::abs(sole.positionM.x() - dx) < 1e-6,
+                     qPrintable(QString("t = %1").arg(t)));
             QVERIFY(std::abs(sole.positionM.y() - targets.swingHeight) < 1e-6);
             QVERIFY(std::abs(sole.pitchRad) < 1e-9);
             QVERIFY(std::abs(pose.torsoPitchRad) < 1e-9); // torso upright
@@ -102,7 +106,9 @@ private slots:
         // Mid-walk (steps 2 to 3), the CoM moves at B/T0.
         const double t0 = 2 * plan.stepTime() + plan.doubleSupportTime / 2;
         const double t1 = 3 * plan.stepTime() + plan.doubleSupportTime / 2;
-        const auto at = [&](double t) { return com[static_cast<std::size_t>(std::lround(t / 0.01))].second; };
+        const auto at = [&](double t) {
+            return com[static_cast<std::size_t>(std::lround(t / 0.01))].second;
+        };
         QVERIFY(std::abs((at(t1) - at(t0)) / (t1 - t0) - 0.07 / plan.stepTime()) < 1e-3);
     }
 
@@ -120,7 +126,7 @@ private slots:
             walk.update(t);
         }
         QVERIFY(walk.finished());
-        QCOMPARE(walk.state().step, 3LL); // step 2 went on, step 3 closed the walk
+        QCOMPARE(walk.state().step, 3LL);     // step 2 went on, step 3 closed the walk
         QCOMPARE(walk.standingX(), 3 * 0.05); // footprint 3: step 3 was the closing one
     }
 };

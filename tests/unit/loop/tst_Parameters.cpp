@@ -90,7 +90,9 @@ private slots:
         auto set = ParameterSet::defaults(model);
         const double kp0 = set.value(param::kKp);
         const double alpha0 = set.value(param::kAlpha);
-        const auto coupled = [&](double alpha) { return kp0 + 10.0 * (alpha - alpha0); };
+        const auto coupled = [&](double alpha) {
+            return kp0 + 10.0 * (alpha - alpha0);
+        };
         std::thread reader([&] {
             while (!done) {
                 const auto s = exchange.latest();
