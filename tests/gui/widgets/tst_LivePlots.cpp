@@ -47,7 +47,7 @@ private slots:
         SampleHistory history;
         history.append(sampleAt(M_PI / 2)); // x_zmp = X_S
         const Normalisation n =
-            robot::paperRobot().normalisation; // the paper: X_S 47 mm, torso 25 deg
+            zmp::robot::paperRobot().normalisation; // the paper: X_S 47 mm, torso 25 deg
         ChannelSeries zmp(history, zmpChannels(n)[0], true);
         QCOMPARE(zmp.sample(0).y(), 1.0);
         zmp.setNormalised(false);
@@ -60,7 +60,7 @@ private slots:
 
     void replotsOnlyWhenTheHistoryChanged() {
         SampleHistory history(10.0);
-        LivePlots plots(history, robot::paperRobot().normalisation);
+        LivePlots plots(history, zmp::robot::paperRobot().normalisation);
         plots.show();
         QVERIFY(QTest::qWaitForWindowExposed(&plots));
         const auto before = plots.replots();
@@ -79,7 +79,7 @@ private slots:
     void normalisedBoxSwitchesTheView() {
         SampleHistory history;
         history.append(sampleAt(M_PI / 2));
-        LivePlots plots(history, robot::paperRobot().normalisation);
+        LivePlots plots(history, zmp::robot::paperRobot().normalisation);
         plots.show();
         auto* box = plots.findChild<QCheckBox*>(QStringLiteral("normalisedBox"));
         QVERIFY(box && box->isChecked());

@@ -429,8 +429,13 @@ private slots:
         qInfo("%s", qPrintable(outage.summary()));
         QVERIFY2(outage.quiet(), qPrintable(outage.summary()));
 
+        // A killed socat leaves its symlinks; one may resolve to a pseudo-terminal of the new
+        // socat before it has replaced them (the kernel reuses pts numbers): remove them first
+        // and attach once the new far end opens.
+        QFile::remove(consolePath);
+        QFile::remove(robotPath);
         QVERIFY(startSocat());
-        QVERIFY(attach());
+        QVERIFY(test::runUntil([&] { return attach(); }, 5000));
         robot.startStreaming(std::chrono::milliseconds(10));
         QVERIFY(established.wait(5000));
         QVERIFY(test::runUntil([&] { return link.statistics().reconnections == 1; }, 5000));
