@@ -91,6 +91,10 @@ QStringList renameConstantH(QStringList arguments);
 /// "--NAME" as the user typed it (kConstantHOption is "--h").
 QString optionLabel(const QString& name);
 
+/// How much of an input an error message quotes: a malformed file's header or cell can be a
+/// 16 MiB line, and the message must stay readable (the rest is shown as "...").
+inline constexpr qsizetype kQuotedInputChars = 200;
+
 /// Text from an input (a file, a recording, an argument), fit to print on a terminal: control
 /// characters (C0, DEL, C1: ESC sequences) and undecodable bytes as \xNN or \u{NNNN}, the
 /// rest kept; cut after `limit` characters ("..."; 0: no cut).

@@ -44,7 +44,7 @@ Columns columnsOf(const QString& header, const QString& file) {
     if (c.step < 0 || c.x < 0) {
         throw UsageError(QStringLiteral("%1: the header needs the columns 'step' and 'x_zmp_m' "
                                         "(and optionally 'phase'); it has '%2'")
-                             .arg(file, printable(header.trimmed()))
+                             .arg(file, printable(header.trimmed(), kQuotedInputChars))
                              .toStdString());
     }
     return c;
@@ -81,7 +81,7 @@ std::vector<estimation::SwingSample> readSwing(const QString& path) {
             const QString& phase = row.at(c.phase);
             if (phase != QLatin1String("single") && phase != QLatin1String("double")) {
                 throw bad(QStringLiteral("phase '%1' is neither 'single' nor 'double'")
-                              .arg(printable(phase)));
+                              .arg(printable(phase, kQuotedInputChars)));
             }
             if (phase == QLatin1String("double")) {
                 continue;
@@ -90,13 +90,13 @@ std::vector<estimation::SwingSample> readSwing(const QString& path) {
         bool ok = false;
         const long long step = row.at(c.step).toLongLong(&ok);
         if (!ok) {
-            throw bad(
-                QStringLiteral("step '%1' is not a whole number").arg(printable(row.at(c.step))));
+            throw bad(QStringLiteral("step '%1' is not a whole number")
+                          .arg(printable(row.at(c.step), kQuotedInputChars)));
         }
         const double x = parseNumber(row.at(c.x), &ok);
         if (!ok) {
-            throw bad(
-                QStringLiteral("x_zmp_m '%1' is not a finite number").arg(printable(row.at(c.x))));
+            throw bad(QStringLiteral("x_zmp_m '%1' is not a finite number")
+                          .arg(printable(row.at(c.x), kQuotedInputChars)));
         }
         if (samples.size() >= control::bounds::kCsvRows) {
             throw bad(QStringLiteral("more than %1 rows").arg(control::bounds::kCsvRows));

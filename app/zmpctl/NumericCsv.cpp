@@ -67,8 +67,8 @@ NumericCsvReader::NumericCsvReader(QTextStream& in, QString source)
             throw errorHere(QStringLiteral("column %1 of the header has no name").arg(i + 1));
         }
         if (index_.contains(header_.at(i))) {
-            throw errorHere(
-                QStringLiteral("column '%1' is named twice").arg(printable(header_.at(i))));
+            throw errorHere(QStringLiteral("column '%1' is named twice")
+                                .arg(printable(header_.at(i), kQuotedInputChars)));
         }
         index_.insert(header_.at(i), i);
     }
@@ -98,7 +98,8 @@ bool NumericCsvReader::next(std::vector<double>& row) {
         row[static_cast<std::size_t>(i)] = parseNumber(cells.at(i), &ok);
         if (!ok) {
             throw errorHere(QStringLiteral("column '%1': '%2' is not a finite number")
-                                .arg(printable(header_.at(i)), printable(cells.at(i))));
+                                .arg(printable(header_.at(i), kQuotedInputChars),
+                                     printable(cells.at(i), kQuotedInputChars)));
         }
     }
     return true;

@@ -188,6 +188,23 @@ private slots:
         QVERIFY2(!u.err.contains('\x1b'), u.err.toHex().constData());
     }
 
+    void anErrorQuotesABoundedPartOfItsInput() {
+        // A header of 1 MB that is not a CSV header, and a 1 MB cell: the refusal quotes the
+        // start of each, not all of it (it printed 8 MB of "\x00" before).
+        const QString header = zmp::test::writeTestFile(dir_, QStringLiteral("zeros.csv"),
+                                                        QByteArray(1'000'000, '\0'));
+        const Run h = zmpctl({"estimate", "--input", header});
+        QCOMPARE(h.exitCode, 2);
+        QVERIFY2(h.err.size() < 2000, qPrintable(QString::number(h.err.size())));
+        const QString cell =
+            zmp::test::writeTestFile(dir_, QStringLiteral("cell.csv"),
+                                     "step,x_zmp_m\n1," + QByteArray(1'000'000, 'a') + "\n");
+        const Run c = zmpctl({"estimate", "--input", cell});
+        QCOMPARE(c.exitCode, 2);
+        QVERIFY2(c.err.size() < 2000, qPrintable(QString::number(c.err.size())));
+        QVERIFY2(c.err.contains("..."), c.err.constData());
+    }
+
     void hlawRefusesPointsTooCloseForALine() {
         const Run r = zmpctl({"hlaw", "--point", "2,0.4", "--point", "2.0000000001,0.5"});
         QCOMPARE(r.exitCode, 2);
