@@ -15,6 +15,7 @@
 #include <QTimer>
 #include <QtTest>
 
+#include <memory>
 #include <optional>
 
 using namespace zmp::link;
@@ -38,6 +39,36 @@ PlausibilityWindow streaming() {
 bool accepted(PlausibilityWindow& w, std::uint16_t seq, std::optional<std::uint32_t> timeUs) {
     return !w.check(seq, timeUs).has_value();
 }
+
+/// A console Link and the robot's side (firmware/'s rules) joined in-process, the robot's bytes
+/// written by the test too (a spoofer on the same channel).
+struct LiveLink {
+    explicit LiveLink(QObject* context) {
+        auto pair = InProcessTransport::createPair();
+        robotEnd = pair.second.get();
+        robotTransport = std::move(pair.second);
+        link = std::make_unique<Link>(std::move(pair.first));
+        robot = std::make_unique<RobotSide>(
+            [this](std::span<const std::uint8_t> b) { robotEnd->write(b); });
+        QObject::connect(robotEnd, &Transport::bytesReceived, context,
+                         [this](const QByteArray& bytes, qint64) {
+                             robot->receive({reinterpret_cast<const std::uint8_t*>(bytes.data()),
+                                             static_cast<std::size_t>(bytes.size())});
+                         });
+        robotEnd->open();
+    }
+    /// Opens the console's end; true once the robot's HELLO was accepted.
+    bool establish() {
+        QSignalSpy established(link.get(), &Link::established);
+        link->open();
+        return established.wait(5000);
+    }
+
+    std::unique_ptr<Transport> robotTransport; ///< destroyed last: the others write into it
+    InProcessTransport* robotEnd = nullptr;
+    std::unique_ptr<Link> link;
+    std::unique_ptr<RobotSide> robot;
+};
 
 } // namespace
 
@@ -142,18 +173,11 @@ private slots:
     // Rejected frames feed nothing, the watchdog included: a robot gone silent is lost even
     // while implausible frames keep coming.
     void implausibleFramesDoNotKeepASilentLinkAlive() {
-        auto pair = InProcessTransport::createPair();
-        InProcessTransport* robotEnd = pair.second.get();
-        Link link(std::move(pair.first));
-        RobotSide robot([&](std::span<const std::uint8_t> b) { robotEnd->write(b); });
-        connect(robotEnd, &Transport::bytesReceived, this, [&](const QByteArray& bytes, qint64) {
-            robot.receive({reinterpret_cast<const std::uint8_t*>(bytes.data()),
-                           static_cast<std::size_t>(bytes.size())});
-        });
-        robotEnd->open();
-        QSignalSpy established(&link, &Link::established);
-        link.open();
-        QVERIFY(established.wait(5000));
+        LiveLink live(this);
+        QVERIFY(live.establish());
+        Link& link = *live.link;
+        RobotSide& robot = *live.robot;
+        InProcessTransport* robotEnd = live.robotEnd;
         std::optional<std::uint16_t> last;
         for (int i = 0; i < 3; ++i) {
             last = robot.sendOne();
@@ -180,18 +204,11 @@ private slots:
     // time far ahead, reached the loop as the robot's and could end a walk as "fell" or jump the
     // gait clock.
     void spoofedFramesAreCountedAndNeverDelivered() {
-        auto pair = InProcessTransport::createPair();
-        InProcessTransport* robotEnd = pair.second.get();
-        Link link(std::move(pair.first));
-        RobotSide robot([&](std::span<const std::uint8_t> b) { robotEnd->write(b); });
-        connect(robotEnd, &Transport::bytesReceived, this, [&](const QByteArray& bytes, qint64) {
-            robot.receive({reinterpret_cast<const std::uint8_t*>(bytes.data()),
-                           static_cast<std::size_t>(bytes.size())});
-        });
-        robotEnd->open();
-        QSignalSpy established(&link, &Link::established);
-        link.open();
-        QVERIFY(established.wait(5000));
+        LiveLink live(this);
+        QVERIFY(live.establish());
+        Link& link = *live.link;
+        RobotSide& robot = *live.robot;
+        InProcessTransport* robotEnd = live.robotEnd;
 
         std::vector<ReceivedSensorFrame> delivered;
         connect(&link, &Link::sensorFrameReceived, this,
