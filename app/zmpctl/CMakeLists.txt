@@ -15,7 +15,7 @@ target_sources(zmpctl PRIVATE ReferenceCommand.cpp EstimateCommand.cpp HlawComma
 target_link_libraries(zmpctl PRIVATE zmp_gait zmp_estimation)
 
 # filter, cop (issue 4)
-target_sources(zmpctl PRIVATE NumericCsv.cpp NumericCsv.h FilterCommand.cpp CopCommand.cpp)
+target_sources(zmpctl PRIVATE NumericCsv.cpp NumericCsv.h LineInput.cpp LineInput.h FilterCommand.cpp CopCommand.cpp)
 target_link_libraries(zmpctl PRIVATE zmp_signal zmp_robot)
 
 # session (recording)

@@ -7,8 +7,6 @@
 #include "robot/CenterOfPressure.h"
 #include "robot/DescriptionLoader.h"
 
-#include <QTextStream>
-
 #include <array>
 #include <cstdio>
 #include <vector>
@@ -64,8 +62,8 @@ int runCop(const QStringList& arguments) {
     const robot::CenterOfPressure cop(description);
     const Eigen::Vector2d rightFromLeft = cop.sideBySide() + Eigen::Vector2d(step, 0.0);
 
-    QTextStream in(stdin);
-    NumericCsvReader reader(in, QStringLiteral("stdin"));
+    LineInput in;
+    NumericCsvReader reader(in);
     std::array<std::size_t, robot::kSensorCount> sensorColumn{};
     std::vector<bool> isSensor(static_cast<std::size_t>(reader.header().size()), false);
     for (std::size_t s = 0; s < robot::kSensorCount; ++s) {

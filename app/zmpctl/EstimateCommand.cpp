@@ -11,7 +11,6 @@
 #include <QFile>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QTextStream>
 
 #include <cstdio>
 #include <vector>
@@ -57,14 +56,14 @@ std::vector<estimation::SwingSample> readSwing(const QString& path) {
         throw IoFailure(
             QStringLiteral("cannot read '%1': %2").arg(path, file.errorString()).toStdString());
     }
-    QTextStream in(&file);
+    LineInput in(file, path);
     QString line;
-    if (!readLine(in, &line, path, 1)) {
+    if (!in.next(&line, 1)) {
         throw UsageError(QStringLiteral("%1: the file is empty").arg(path).toStdString());
     }
     const Columns c = columnsOf(line, path);
     std::vector<estimation::SwingSample> samples;
-    for (int number = 2; readLine(in, &line, path, number); ++number) {
+    for (int number = 2; in.next(&line, number); ++number) {
         if (line.trimmed().isEmpty()) {
             continue;
         }

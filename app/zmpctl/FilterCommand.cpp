@@ -7,8 +7,6 @@
 #include "signal/ButterworthDesign.h"
 #include "signal/ButterworthLowPass.h"
 
-#include <QTextStream>
-
 #include <cstdio>
 #include <optional>
 #include <vector>
@@ -50,8 +48,8 @@ int runFilter(const QStringList& arguments) {
                 .toStdString());
     }
 
-    QTextStream in(stdin);
-    NumericCsvReader reader(in, QStringLiteral("stdin"));
+    LineInput in;
+    NumericCsvReader reader(in);
     // Time is not a signal: filtering it would delay the clock (our choice; see docs/cli.md).
     const qsizetype time = reader.column(QStringLiteral("t_s"));
     const std::size_t width = static_cast<std::size_t>(reader.header().size());

@@ -23,36 +23,18 @@ QStringList cellsOf(const QString& line) {
 
 } // namespace
 
-bool readLine(QTextStream& in, QString* line, const QString& source, int number) {
-    // Within the bound, so that /dev/zero (one endless line) is refused, not read until the
-    // memory runs out.
-    constexpr auto kMax = static_cast<qint64>(control::bounds::kLineBytes);
-    if (!in.readLineInto(line, kMax + 1)) {
-        return false;
-    }
-    if (line->size() > kMax) {
-        throw UsageError(QStringLiteral("%1:%2: the line is longer than %3 MiB: not a CSV table "
-                                        "(a device or a binary file?)")
-                             .arg(source)
-                             .arg(number)
-                             .arg(kMax >> 20)
-                             .toStdString());
-    }
-    return true;
-}
-
-NumericCsvReader::NumericCsvReader(QTextStream& in, QString source)
-    : in_(in)
-    , source_(std::move(source)) {
-    while (readLine(in_, &line_, source_, lineNumber_)) {
+NumericCsvReader::NumericCsvReader(LineInput& in)
+    : in_(in) {
+    while (in_.next(&line_, lineNumber_)) {
         if (!line_.trimmed().isEmpty()) {
             break;
         }
         ++lineNumber_;
     }
     if (line_.trimmed().isEmpty()) {
-        throw UsageError(
-            QStringLiteral("%1: no header line (the input is empty)").arg(source_).toStdString());
+        throw UsageError(QStringLiteral("%1: no header line (the input is empty)")
+                             .arg(in_.source())
+                             .toStdString());
     }
     header_ = cellsOf(line_);
     if (static_cast<std::size_t>(header_.size()) > control::bounds::kCsvColumns) {
@@ -76,12 +58,12 @@ NumericCsvReader::NumericCsvReader(QTextStream& in, QString source)
 
 UsageError NumericCsvReader::errorHere(const QString& what) const {
     return UsageError(
-        QStringLiteral("%1:%2: %3").arg(source_).arg(lineNumber_).arg(what).toStdString());
+        QStringLiteral("%1:%2: %3").arg(in_.source()).arg(lineNumber_).arg(what).toStdString());
 }
 
 bool NumericCsvReader::next(std::vector<double>& row) {
     do {
-        if (!readLine(in_, &line_, source_, lineNumber_ + 1)) {
+        if (!in_.next(&line_, lineNumber_ + 1)) {
             return false;
         }
         ++lineNumber_;

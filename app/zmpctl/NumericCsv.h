@@ -3,11 +3,11 @@
 // finite numbers), for the subcommands that transform such tables (filter, cop).
 
 #include "Command.h"
+#include "LineInput.h"
 
 #include <QHash>
 #include <QString>
 #include <QStringList>
-#include <QTextStream>
 
 #include <cstdio>
 #include <span>
@@ -16,15 +16,11 @@
 
 namespace zmp::cli {
 
-/// Reads a line of at most control::bounds::kLineBytes characters into *line; false at the
-/// end. Throws UsageError "SOURCE:NUMBER: the line is longer than ..." beyond the bound.
-bool readLine(QTextStream& in, QString* line, const QString& source, int number);
-
 class NumericCsvReader {
 public:
     /// Reads the header; throws UsageError when there is none or a column is unnamed or named
-    /// twice. `source` names the input in messages ("stdin").
-    NumericCsvReader(QTextStream& in, QString source);
+    /// twice. The input's source() names it in messages ("stdin").
+    explicit NumericCsvReader(LineInput& in);
 
     const QStringList& header() const { return header_; }
     /// The column's index, or -1.
@@ -38,8 +34,7 @@ public:
     [[nodiscard]] UsageError errorHere(const QString& what) const;
 
 private:
-    QTextStream& in_;
-    QString source_;
+    LineInput& in_;
     QStringList header_;
     QHash<QString, qsizetype> index_;
     QString line_;
