@@ -31,15 +31,20 @@ function(zmp_add_library name)
   zmp_warnings(${name})
 endfunction()
 
-# zmp_add_test(<name> SOURCES ... LABEL unit|integration|gui [LIBS ...] [TIMEOUT s] [ENV ...])
+# zmp_add_test(<name> SOURCES ... LABEL unit|integration|gui [LIBS ...] [TIMEOUT s (at least 300)] [ENV ...])
 # A Qt Test executable registered with ctest. GUI tests run offscreen.
 function(zmp_add_test name)
   cmake_parse_arguments(ARG "" "LABEL;TIMEOUT" "SOURCES;LIBS;ENV" ${ARGN})
   if(NOT ARG_LABEL MATCHES "^(unit|integration|gui)$")
     message(FATAL_ERROR "zmp_add_test(${name}): LABEL must be unit, integration or gui")
   endif()
-  if(NOT ARG_TIMEOUT)
-    set(ARG_TIMEOUT 60)
+  # The timeout is a failsafe against a hang, not a measure of speed: generous, and four times
+  # that under the sanitizers (ASan and UBSan run the same code several times slower).
+  if(NOT ARG_TIMEOUT OR ARG_TIMEOUT LESS 300)
+    set(ARG_TIMEOUT 300)
+  endif()
+  if(CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+    math(EXPR ARG_TIMEOUT "${ARG_TIMEOUT} * 4")
   endif()
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE Qt6::Test ${ARG_LIBS})

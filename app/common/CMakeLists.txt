@@ -4,7 +4,8 @@ zmp_add_library(zmp_cli
   SOURCES
     CliOptions.cpp CliOptions.h
     StandardStreams.cpp StandardStreams.h
-  PUBLIC_LIBS Qt6::Core)
+  PUBLIC_LIBS Qt6::Core
+  PRIVATE_LIBS zmp_control) # control::printable, the one escaping rule
 target_include_directories(zmp_cli PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 
 # What both executables wire the same way: where the robot is, the default SVR model, the

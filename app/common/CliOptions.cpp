@@ -1,10 +1,13 @@
 #include "CliOptions.h"
 
+#include "control/TextInput.h"
+
 #include <QRegularExpression>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 namespace zmp::cli {
 
@@ -126,22 +129,10 @@ QString optionLabel(const QString& name) {
 }
 
 QString printable(const QString& text, qsizetype limit) {
-    QString out;
-    const qsizetype end = limit > 0 ? std::min(limit, text.size()) : text.size();
-    for (qsizetype i = 0; i < end; ++i) {
-        const char16_t c = text.at(i).unicode();
-        if (c < 0x20 || c == 0x7f) {
-            out += QStringLiteral("\\x%1").arg(static_cast<int>(c), 2, 16, QLatin1Char('0'));
-        } else if ((c >= 0x80 && c <= 0x9f) || c == 0xfffd) { // C1 controls, undecodable bytes
-            out += QStringLiteral("\\u{%1}").arg(static_cast<int>(c), 4, 16, QLatin1Char('0'));
-        } else {
-            out += text.at(i);
-        }
-    }
-    if (end < text.size()) {
-        out += QStringLiteral("...");
-    }
-    return out;
+    const std::string shown =
+        control::printable(text.toStdString(), limit > 0 ? static_cast<std::size_t>(limit)
+                                                         : std::numeric_limits<std::size_t>::max());
+    return QString::fromStdString(shown);
 }
 
 double parseNumber(const QString& text, bool* ok) {

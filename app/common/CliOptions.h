@@ -95,9 +95,9 @@ QString optionLabel(const QString& name);
 /// 16 MiB line, and the message must stay readable (the rest is shown as "...").
 inline constexpr qsizetype kQuotedInputChars = 200;
 
-/// Text from an input (a file, a recording, an argument), fit to print on a terminal: control
-/// characters (C0, DEL, C1: ESC sequences) and undecodable bytes as \xNN or \u{NNNN}, the
-/// rest kept; cut after `limit` characters ("..."; 0: no cut).
+/// Text from an input (a file, a recording, an argument), fit to print on a terminal:
+/// control::printable's rule (C0, DEL and undecodable bytes as \xNN, C1 and U+FFFD as
+/// \u{NNNN}, the rest kept), cut after `limit` characters ("..."; 0: no cut).
 QString printable(const QString& text, qsizetype limit = 0);
 
 /// Parses a number as given on a command line or in a CSV cell; nullopt-like `ok` flag.

@@ -20,7 +20,8 @@ const QString kFromOption = QStringLiteral("from");
 const QString kToOption = QStringLiteral("to");
 
 void throwAsExitCode(const session::SessionError& e) {
-    if (e.kind() == session::SessionError::Kind::Io) {
+    if (e.kind() == session::SessionError::Kind::Io ||
+        e.kind() == session::SessionError::Kind::Busy) {
         throw IoFailure(e.what());
     }
     throw UsageError(e.what());

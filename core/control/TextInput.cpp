@@ -96,20 +96,74 @@ std::optional<long long> parseInteger(std::string_view token) {
     return value;
 }
 
+namespace {
+
+/// The length of the valid UTF-8 sequence at the start of `text` and its code point, or 0 when
+/// it does not start with one (a stray continuation byte, an overlong form, a surrogate).
+std::size_t utf8Sequence(std::string_view text, char32_t* code) {
+    const auto byte = [&](std::size_t i) {
+        return static_cast<unsigned char>(text[i]);
+    };
+    const unsigned char lead = byte(0);
+    std::size_t length = 0;
+    char32_t value = 0;
+    char32_t least = 0;
+    if (lead >= 0xc2 && lead <= 0xdf) {
+        length = 2, value = lead & 0x1fu, least = 0x80;
+    } else if (lead >= 0xe0 && lead <= 0xef) {
+        length = 3, value = lead & 0x0fu, least = 0x800;
+    } else if (lead >= 0xf0 && lead <= 0xf4) {
+        length = 4, value = lead & 0x07u, least = 0x10000;
+    } else {
+        return 0;
+    }
+    if (text.size() < length) {
+        return 0;
+    }
+    for (std::size_t i = 1; i < length; ++i) {
+        if ((byte(i) & 0xc0u) != 0x80u) {
+            return 0;
+        }
+        value = (value << 6) | (byte(i) & 0x3fu);
+    }
+    if (value < least || value > 0x10ffff || (value >= 0xd800 && value <= 0xdfff)) {
+        return 0;
+    }
+    *code = value;
+    return length;
+}
+
+} // namespace
+
 std::string printable(std::string_view text, std::size_t limit) {
     static constexpr char kHex[] = "0123456789abcdef";
     std::string out;
-    for (const char c : text.substr(0, limit)) {
-        const auto byte = static_cast<unsigned char>(c);
+    std::size_t shown = 0;
+    std::size_t i = 0;
+    for (; i < text.size() && shown < limit; ++shown) {
+        const auto byte = static_cast<unsigned char>(text[i]);
+        char32_t code = 0;
         if (byte >= 0x20 && byte < 0x7f) {
-            out += c;
-        } else {
+            out += text[i++];
+        } else if (const std::size_t n = utf8Sequence(text.substr(i), &code); n > 0) {
+            if (code <= 0x9f || code == 0xfffd) { // C1 controls; the replacement of a bad byte
+                out += "\\u{";
+                for (int shift = 12; shift >= 0; shift -= 4) {
+                    out += kHex[(code >> shift) & 0xfu];
+                }
+                out += '}';
+            } else {
+                out.append(text.substr(i, n));
+            }
+            i += n;
+        } else { // C0 controls, DEL, bytes that are not UTF-8
             out += "\\x";
             out += kHex[byte >> 4];
             out += kHex[byte & 0xf];
+            ++i;
         }
     }
-    if (text.size() > limit) {
+    if (i < text.size()) {
         out += "...";
     }
     return out;

@@ -43,8 +43,10 @@ std::optional<double> parseFinite(std::string_view token);
 /// The whole token as an integer; nullopt otherwise (or when it overflows long long).
 std::optional<long long> parseInteger(std::string_view token);
 
-/// Text from a file, fit to quote in a message: bytes outside printable ASCII as \xNN, and cut
-/// to `limit` characters (a hostile file must not write control codes to a terminal).
+/// Text from a file or a command line, fit to quote in a message (a hostile input must not write
+/// control codes to a terminal): printable UTF-8 as it is, C0 controls, DEL and bytes that are
+/// not UTF-8 as \xNN, C1 controls and U+FFFD as \u{NNNN}; cut to `limit` characters, then
+/// "...". The one escaping rule of every program (cli::printable is this for a QString).
 std::string printable(std::string_view text, std::size_t limit = 40);
 
 /// A number with 17 significant digits, as printf's "%.17g" and libsvm's files write it.

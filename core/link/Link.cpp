@@ -74,6 +74,10 @@ std::chrono::microseconds Link::watchdogTimeout() const {
 LinkStatistics Link::statistics() const {
     LinkStatistics s = tracker_.snapshot(decoder_.stats(), monotonicNs());
     s.implausible = window_.stats();
+    // Gaps and rewinds of the robot's own sequence: over the frames the window accepted, so
+    // that a spoofed frame far ahead does not read as hundreds of frames lost (issue 12).
+    s.received.seqGaps = s.implausible.missing;
+    s.received.seqRewinds = s.implausible.rewinds;
     return s;
 }
 

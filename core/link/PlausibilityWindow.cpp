@@ -66,6 +66,7 @@ std::optional<Rejection> PlausibilityWindow::check(std::uint16_t seq,
     }
     const auto verdict = follows(accepted_, seq, robotTimeUs);
     if (!verdict) {
+        stats_.missing += static_cast<std::uint16_t>(seq - accepted_.seq) - 1u;
         advance(accepted_, seq, robotTimeUs);
         candidate_.reset(); // the robot is still there: no run of others may take over
         candidateRun_ = 0;
@@ -83,6 +84,15 @@ std::optional<Rejection> PlausibilityWindow::check(std::uint16_t seq,
         candidateRun_ = 1;
     }
     if (candidateRun_ >= kReanchorRun) {
+        // The run's first frame is kReanchorRun - 1 numbers before its last, give or take the
+        // frames lost inside it: what lies between the last accepted frame and the run, forward,
+        // was lost; a run behind it is a robot that started counting again.
+        const auto ahead = static_cast<std::uint16_t>(candidate_->seq - accepted_.seq);
+        if (ahead < 0x8000u) {
+            stats_.missing += ahead > kReanchorRun ? ahead - kReanchorRun : 0u;
+        } else {
+            ++stats_.rewinds;
+        }
         accepted_ = *candidate_;
         candidate_.reset();
         candidateRun_ = 0;

@@ -26,10 +26,16 @@ enum class Rejection : std::uint8_t {
 std::string_view key(Rejection reason);
 
 /// Rejections counted by reason; `reanchors` counts runs of consistent frames adopted.
+/// `missing` and `rewinds` are the robot's sequence as the accepted frames show it (the
+/// decoder's own seq_gaps and seq_rewinds count every CRC-valid frame, a spoofer's too).
 struct PlausibilityStats {
     std::uint32_t outOfSequence = 0;
     std::uint32_t outOfWindow = 0;
     std::uint32_t reanchors = 0;
+    /// Sequence numbers skipped between accepted frames: frames of the robot's lost on the way.
+    std::uint32_t missing = 0;
+    /// Re-anchors onto a run behind the last accepted frame (a robot that restarted).
+    std::uint32_t rewinds = 0;
 };
 
 class PlausibilityWindow {

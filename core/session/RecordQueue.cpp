@@ -43,6 +43,18 @@ void RecordQueue::takeInto(Batch& batch) {
     std::swap(batch.parameterSets, queued_.parameterSets);
 }
 
+void RecordQueue::putBack(Batch& batch) {
+    const std::lock_guard lock(mutex_);
+    const auto prepend = [](auto& front, auto& queued) {
+        front.insert(front.end(), queued.begin(), queued.end());
+        std::swap(front, queued);
+        front.clear();
+    };
+    prepend(batch.samples, queued_.samples);
+    prepend(batch.events, queued_.events);
+    prepend(batch.parameterSets, queued_.parameterSets);
+}
+
 void RecordQueue::close() {
     const std::lock_guard lock(mutex_);
     closed_ = true;

@@ -36,6 +36,9 @@ public:
     /// Swaps the queued rows into `batch`, whose (emptied) vectors are given back to the queue
     /// so that their capacity is reused.
     void takeInto(Batch& batch);
+    /// Puts a batch the consumer could not write back in front of what was queued since, so
+    /// that the rows keep their order; `batch` is left empty.
+    void putBack(Batch& batch);
 
     /// Refuses every later push; what was queued stays to be taken.
     void close();

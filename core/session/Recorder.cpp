@@ -81,6 +81,7 @@ RecorderStats Recorder::stats() const {
     s.fileBytes = counters_.fileBytes.load(std::memory_order_relaxed);
     s.unwritten = counters_.unwritten.load(std::memory_order_relaxed);
     s.refused = counters_.refused.load(std::memory_order_relaxed);
+    s.busyWaits = counters_.busyWaits.load(std::memory_order_relaxed);
     s.failed = counters_.failed.load(std::memory_order_relaxed);
     s.queueHighWater = queue_.highWater();
     s.pending = queue_.pending();

@@ -25,6 +25,9 @@ struct RecorderStats {
     /// record() calls refused because no session was open (before open, after close or after a
     /// failure); the caller was told (record() returned false).
     std::uint64_t refused = 0;
+    /// Commits that found the file locked by another program past the busy timeout; their rows
+    /// stayed queued for the next commit.
+    std::uint64_t busyWaits = 0;
     bool failed = false;
 
     std::uint64_t rowsWritten() const { return samplesWritten + eventsWritten; }
@@ -40,6 +43,7 @@ struct RecorderCounters {
     std::atomic<std::uint64_t> fileBytes{0};
     std::atomic<std::uint64_t> unwritten{0};
     std::atomic<std::uint64_t> refused{0};
+    std::atomic<std::uint64_t> busyWaits{0};
     std::atomic<bool> failed{false};
 
     void setError(const std::string& message);

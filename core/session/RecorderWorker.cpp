@@ -48,7 +48,15 @@ void RecorderWorker::drain() {
         counters_.fileBytes.store(writer_->fileBytes(), std::memory_order_relaxed);
         checkpointWhenDue();
     } catch (const SessionError& e) {
-        fail(e.what());
+        if (e.kind() != SessionError::Kind::Busy) {
+            fail(e.what());
+            return;
+        }
+        // Another program holds the file's lock (a reader with a write transaction, a backup):
+        // nothing was written, so the rows go back to wait for the next commit, never dropped.
+        // The loop's thread is not held up: it only queues.
+        counters_.busyWaits.fetch_add(1, std::memory_order_relaxed);
+        queue_.putBack(batch_);
     }
 }
 
@@ -88,7 +96,20 @@ void RecorderWorker::fail(const std::string& message) {
 bool RecorderWorker::finish(const std::string& ended) {
     timer_.stop();
     queue_.close();
-    drain(); // after close() nothing more can arrive: this takes the last rows
+    // After close() nothing more can arrive: this takes the last rows. A file another program
+    // still holds locked gets a few more busy timeouts, then what could not be written is
+    // counted as unwritten and said, never dropped silently.
+    constexpr int kCloseAttempts = 6;
+    for (int attempt = 0; attempt < kCloseAttempts && writer_; ++attempt) {
+        drain();
+        if (queue_.pending() == 0) {
+            break;
+        }
+    }
+    if (writer_ && queue_.pending() > 0) {
+        fail(std::to_string(queue_.pending()) +
+             " rows not written: another program held the file locked at close");
+    }
     if (writer_) {
         try {
             writer_->close(ended);

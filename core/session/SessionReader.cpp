@@ -256,7 +256,7 @@ SqliteDatabase SessionReader::open(const std::string& path) {
         db.pragmaInteger("application_id"); // the first read opens the log and its index
         return db;
     } catch (const SessionError& e) {
-        if (e.kind() != Kind::Io) {
+        if (e.kind() != Kind::Io && e.kind() != Kind::Busy) {
             throw;
         }
     }

@@ -18,6 +18,9 @@ SessionError::Kind kindOf(int code) {
         return SessionError::Kind::NotASession;
     case SQLITE_CORRUPT:
         return SessionError::Kind::Corrupt;
+    case SQLITE_BUSY:
+    case SQLITE_LOCKED:
+        return SessionError::Kind::Busy;
     default:
         return SessionError::Kind::Io;
     }

@@ -3,6 +3,7 @@
 // dropped, and the producer is not held up; a crash (SIGKILL of a real process) loses nothing
 // that was committed, the file alone keeps what was checkpointed, and a crashed recording reads
 // in a read-only folder.
+#include "tst_Patience.h"
 #include "tst_SessionTestData.h"
 
 #include "session/Recorder.h"
@@ -212,7 +213,8 @@ private slots:
         QVERIFY2(stats.queueHighWater > 0 && stats.queueHighWater <= kBurst,
                  qPrintable(QString::number(stats.queueHighWater)));
         lock.release();
-        QTRY_COMPARE_WITH_TIMEOUT(recorder.stats().samplesWritten, std::uint64_t{kBurst}, 30000);
+        QTRY_COMPARE_WITH_TIMEOUT(recorder.stats().samplesWritten, std::uint64_t{kBurst},
+                                  zmp::test::kPatienceMs);
         QVERIFY(recorder.close());
         stats = recorder.stats();
         QCOMPARE(stats.unwritten, std::uint64_t{0});
@@ -222,6 +224,58 @@ private slots:
         QCOMPARE(SessionReader(file).summary().samples, std::uint64_t{kBurst});
         QCOMPARE(count(file, "SELECT count(DISTINCT period) FROM samples"), kBurst);
         QCOMPARE(count(file, "SELECT count(*) FROM samples WHERE period != seq - 1"), 0);
+    }
+
+    // The fault: a lock held past the busy timeout (5 s; a loaded machine's burst took longer
+    // under asan) failed the recording and dropped everything queued. The rows now wait.
+    void aLockHeldPastTheBusyTimeoutKeepsEveryRow() {
+        const std::string file = path("held.db");
+        Recorder::Options options;
+        options.flushInterval = std::chrono::milliseconds(10);
+        options.file.busyTimeout_ms = 20;
+        Recorder recorder;
+        recorder.open(file, {}, options);
+        WriteLock lock(QString::fromStdString(file));
+        QVERIFY(lock.ok());
+        constexpr int kRows = 1000;
+        LoopSample s = data::sample(3);
+        for (int i = 0; i < kRows / 2; ++i) {
+            s.period = static_cast<std::uint64_t>(i);
+            QVERIFY(recorder.record(s));
+        }
+        QTRY_VERIFY_WITH_TIMEOUT(recorder.stats().busyWaits >= 3, zmp::test::kPatienceMs);
+        for (int i = kRows / 2; i < kRows; ++i) { // queued behind the rows put back
+            s.period = static_cast<std::uint64_t>(i);
+            QVERIFY(recorder.record(s));
+        }
+        QCOMPARE(recorder.stats().failed, false);
+        QCOMPARE(recorder.stats().rowsWritten(), std::uint64_t{0});
+        lock.release();
+        QTRY_COMPARE_WITH_TIMEOUT(recorder.stats().samplesWritten, std::uint64_t{kRows},
+                                  zmp::test::kPatienceMs);
+        QVERIFY(recorder.close());
+        QCOMPARE(recorder.stats().unwritten, std::uint64_t{0});
+        QCOMPARE(count(file, "SELECT count(DISTINCT period) FROM samples"), kRows);
+        QCOMPARE(count(file, "SELECT count(*) FROM samples WHERE period != seq - 1"), 0);
+    }
+
+    // Still held when the session closes: the rows are counted as unwritten and said.
+    void aLockHeldThroughTheCloseIsReportedNotSilent() {
+        const std::string file = path("held-at-close.db");
+        Recorder::Options options;
+        options.file.busyTimeout_ms = 20;
+        Recorder recorder;
+        recorder.open(file, {}, options);
+        WriteLock lock(QString::fromStdString(file));
+        QVERIFY(lock.ok());
+        for (int i = 0; i < 10; ++i) {
+            QVERIFY(recorder.record(data::sample(i)));
+        }
+        QVERIFY(!recorder.close());
+        const RecorderStats stats = recorder.stats();
+        QVERIFY(stats.failed);
+        QCOMPARE(stats.unwritten + stats.samplesWritten, std::uint64_t{10});
+        QVERIFY(stats.unwritten > 0);
     }
 
 private:

@@ -169,6 +169,27 @@ private slots:
         QCOMPARE(printable(std::string("a\x01\xff", 3)), std::string("a\\x01\\xff"));
         QCOMPARE(printable(std::string(50, 'z'), 10), std::string(10, 'z') + "...");
     }
+
+    // The one escaping rule of every program (zmpctl's messages, the robot and gait readers):
+    // the expected texts are written by hand from the UTF-8 and Unicode tables.
+    void printableKeepsTextAndEscapesControls() {
+        // U+00E9 (C3 A9) and U+4E2D (E4 B8 AD) are printable: kept, each one character.
+        QCOMPARE(printable("caf\xc3\xa9 \xe4\xb8\xad"), std::string("caf\xc3\xa9 \xe4\xb8\xad"));
+        QCOMPARE(printable("\xc3\xa9\xc3\xa9\xc3\xa9", 2), std::string("\xc3\xa9\xc3\xa9..."));
+        // ESC [ 2 J (clears a terminal) and DEL: C0/DEL as \xNN.
+        QCOMPARE(printable("a\x1b[2J\x7f"), std::string("a\\x1b[2J\\x7f"));
+        // U+009B (C2 9B) is the one-byte CSI of C1: as \u{009b}; U+FFFD as \u{fffd}.
+        QCOMPARE(printable("\xc2\x9b"
+                           "2J"),
+                 std::string("\\u{009b}2J"));
+        QCOMPARE(printable("\xef\xbf\xbd"), std::string("\\u{fffd}"));
+        // Not UTF-8: an overlong NUL (C0 80), a surrogate (ED A0 80), a cut sequence, a stray
+        // continuation byte: each byte as \xNN.
+        QCOMPARE(printable("\xc0\x80"), std::string("\\xc0\\x80"));
+        QCOMPARE(printable("\xed\xa0\x80"), std::string("\\xed\\xa0\\x80"));
+        QCOMPARE(printable("\xe4\xb8"), std::string("\\xe4\\xb8"));
+        QCOMPARE(printable("\x80z"), std::string("\\x80z"));
+    }
 };
 
 QTEST_APPLESS_MAIN(TestControlInputs)

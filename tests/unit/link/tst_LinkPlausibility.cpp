@@ -5,6 +5,7 @@
 // last sensor frame n numbers back, 5 consistent frames re-anchor) and the robot side's own
 // frames, every field a known function of their robot time (tst_LinkRobotSide.h).
 #include "tst_LinkRobotSide.h"
+#include "tst_Patience.h"
 
 #include "link/InProcessTransport.h"
 #include "link/Link.h"
@@ -101,6 +102,7 @@ private slots:
         PlausibilityWindow w = streaming();
         // 49 lost: 50 numbers and 50 periods on.
         QVERIFY(accepted(w, 151, 1'000'000u + 50 * kPeriodUs));
+        QCOMPARE(w.stats().missing, 49u);
         // Half a period of jitter either way.
         QVERIFY(accepted(w, 152, 1'000'000u + 51 * kPeriodUs + kPeriodUs / 2 - 1));
         QVERIFY(accepted(w, 153, 1'000'000u + 52 * kPeriodUs));
@@ -146,6 +148,21 @@ private slots:
         QVERIFY(accepted(w, 5, 5 * kPeriodUs));
         QCOMPARE(w.stats().reanchors, 1u);
         QCOMPARE(w.stats().outOfSequence, 4u);
+        QCOMPARE(w.stats().rewinds, 1u); // behind the last accepted frame: counting again
+        QCOMPARE(w.stats().missing, 0u);
+    }
+
+    void anOutageLongerThanTheWindowCountsTheFramesLost() {
+        PlausibilityWindow w = streaming(); // 101 accepted
+        // 102..299 never arrive (2 s); 300.. are the robot's, adopted after five.
+        for (std::uint16_t seq = 300; seq < 305; ++seq) {
+            w.check(seq, 1'000'000u + (seq - 101u) * kPeriodUs);
+        }
+        QCOMPARE(w.stats().reanchors, 1u);
+        QCOMPARE(w.stats().missing, 198u); // 102..299
+        QCOMPARE(w.stats().rewinds, 0u);
+        QVERIFY(accepted(w, 305, 1'000'000u + 204 * kPeriodUs));
+        QCOMPARE(w.stats().missing, 198u);
     }
 
     void aSpooferCannotTakeOverWhileTheRobotStreams() {
@@ -187,16 +204,20 @@ private slots:
         // Every 5 ms a CRC-valid sensor frame 1000 sequence numbers on from the previous one:
         // never plausible, never a consistent run.
         std::uint16_t seq = *last;
-        QTimer spoofer;
-        connect(&spoofer, &QTimer::timeout, this, [&] {
+        const auto spoof = [&] {
             seq = static_cast<std::uint16_t>(seq + 1000);
             Encoder e(seq);
             robotEnd->write(e.encode(test::frameAt(robot.robotTimeUs)).bytes());
-        });
+        };
+        // The first at once, then every 5 ms until the link is lost.
+        QTimer spoofer;
+        connect(&spoofer, &QTimer::timeout, this, spoof);
+        spoof();
         spoofer.start(5);
-        QVERIFY(lost.wait(5000));
+        QTRY_VERIFY_WITH_TIMEOUT(link.statistics().implausible.outOfSequence >= 1,
+                                 zmp::test::kPatienceMs);
+        QVERIFY(lost.count() > 0 || lost.wait(zmp::test::kPatienceMs));
         spoofer.stop();
-        QVERIFY(link.statistics().implausible.outOfSequence >= 1);
         QCOMPARE(link.statistics().implausible.reanchors, 0u);
     }
 
@@ -267,6 +288,9 @@ private slots:
         QCOMPARE(json.value("out_of_sequence").toInteger(), 2);
         QCOMPARE(json.value("out_of_window").toInteger(), 2);
         QCOMPARE(json.value("crc_errors").toInteger(), 0);
+        // The robot lost nothing: the spoofer's sequence numbers are not the robot's gaps.
+        QCOMPARE(json.value("seq_gaps").toInteger(), 0);
+        QCOMPARE(json.value("seq_rewinds").toInteger(), 0);
         QCOMPARE(json.value("frames_in").toInteger(), qint64(st.received.frames));
         QVERIFY(json.value("round_trip_s").isNull() || json.value("round_trip_s").isDouble());
     }
