@@ -6,6 +6,7 @@
 #include "tst_LinkOutage.h"
 #include "tst_LinkRobotSide.h"
 #include "tst_LinkWorker.h"
+#include "tst_Patience.h"
 
 #include "link/Link.h"
 #include "link/SerialTransport.h"
@@ -204,7 +205,7 @@ private slots:
                     ++frames;
                 });
         worker.open();
-        QVERIFY(established.wait(5000));
+        QVERIFY(established.wait(zmp::test::kPatienceMs));
         rig.robot.startStreaming(std::chrono::milliseconds(2));
         QVERIFY(test::runUntil([&] { return frames >= 100; }, 10000));
         rig.robot.stopStreaming();
@@ -320,10 +321,10 @@ private slots:
 
         rig.robot.stopStreaming();
         rig.far->close();
-        QVERIFY(lost.wait(3000));
+        QVERIFY(lost.wait(zmp::test::kPatienceMs));
         // Outage: wait for retries (20, 40, 80, 160, 200 ms ...), the event loop running.
         outage.start();
-        QTRY_VERIFY_WITH_TIMEOUT(outage.attempts >= 6, 10000);
+        QTRY_VERIFY_WITH_TIMEOUT(outage.attempts >= 6, zmp::test::kPatienceMs);
         outage.stop();
         qInfo("%s", qPrintable(outage.summary()));
         QVERIFY(outage.wallS > 0.4);
@@ -333,7 +334,7 @@ private slots:
         QSignalSpy established(rig.link.get(), &Link::established);
         rig.startFarEnd(); // a new pseudo-terminal behind the same path
         rig.robot.startStreaming(std::chrono::milliseconds(10));
-        QVERIFY(established.wait(5000));
+        QVERIFY(established.wait(zmp::test::kPatienceMs));
         const auto before = rig.link->statistics().sensorFrames;
         QTRY_VERIFY(rig.link->statistics().sensorFrames >= before + 5);
         QCOMPARE(rig.link->statistics().reconnections, std::uint32_t{1});
@@ -362,9 +363,9 @@ private slots:
         outage.start();
         socat.kill();
         QVERIFY(socat.waitForFinished(5000));
-        QVERIFY(lost.wait(3000));
+        QVERIFY(lost.wait(zmp::test::kPatienceMs));
         qInfo("transport lost: %s", qPrintable(lost.at(0).at(0).toString()));
-        QTRY_VERIFY_WITH_TIMEOUT(outage.attempts >= 6, 10000);
+        QTRY_VERIFY_WITH_TIMEOUT(outage.attempts >= 6, zmp::test::kPatienceMs);
         outage.stop();
         qInfo("%s", qPrintable(outage.summary()));
         QVERIFY2(outage.quiet(), qPrintable(outage.summary()));
@@ -408,7 +409,7 @@ private slots:
         Link link(std::move(transport));
         QSignalSpy established(&link, &Link::established);
         link.open();
-        QVERIFY(established.wait(5000));
+        QVERIFY(established.wait(zmp::test::kPatienceMs));
         robot.startStreaming(std::chrono::milliseconds(10));
         QVERIFY(test::runUntil([&] { return link.statistics().sensorFrames >= 5; }, 5000));
 
@@ -420,11 +421,11 @@ private slots:
         socat.kill();
         QVERIFY(socat.waitForFinished(5000));
         far.reset();
-        QVERIFY(lost.wait(3000));
+        QVERIFY(lost.wait(zmp::test::kPatienceMs));
         outage.start();
         qInfo("link lost: %s; transport: %s", qPrintable(lost.at(0).at(0).toString()),
               qPrintable(lostReason));
-        QTRY_VERIFY_WITH_TIMEOUT(outage.attempts >= 6, 10000);
+        QTRY_VERIFY_WITH_TIMEOUT(outage.attempts >= 6, zmp::test::kPatienceMs);
         outage.stop();
         qInfo("%s", qPrintable(outage.summary()));
         QVERIFY2(outage.quiet(), qPrintable(outage.summary()));
@@ -437,7 +438,7 @@ private slots:
         QVERIFY(startSocat());
         QVERIFY(test::runUntil([&] { return attach(); }, 5000));
         robot.startStreaming(std::chrono::milliseconds(10));
-        QVERIFY(established.wait(5000));
+        QVERIFY(established.wait(zmp::test::kPatienceMs));
         QVERIFY(test::runUntil([&] { return link.statistics().reconnections == 1; }, 5000));
         robot.stopStreaming();
         link.close();

@@ -4,6 +4,7 @@
 // a manual close cancelling reconnection.
 #include "tst_LinkOutage.h"
 #include "tst_LinkRobotSide.h"
+#include "tst_Patience.h"
 
 #include "link/Link.h"
 #include "link/TcpTransport.h"
@@ -90,7 +91,7 @@ private slots:
         auto link = linkTo(bridge.server.serverPort());
         QSignalSpy established(link.get(), &Link::established);
         link->open();
-        QVERIFY(established.wait(5000));
+        QVERIFY(established.wait(zmp::test::kPatienceMs));
         connect(link.get(), &Link::sensorFrameReceived, this, [&](const ReceivedSensorFrame& f) {
             QVERIFY(test::isIntact(f.frame));
             link->send(JointCommand{f.seq, *f.frame.servoPositions});
@@ -111,10 +112,11 @@ private slots:
         QSignalSpy established(link.get(), &Link::established);
         QSignalSpy lost(link.get(), &Link::linkLost);
         link->open();
-        QVERIFY(established.wait(5000));
+        QVERIFY(established.wait(zmp::test::kPatienceMs));
         bridge.client->disconnectFromHost();
-        QVERIFY(lost.wait(3000));
-        QVERIFY(established.wait(5000)); // the server still listens: the client comes back
+        QVERIFY(lost.wait(zmp::test::kPatienceMs));
+        QVERIFY(established.wait(
+            zmp::test::kPatienceMs)); // the server still listens: the client comes back
         QCOMPARE(link->statistics().reconnections, std::uint32_t{1});
     }
 
@@ -124,7 +126,7 @@ private slots:
         test::OutageMeter outage(*session.tcp);
         session.bridgeGone();
         outage.start();
-        QTRY_VERIFY_WITH_TIMEOUT(outage.attempts >= 6, 10000);
+        QTRY_VERIFY_WITH_TIMEOUT(outage.attempts >= 6, zmp::test::kPatienceMs);
         outage.stop();
         qInfo("%s", qPrintable(outage.summary()));
         QVERIFY2(outage.quiet(), qPrintable(outage.summary()));
@@ -133,7 +135,7 @@ private slots:
 
         QSignalSpy established(session.link.get(), &Link::established);
         QVERIFY(session.bridge.listen(session.port));
-        QVERIFY(established.wait(5000));
+        QVERIFY(established.wait(zmp::test::kPatienceMs));
     }
 
     void manualCloseCancelsReconnection() {

@@ -6,6 +6,7 @@
 // the lead-in every transmitter sends on a line newly opened (docs/protocol.md), decoded by a
 // fresh core/link Decoder (without the lead-in it lost the newcomer's HELLO).
 #include "link/Decoder.h"
+#include "tst_Patience.h"
 
 #include <QElapsedTimer>
 #include <QProcess>
@@ -99,7 +100,8 @@ private slots:
         }
         QVERIFY(replaced);
         // The silent one was let go.
-        QTRY_VERIFY_WITH_TIMEOUT(silent.state() == QAbstractSocket::UnconnectedState, 20000);
+        QTRY_VERIFY_WITH_TIMEOUT(silent.state() == QAbstractSocket::UnconnectedState,
+                                 zmp::test::kPatienceMs);
     }
 
     void aNewcomerIsTurnedAwayWithinTheIdleTime() {

@@ -7,6 +7,7 @@
 #include "session/SessionReader.h"
 #include "zmp_wire.h"
 
+#include "tst_Patience.h"
 #include "tst_ProgramRun.h"
 #include "tst_RobotSimProcess.h"
 
@@ -125,9 +126,10 @@ private slots:
         ::kill(static_cast<pid_t>(walk.processId()), SIGSTOP);
         const bool held = robot.waitForError(QStringLiteral("command timeout"));
         ::kill(static_cast<pid_t>(walk.processId()), SIGCONT);
-        QVERIFY2(held, robot.err.constData());
-        QVERIFY(walk.waitForFinished(60000));
+        QVERIFY(walk.waitForFinished(zmp::test::kPatienceMs));
         const QByteArray out = walk.readAllStandardOutput();
+        // Without the robot's hold, what the console said of its walk tells why.
+        QVERIFY2(held, (robot.err + "\nzmpctl: " + out + walk.readAllStandardError()).constData());
         const QJsonObject summary = summaryOf(out);
         QVERIFY2(summary["ended"].toString() == QStringLiteral("robot_held"), out.constData());
         QCOMPARE(walk.exitCode(), 6);

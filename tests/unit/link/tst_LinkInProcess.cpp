@@ -3,6 +3,7 @@
 // the hold, the heartbeat's round trip, the far end going away and coming back, a manual close.
 #include "tst_LinkRobotSide.h"
 #include "tst_LinkWorker.h"
+#include "tst_Patience.h"
 
 #include "link/InProcessTransport.h"
 #include "link/Link.h"
@@ -55,7 +56,7 @@ LinkSettings stallSettings() {
 void establishStreamThenStall(Rig& rig) {
     QSignalSpy established(rig.link.get(), &Link::established);
     rig.link->open();
-    QVERIFY(established.wait(2000));
+    QVERIFY(established.wait(zmp::test::kPatienceMs));
     rig.robot->startStreaming(std::chrono::milliseconds(20));
     QTRY_VERIFY(rig.link->statistics().sensorFrames >= 5);
     rig.robot->stopStreaming();
@@ -72,7 +73,7 @@ private slots:
         QSignalSpy established(rig.link.get(), &Link::established);
         QVERIFY(rig.robotEnd->isOpen());
         rig.link->open();
-        QVERIFY(established.wait(2000));
+        QVERIFY(established.wait(zmp::test::kPatienceMs));
         QCOMPARE(rig.link->state(), Link::State::Established);
         QCOMPARE(rig.link->robot()->robotId, 77u);
         QCOMPARE(rig.link->watchdogTimeout(), std::chrono::microseconds(30000));
@@ -109,7 +110,7 @@ private slots:
         Rig rig(settings, RobotIdentity{1, 20000, false});
         QSignalSpy established(rig.link.get(), &Link::established);
         rig.link->open();
-        QVERIFY(established.wait(2000));
+        QVERIFY(established.wait(zmp::test::kPatienceMs));
         QCOMPARE(rig.link->watchdogTimeout(), std::chrono::microseconds(60000));
         // The oracle is a second timer started when each frame reaches the test: the loss must
         // come first, however loaded the machine (both timers are late alike), and not before
@@ -136,7 +137,7 @@ private slots:
         });
         QSignalSpy lost(rig.link.get(), &Link::linkLost);
         rig.robot->stopStreaming();
-        QVERIFY(lost.wait(2000));
+        QVERIFY(lost.wait(zmp::test::kPatienceMs));
         const double afterS = static_cast<double>(lossNs - lastArrival) * 1e-9;
         qInfo("link loss raised %.1f ms after the last frame (timeout 60 ms)", afterS * 1e3);
         QVERIFY2(afterS >= 0.059, qPrintable(QString::number(afterS)));
@@ -148,7 +149,7 @@ private slots:
 
         QSignalSpy restored(rig.link.get(), &Link::linkRestored);
         rig.robot->startStreaming(std::chrono::milliseconds(20));
-        QVERIFY(restored.wait(2000));
+        QVERIFY(restored.wait(zmp::test::kPatienceMs));
         QCOMPARE(rig.link->state(), Link::State::Established);
         QCOMPARE(rig.link->statistics().linkLosses, std::uint32_t{1});
     }
@@ -180,7 +181,7 @@ private slots:
         if (QTest::currentTestFailed())
             return;
         const qint64 resumedNs = monotonicNs();
-        QVERIFY(lost.wait(2000));
+        QVERIFY(lost.wait(zmp::test::kPatienceMs));
         const double afterS = static_cast<double>(monotonicNs() - resumedNs) * 1e-9;
         qInfo("link loss raised %.1f ms after the console ran again (timeout 60 ms)", afterS * 1e3);
         QVERIFY2(afterS >= 0.059, qPrintable(QString::number(afterS)));
@@ -192,7 +193,7 @@ private slots:
         Rig rig;
         QSignalSpy established(rig.link.get(), &Link::established);
         rig.link->open();
-        QVERIFY(established.wait(2000));
+        QVERIFY(established.wait(zmp::test::kPatienceMs));
         bool sawHold = false;
         connect(
             rig.link.get(), &Link::sensorFrameReceived, this,
@@ -228,15 +229,15 @@ private slots:
         Rig rig;
         QSignalSpy established(rig.link.get(), &Link::established);
         rig.link->open();
-        QVERIFY(established.wait(2000));
+        QVERIFY(established.wait(zmp::test::kPatienceMs));
         rig.robot->startStreaming(std::chrono::milliseconds(5));
         QSignalSpy lost(rig.link.get(), &Link::linkLost);
         rig.robotEnd->close();
-        QVERIFY(lost.wait(2000));
+        QVERIFY(lost.wait(zmp::test::kPatienceMs));
         QTRY_COMPARE(rig.link->transport().state(), Transport::State::Reconnecting);
         QCOMPARE(rig.link->state(), Link::State::Connecting);
         rig.robotEnd->open();
-        QVERIFY(established.wait(3000));
+        QVERIFY(established.wait(zmp::test::kPatienceMs));
         QCOMPARE(established.size(), 2);
         QTRY_VERIFY(rig.link->statistics().sensorFrames > 5);
         QCOMPARE(rig.link->statistics().reconnections, std::uint32_t{1});
@@ -246,7 +247,7 @@ private slots:
         Rig rig;
         QSignalSpy established(rig.link.get(), &Link::established);
         rig.link->open();
-        QVERIFY(established.wait(2000));
+        QVERIFY(established.wait(zmp::test::kPatienceMs));
         rig.robotEnd->close();
         QTRY_COMPARE(rig.link->transport().state(), Transport::State::Reconnecting);
         rig.link->close();
@@ -271,7 +272,7 @@ private slots:
         robotEnd->open();
         QSignalSpy refused(&link, &Link::robotRefused);
         link.open();
-        QVERIFY(refused.wait(2000));
+        QVERIFY(refused.wait(zmp::test::kPatienceMs));
         QVERIFY2(refused.at(0).at(0).toString().contains("protocol 2.0"),
                  qPrintable(refused.at(0).at(0).toString()));
         QCOMPARE(link.state(), Link::State::Handshaking);
@@ -294,7 +295,7 @@ private slots:
                     seqs.push_back(f.seq);
                 });
         worker.open();
-        QVERIFY(established.wait(2000));
+        QVERIFY(established.wait(zmp::test::kPatienceMs));
         for (int i = 0; i < 20; ++i) {
             rig.robot->sendOne();
         }
@@ -305,7 +306,7 @@ private slots:
         Rig rig;
         QSignalSpy established(rig.link.get(), &Link::established);
         rig.link->open();
-        QVERIFY(established.wait(2000));
+        QVERIFY(established.wait(zmp::test::kPatienceMs));
         rig.robot->robotTimeUs = 0xFFFFFFFFu - 25000u; // wraps after 3 frames
         std::vector<std::int64_t> times;
         connect(rig.link.get(), &Link::sensorFrameReceived, this,
