@@ -14,6 +14,7 @@ zmp_add_library(zmp_sim
     SimulatedRobot.cpp SimulatedRobot.h
     RobotEndpoint.cpp RobotEndpoint.h
     Disturbance.cpp Disturbance.h
+    DisturbanceInbox.cpp DisturbanceInbox.h
     Simulator.cpp Simulator.h
     SerialLine.h
     BytePort.h

@@ -40,6 +40,9 @@ link::Transport::Attempt SimTransport::attemptOpen(QString& error) {
     for (const auto& d : disturbances_) {
         simulator_->schedule(d);
     }
+    if (inbox_) {
+        inbox_->takeAll(); // what was posted to a closed simulator was for the robot before
+    }
     realTime_.start(static_cast<int>(config_.endpoint.periodUs / 1000));
     return Attempt::Opened;
 }
@@ -71,7 +74,7 @@ void SimTransport::schedule() {
         [this] {
             pumpQueued_ = false;
             if (simulator_ && !simulator_->awaitingAnswer()) {
-                simulator_->runPeriod();
+                runPeriod();
                 realTime_.start(); // the real-time fallback counts from the last period
             }
         },
@@ -80,8 +83,17 @@ void SimTransport::schedule() {
 
 void SimTransport::tick() {
     if (simulator_) {
-        simulator_->runPeriod();
+        runPeriod();
     }
+}
+
+void SimTransport::runPeriod() {
+    if (inbox_) {
+        for (const Disturbance& d : inbox_->takeAll()) {
+            simulator_->disturb(d); // now: its own time is the operator's click
+        }
+    }
+    simulator_->runPeriod();
 }
 
 } // namespace zmp::sim

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "link/Transport.h"
+#include "sim/DisturbanceInbox.h"
 #include "sim/Simulator.h"
 
 #include <QTimer>
@@ -31,6 +32,9 @@ public:
     void setDisturbances(std::vector<Disturbance> disturbances) {
         disturbances_ = std::move(disturbances);
     }
+    /// Where other threads post disturbances to apply at run time (applied at the start of the
+    /// next period while open; dropped, not kept, while closed). May be null.
+    void setInbox(std::shared_ptr<DisturbanceInbox> inbox) { inbox_ = std::move(inbox); }
     /// The running simulator; null while closed. Loop thread only.
     Simulator* simulator() { return simulator_.get(); }
     Pacing pacing() const { return pacing_; }
@@ -42,6 +46,8 @@ protected:
 private:
     void tick();
     void schedule();
+    /// One period of the simulator, after the disturbances posted meanwhile.
+    void runPeriod();
 
     robot::RobotDescription description_;
     SimulatorConfig config_;
@@ -50,6 +56,7 @@ private:
     QTimer realTime_;
     bool pumpQueued_ = false;
     std::vector<Disturbance> disturbances_;
+    std::shared_ptr<DisturbanceInbox> inbox_;
 };
 
 } // namespace zmp::sim

@@ -7,9 +7,11 @@ zmp_add_library(zmp_widgets
     EventLog.cpp EventLog.h
     GaitSelector.cpp GaitSelector.h
     LinkStatusPanel.cpp LinkStatusPanel.h
+    ConnectionPanel.cpp ConnectionPanel.h
+    DisturbancePanel.cpp DisturbancePanel.h
     WalkControls.cpp WalkControls.h
     WalkSummary.cpp WalkSummary.h
     LivePlots.cpp LivePlots.h
     ParameterPanel.cpp ParameterPanel.h
     SampleHistory.cpp SampleHistory.h
-  PUBLIC_LIBS Qt6::Widgets Qwt::Qwt zmp_version zmp_loop zmp_balance zmp_link zmp_robot)
+  PUBLIC_LIBS Qt6::Widgets Qt6::SerialPort Qwt::Qwt zmp_version zmp_loop zmp_balance zmp_link zmp_robot)

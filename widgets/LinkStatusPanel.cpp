@@ -1,7 +1,11 @@
 #include "widgets/LinkStatusPanel.h"
 
+#include "link/Messages.h"
+
 #include <QFormLayout>
 #include <QLabel>
+
+#include <cmath>
 
 namespace zmp::widgets {
 
@@ -9,6 +13,29 @@ namespace {
 
 QString milliseconds(const std::optional<double>& s) {
     return s ? QStringLiteral("%1 ms").arg(*s * 1e3, 0, 'f', 1) : QStringLiteral("–");
+}
+
+QString microseconds(double s) {
+    return std::isfinite(s) ? QString::number(s * 1e6, 'f', 0) : QStringLiteral("–");
+}
+
+/// The robot's status bits in words, as it reports them (link::StatusBit).
+QString robotState(std::uint16_t status) {
+    using link::StatusBit;
+    QStringList words;
+    if (status & StatusBit::Fallen)
+        words << QObject::tr("FALLEN");
+    if (status & StatusBit::HoldActive)
+        words << ((status & StatusBit::CommandTimeout)
+                      ? QObject::tr("holding: command timeout (its watchdog)")
+                      : QObject::tr("holding"));
+    else if (status & StatusBit::CommandTimeout)
+        words << QObject::tr("command timeout");
+    if (status & StatusBit::ServoFault)
+        words << QObject::tr("servo fault");
+    if (status & StatusBit::SensorFault)
+        words << QObject::tr("sensor fault");
+    return words.isEmpty() ? QObject::tr("taking commands") : words.join(QStringLiteral(", "));
 }
 
 } // namespace
@@ -32,6 +59,11 @@ LinkStatusPanel::LinkStatusPanel(QWidget* parent)
     addRow("losses", tr("Losses / reconnections"));
     addRow("stalls", tr("Console stalls"));
     addRow("drops", tr("Samples dropped (plots)"));
+    addRow("latency", tr("Loop latency p50 / p99 / max (10 s)"));
+    values_["latency"]->setToolTip(
+        tr("Sensor frame arrival to joint command written, in microseconds, over the commands "
+           "of the last 10 s"));
+    addRow("robot", tr("Robot reports"));
 }
 
 void LinkStatusPanel::addRow(const QString& key, const QString& label) {
@@ -49,6 +81,53 @@ QString LinkStatusPanel::value(const QString& key) const {
 
 void LinkStatusPanel::setDescription(const QString& text) {
     description_->setText(text);
+}
+
+void LinkStatusPanel::setFigures(const loop::LoopFigures& f) {
+    if (!connected_) {
+        return;
+    }
+    values_["latency"]->setText(f.latency.samples == 0 ? tr("– (no commands)")
+                                                       : QStringLiteral("%1 / %2 / %3 µs (%4)")
+                                                             .arg(microseconds(f.latency.p50_s),
+                                                                  microseconds(f.latency.p99_s),
+                                                                  microseconds(f.latency.max_s))
+                                                             .arg(f.latency.samples));
+    if (f.robotStatus) {
+        const std::uint16_t bad = link::StatusBit::Fallen | link::StatusBit::HoldActive |
+                                  link::StatusBit::CommandTimeout | link::StatusBit::ServoFault |
+                                  link::StatusBit::SensorFault;
+        values_["robot"]->setText(robotState(*f.robotStatus));
+        values_["robot"]->setStyleSheet((*f.robotStatus & bad)
+                                            ? QStringLiteral("color: #c62828; font-weight: bold")
+                                            : QString());
+    } else {
+        values_["robot"]->setText(QStringLiteral("–"));
+        values_["robot"]->setStyleSheet(QString());
+    }
+}
+
+void LinkStatusPanel::showConnection(const link::ConnectionState& state) {
+    connected_ = state.phase == link::ConnectionState::Phase::Connected;
+    if (state.phase == link::ConnectionState::Phase::Disconnected) {
+        clear();
+    } else if (!connected_) {
+        clearFigures(); // the loop does not command now: they would be stale
+    }
+}
+
+void LinkStatusPanel::clearFigures() {
+    for (const char* key : {"latency", "robot"}) {
+        values_[key]->setText(QStringLiteral("–"));
+        values_[key]->setStyleSheet(QString());
+    }
+}
+
+void LinkStatusPanel::clear() {
+    for (auto& [key, label] : values_) {
+        label->setText(QStringLiteral("–"));
+        label->setStyleSheet(QString());
+    }
 }
 
 void LinkStatusPanel::setStatistics(const link::LinkStatistics& s, quint64 guiDrops) {

@@ -38,7 +38,8 @@ ConnectionTarget tcpTarget(const QString& hostPort) {
 }
 
 std::unique_ptr<link::Transport> makeTransport(const ConnectionTarget& target,
-                                               const robot::RobotDescription& robot) {
+                                               const robot::RobotDescription& robot,
+                                               std::shared_ptr<sim::DisturbanceInbox> inbox) {
     switch (target.kind) {
     case ConnectionTarget::Kind::Serial:
         return std::make_unique<link::SerialTransport>(
@@ -53,6 +54,7 @@ std::unique_ptr<link::Transport> makeTransport(const ConnectionTarget& target,
             target.realTime ? sim::SimTransport::Pacing::RealTime
                             : sim::SimTransport::Pacing::LockStep);
         transport->setDisturbances(target.disturbances);
+        transport->setInbox(std::move(inbox));
         return transport;
     }
     }

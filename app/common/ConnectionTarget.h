@@ -3,6 +3,7 @@
 #include "link/Transport.h"
 #include "robot/RobotDescription.h"
 #include "sim/Disturbance.h"
+#include "sim/DisturbanceInbox.h"
 #include "sim/SimConfig.h"
 
 #include <QString>
@@ -38,8 +39,10 @@ public:
 /// Parses "HOST:PORT" (port 1-65535).
 ConnectionTarget tcpTarget(const QString& hostPort);
 
-/// Makes the target's transport (call it on the loop's thread: the transport lives there).
+/// Makes the target's transport (call it on the loop's thread: the transport lives there). The
+/// simulated robot takes run-time disturbances from `inbox` when one is given.
 std::unique_ptr<link::Transport> makeTransport(const ConnectionTarget& target,
-                                               const robot::RobotDescription& robot);
+                                               const robot::RobotDescription& robot,
+                                               std::shared_ptr<sim::DisturbanceInbox> inbox = {});
 
 } // namespace zmp::app

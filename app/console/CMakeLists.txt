@@ -2,6 +2,7 @@
 zmp_add_library(zmp_console_app
   SOURCES
     ConsoleOptions.cpp ConsoleOptions.h
+    ConnectionDocks.cpp ConnectionDocks.h
     ConsoleSession.cpp ConsoleSession.h
     MainWindow.cpp MainWindow.h
     ScriptedWalk.cpp ScriptedWalk.h

@@ -24,12 +24,7 @@ ConsoleSession::ConsoleSession(const robot::RobotDescription& robot, const Conso
     }
     thread_ = std::make_unique<loop::LoopThread>(robot_, exchange_, options_.loopPriority);
     scheduling_ = thread_->scheduling().description;
-    const ConnectionTarget target = options_.target;
-    const robot::RobotDescription description = robot_;
-    link::LinkSettings linkSettings;
-    linkSettings.watchdogTimeout = std::chrono::milliseconds(options_.watchdogMs); // 0: periods
-    thread_->setTransport([target, description] { return makeTransport(target, description); },
-                          linkSettings);
+    installTransport();
     loop::LoopSink* sink = sink_.get();
     std::shared_ptr<control::SvrController> svr;
     if (const auto model = defaultSvrModelPath()) {
@@ -43,8 +38,70 @@ ConsoleSession::ConsoleSession(const robot::RobotDescription& robot, const Conso
         l.setSink(sink);
         l.setSvr(svr);
     });
+    connect(thread_->loop(), &loop::BalanceLoop::connectionChanged, this,
+            [this](const link::ConnectionState& s) {
+                const bool up = s.phase == link::ConnectionState::Phase::Connected;
+                if (up != connected_) {
+                    connected_ = up;
+                    emit disturbanceAvailabilityChanged(disturbanceUnavailable());
+                }
+            });
+    connect(this, &ConsoleSession::targetChanged, this,
+            [this] { emit disturbanceAvailabilityChanged(disturbanceUnavailable()); });
     connect(&drainTimer_, &QTimer::timeout, this, &ConsoleSession::drain);
     drainTimer_.start(20);
+}
+
+void ConsoleSession::installTransport() {
+    const ConnectionTarget target = options_.target;
+    const robot::RobotDescription description = robot_;
+    link::LinkSettings linkSettings;
+    linkSettings.watchdogTimeout = std::chrono::milliseconds(options_.watchdogMs); // 0: periods
+    thread_->setTransport(
+        [target, description, inbox = disturbances_] {
+            return makeTransport(target, description, inbox);
+        },
+        linkSettings);
+}
+
+void ConsoleSession::connectTo(const ConnectionTarget& target) {
+    if (!thread_) {
+        return; // finished
+    }
+    thread_->invokeAndWait([](loop::BalanceLoop& l) {
+        if (l.link() && l.link()->state() != link::Link::State::Closed) {
+            l.disconnectLink(); // the robot holds before the link closes, as by the button
+        }
+    });
+    ConnectionTarget next = target;
+    next.realTime = options_.target.realTime; // the simulator's pacing, seed and script stay
+    next.seed = options_.target.seed;         // the command line's
+    next.disturbances = options_.target.disturbances;
+    options_.target = next;
+    installTransport();
+    emit targetChanged(options_.target);
+    connectLink();
+}
+
+QString ConsoleSession::disturbanceUnavailable() const {
+    if (options_.target.kind != ConnectionTarget::Kind::Simulator) {
+        return tr("disturbances are for the built-in simulated robot; %1 is a real robot or one "
+                  "outside this program")
+            .arg(options_.target.describe());
+    }
+    return connected_ ? QString() : tr("the simulated robot is not connected: connect first");
+}
+
+void ConsoleSession::disturb(const sim::Disturbance& disturbance) {
+    if (const QString why = disturbanceUnavailable(); !why.isEmpty()) {
+        emit disturbanceRefused(why);
+        return;
+    }
+    if (!disturbances_->post(disturbance)) {
+        emit disturbanceRefused(tr("%1 disturbances are waiting already: the simulated robot "
+                                   "is not running its periods")
+                                    .arg(sim::DisturbanceInbox::kCapacity));
+    }
 }
 
 ConsoleSession::~ConsoleSession() {

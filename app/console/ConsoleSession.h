@@ -28,6 +28,7 @@ public:
     ~ConsoleSession() override;
 
     const robot::RobotDescription& robot() const { return robot_; }
+    /// Where the session connects: the command line's choice, then the last connectTo().
     const ConnectionTarget& target() const { return options_.target; }
     widgets::SampleHistory& history() { return history_; }
     loop::ParameterSet initialParameters() const { return *exchange_->latest(); }
@@ -69,7 +70,19 @@ public:
     /// holds). Waits for the loop's thread.
     void letGo(loop::WalkOutcome outcome, const QString& why);
 
+    /// Why disturb() is not available now (empty when it is: the built-in simulated robot,
+    /// connected).
+    QString disturbanceUnavailable() const;
+
 public slots:
+    /// Connects to `target` from now on, without a restart: the link to the old target closes
+    /// (the robot is sent to hold first when it was commanded: BalanceLoop::disconnectLink),
+    /// the loop's link is made anew for the new one and connects. The recording goes on in the
+    /// same file; each connection is an event in it ("connecting to ...").
+    void connectTo(const zmp::app::ConnectionTarget& target);
+    /// A disturbance for the built-in simulated robot, applied at its next period; refused
+    /// (disturbanceRefused()) on any other target.
+    void disturb(const zmp::sim::Disturbance& disturbance);
     void connectLink();
     void disconnectLink();
     void stand();
@@ -97,13 +110,24 @@ signals:
     void walkFinished(const zmp::loop::WalkResult& result);
     /// startWalk() refused a walk, saying why (one is in progress).
     void walkRefused(const QString& why);
+    /// connectTo() took a new target.
+    void targetChanged(const zmp::app::ConnectionTarget& target);
+    /// disturb() was refused, saying why.
+    void disturbanceRefused(const QString& why);
+    /// disturbanceUnavailable() changed (the target, or the connection to it).
+    void disturbanceAvailabilityChanged(const QString& whyNot);
 
 private:
     void startRecording();
+    /// Makes the loop's link for options_.target (on the loop's thread, waiting for it).
+    void installTransport();
 
     robot::RobotDescription robot_;
     ConsoleOptions options_;
     std::shared_ptr<loop::ParameterExchange> exchange_;
+    /// The built-in simulated robot's run-time disturbances (every simulator target shares it).
+    std::shared_ptr<sim::DisturbanceInbox> disturbances_ =
+        std::make_shared<sim::DisturbanceInbox>();
     session::Recorder recorder_;
     std::unique_ptr<loop::RecorderSink> sink_;
     QString recordingPath_;
@@ -113,6 +137,7 @@ private:
     QTimer drainTimer_;
     std::string scheduling_;
     std::shared_ptr<loop::WalkRun> run_; ///< the walk in progress or the last one
+    bool connected_ = false;             ///< the loop's link is up (connectionChanged)
 };
 
 } // namespace zmp::app

@@ -1,5 +1,6 @@
 #include "MainWindow.h"
 
+#include "ConnectionDocks.h"
 #include "ConsoleSession.h"
 
 #include "core/Version.h"
@@ -90,6 +91,11 @@ void MainWindow::createDocks() {
     linkDock->setObjectName("linkDock");
     linkDock->setWidget(link_);
     addDockWidget(Qt::BottomDockWidgetArea, linkDock);
+    auto* connection = new ConnectionDocks(session_, *link_, *this); // issue 13: connect, disturb
+    addDockWidget(Qt::LeftDockWidgetArea, connection->connectionDock());
+    addDockWidget(Qt::LeftDockWidgetArea, connection->disturbanceDock());
+    tabifyDockWidget(connection->connectionDock(), connection->disturbanceDock());
+    connection->connectionDock()->raise();
 
     events_ = new widgets::EventLog(this);
     auto* eventDock = new QDockWidget(tr("Events"), this);

@@ -17,6 +17,7 @@ zmp_add_library(zmp_link
   SOURCES
     MonotonicClock.h
     DeviceIo.h
+    OpenFault.h OpenFault.cpp
     Transport.h Transport.cpp
     SerialSettings.h
     LowLatency.h LowLatency.cpp
@@ -28,4 +29,6 @@ zmp_add_library(zmp_link
     LinkStatisticsJson.h LinkStatisticsJson.cpp
     LinkSettings.h
     Link.h Link.cpp
+    ConnectionState.h ConnectionState.cpp
+    ConnectionMonitor.h ConnectionMonitor.cpp
   PUBLIC_LIBS zmp_link_codec Qt6::Core Qt6::Network Qt6::SerialPort)

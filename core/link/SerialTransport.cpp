@@ -3,8 +3,11 @@
 #include "link/DeviceIo.h"
 #include "link/LowLatency.h"
 
+#include <QFile>
 #include <QSerialPortInfo>
 #include <QSignalBlocker>
+
+#include <cerrno>
 
 #include <unistd.h>
 
@@ -44,7 +47,15 @@ Transport::Attempt SerialTransport::attemptOpen(QString& error) {
     }
     port_.setPortName(resolvePort());
     if (!port_.open(QIODevice::ReadWrite)) {
-        error = tr("cannot open %1: %2").arg(port_.portName(), port_.errorString());
+        // Qt says PermissionError for EACCES and EBUSY alike: access(2) tells them apart.
+        const QByteArray path = QFile::encodeName(port_.portName().startsWith(QLatin1Char('/'))
+                                                      ? port_.portName()
+                                                      : QStringLiteral("/dev/") + port_.portName());
+        const int accessErrno = ::access(path.constData(), R_OK | W_OK) == 0 ? 0 : errno;
+        const OpenFault fault = serialOpenFault(port_.error(), accessErrno);
+        noteFault(fault);
+        error = tr("cannot open %1: %2")
+                    .arg(port_.portName(), explainOpenFault(fault, port_.errorString()));
         return Attempt::Failed;
     }
     if (!port_.setBaudRate(settings_.baudRate) || !port_.setDataBits(QSerialPort::Data8) ||

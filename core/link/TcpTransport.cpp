@@ -66,7 +66,9 @@ void TcpTransport::onError(QAbstractSocket::SocketError error) {
             connectionLost(reason);
         }
     } else if (state() == State::Opening) {
-        attemptFailed(reason);
+        const OpenFault fault = tcpOpenFault(error);
+        noteFault(fault);
+        attemptFailed(tr("%1: %2").arg(describe(), explainOpenFault(fault, socket_.errorString())));
     }
 }
 

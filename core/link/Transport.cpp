@@ -1,6 +1,9 @@
 #include "link/Transport.h"
 
+#include "link/MonotonicClock.h"
+
 #include <algorithm>
+#include <utility>
 
 namespace zmp::link {
 
@@ -17,6 +20,7 @@ void Transport::open() {
         return;
     }
     nextDelay_ = firstDelay_;
+    retryStatus_ = {};
     setState(State::Opening, tr("opening %1").arg(describe()));
     tryNow();
 }
@@ -26,6 +30,7 @@ void Transport::close() {
     const bool wasClosed = state_ == State::Closed;
     closingByHand();
     release();
+    retryStatus_ = {};
     if (!wasClosed) {
         setState(State::Closed, tr("closed by hand"));
     }
@@ -41,6 +46,7 @@ void Transport::tryNow() {
     if (state_ == State::Closed) {
         return;
     }
+    retryStatus_.nextAttemptNs.reset(); // this is that attempt
     QString error;
     switch (attemptOpen(error)) {
     case Attempt::Opened:
@@ -61,12 +67,16 @@ void Transport::attemptSucceeded() {
         return;
     }
     nextDelay_ = firstDelay_;
+    retryStatus_ = {};
     setState(State::Open, tr("open: %1").arg(describe()));
     emit opened();
 }
 
 void Transport::attemptFailed(const QString& error) {
     release();
+    ++retryStatus_.failedAttempts;
+    retryStatus_.lastFault =
+        pendingFault_ == OpenFault::None ? OpenFault::Other : std::exchange(pendingFault_, {});
     if (state_ != State::Closed) {
         scheduleRetry(error);
     }
@@ -78,6 +88,7 @@ void Transport::connectionLost(const QString& reason) {
     }
     release();
     nextDelay_ = firstDelay_;
+    retryStatus_ = {};
     scheduleRetry(reason);
     emit lost(reason);
 }
@@ -85,6 +96,8 @@ void Transport::connectionLost(const QString& reason) {
 void Transport::scheduleRetry(const QString& reason) {
     // A timer, never a loop: a device that keeps failing costs one attempt per delay.
     retry_.start(nextDelay_);
+    retryStatus_.nextAttemptNs =
+        monotonicNs() + std::chrono::duration_cast<std::chrono::nanoseconds>(nextDelay_).count();
     nextDelay_ = std::min(nextDelay_ * 2, longestDelay_);
     setState(State::Reconnecting, reason);
 }

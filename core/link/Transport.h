@@ -3,6 +3,8 @@
 // in the loop's thread, stamps the bytes with the monotonic clock as they arrive, and keeps
 // reopening after it lost its device until it is closed by hand (docs/reliability.md).
 
+#include "link/OpenFault.h"
+
 #include <QByteArray>
 #include <QObject>
 #include <QString>
@@ -10,9 +12,17 @@
 
 #include <chrono>
 #include <cstdint>
+#include <optional>
 #include <span>
 
 namespace zmp::link {
+
+/// Where a transport stands in its attempts to open (for the connection state the operator sees).
+struct RetryStatus {
+    int failedAttempts = 0;                ///< since open(), the last success or the last loss
+    std::optional<qint64> nextAttemptNs;   ///< monotonicNs() of the next attempt, while retrying
+    OpenFault lastFault = OpenFault::None; ///< why the last attempt failed
+};
 
 class Transport : public QObject {
     Q_OBJECT
@@ -41,6 +51,9 @@ public:
     [[nodiscard]] State state() const { return state_; }
     [[nodiscard]] bool isOpen() const { return state_ == State::Open; }
 
+    /// The attempts so far and the next one's time (read it on stateChanged()).
+    [[nodiscard]] RetryStatus retryStatus() const { return retryStatus_; }
+
     /// Delay before the first retry, doubled on each failure up to `longest`.
     void setRetryDelays(std::chrono::milliseconds first, std::chrono::milliseconds longest);
 
@@ -65,6 +78,9 @@ protected:
 
     void attemptSucceeded();
     void attemptFailed(const QString& error);
+    /// The class of the failure about to be reported (attemptOpen's Failed or attemptFailed());
+    /// without it a failure counts as OpenFault::Other.
+    void noteFault(OpenFault fault) { pendingFault_ = fault; }
     /// The device went away while open.
     void connectionLost(const QString& reason);
     void deliver(const QByteArray& bytes, qint64 arrivalNs);
@@ -79,6 +95,8 @@ private:
     std::chrono::milliseconds firstDelay_{100};
     std::chrono::milliseconds longestDelay_{1000};
     std::chrono::milliseconds nextDelay_{100};
+    RetryStatus retryStatus_;
+    OpenFault pendingFault_ = OpenFault::None;
 };
 
 } // namespace zmp::link

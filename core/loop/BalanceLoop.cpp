@@ -45,11 +45,19 @@ BalanceLoop::BalanceLoop(const robot::RobotDescription& description,
     qRegisterMetaType<zmp::session::SessionEvent>();
     qRegisterMetaType<zmp::link::LinkStatistics>();
     qRegisterMetaType<zmp::loop::WalkOutcome>();
+    qRegisterMetaType<zmp::loop::LoopFigures>();
+    qRegisterMetaType<zmp::link::ConnectionState>();
     pipeline_.configure(active_);
     statisticsTimer_.setParent(this); // moves to the loop's thread with it
     connect(&statisticsTimer_, &QTimer::timeout, this, [this] {
         if (link_) {
             emit statisticsUpdated(link_->statistics(), ring_.dropped());
+            LoopFigures figures;
+            figures.latency = latency_.summary(link::monotonicNs());
+            if (link_->state() == link::Link::State::Established) {
+                figures.robotStatus = lastStatus_;
+            }
+            emit figuresUpdated(figures);
         }
     });
 }
@@ -58,7 +66,13 @@ BalanceLoop::~BalanceLoop() = default;
 
 void BalanceLoop::setTransport(std::unique_ptr<link::Transport> transport,
                                link::LinkSettings settings) {
+    connection_.reset(); // it follows the link about to go
     link_ = std::make_unique<link::Link>(std::move(transport), settings);
+    connection_ = std::make_unique<link::ConnectionMonitor>(*link_);
+    connect(connection_.get(), &link::ConnectionMonitor::changed, this,
+            &BalanceLoop::connectionChanged);
+    latency_.clear();
+    emit connectionChanged(connection_->state());
     connect(link_.get(), &link::Link::sensorFrameReceived, this, &BalanceLoop::onSensorFrame);
     connect(link_.get(), &link::Link::established, this, &BalanceLoop::onEstablished);
     connect(link_.get(), &link::Link::linkLost, this, &BalanceLoop::onLinkLost);
@@ -157,6 +171,7 @@ void BalanceLoop::disconnectLink() {
     }
     link_->close();
     statisticsTimer_.stop();
+    latency_.clear(); // the next connection's figures start afresh
     take(machine_.linkClosed("closed by the operator"), "disconnect");
     pipeline_.reset();
     endWalk(abandoned_ ? abandoned_->outcome : WalkOutcome::Stopped,
@@ -432,16 +447,21 @@ void BalanceLoop::onSensorFrame(const link::ReceivedSensorFrame& frame) {
     robot::JointAngles command{};
     pipeline_.step(in, walking, sample, command);
     const bool commanding = state == LoopState::Standing || walking;
+    bool written = false;
     if (commanding && link_) {
         link::JointCommand c;
         c.answersSeq = frame.seq;
         std::copy(command.begin(), command.end(), c.targets.begin());
-        link_->send(c);
+        written = link_->send(c).has_value();
     }
     sample.period = period_;
     sample.parameterVersion = active_.version();
     sample.state = state;
-    sample.latency_s = static_cast<double>(link::monotonicNs() - frame.arrivalNs) * 1e-9;
+    const qint64 writtenNs = link::monotonicNs();
+    sample.latency_s = static_cast<double>(writtenNs - frame.arrivalNs) * 1e-9;
+    if (written) {
+        latency_.add(writtenNs, sample.latency_s); // arrival to command written
+    }
 
     std::optional<WalkEnd> ended;
     if (frame.frame.has(link::StatusBit::Fallen) && state != LoopState::Holding &&

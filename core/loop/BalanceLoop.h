@@ -1,9 +1,12 @@
 #pragma once
 
+#include "link/ConnectionMonitor.h"
 #include "link/Link.h"
 #include "loop/ActiveParameters.h"
 #include "loop/BalancePipeline.h"
 #include "loop/GaitFile.h"
+#include "loop/LatencyWindow.h"
+#include "loop/LoopFigures.h"
 #include "loop/LoopStateMachine.h"
 #include "loop/ParameterExchange.h"
 #include "loop/SampleRing.h"
@@ -117,6 +120,12 @@ signals:
     /// About twice a second while connected: the link's statistics and the samples the GUI ring
     /// had to drop (never silent).
     void statisticsUpdated(const zmp::link::LinkStatistics& link, quint64 guiDrops);
+    /// With each statisticsUpdated(): the loop's latency over the last 10 s and the robot's own
+    /// status bits as its last sensor frame reported them.
+    void figuresUpdated(const zmp::loop::LoopFigures& figures);
+    /// Where the connection stands and why (link::ConnectionMonitor), on every change, and
+    /// once as disconnected when a transport is set.
+    void connectionChanged(const zmp::link::ConnectionState& state);
 
 private:
     void onSensorFrame(const link::ReceivedSensorFrame& frame);
@@ -142,6 +151,8 @@ private:
     LoopStateMachine machine_;
     SampleRing<session::LoopSample> ring_;
     std::unique_ptr<link::Link> link_;
+    std::unique_ptr<link::ConnectionMonitor> connection_; ///< of link_; goes before it
+    LatencyWindow latency_; ///< of the commands written, the last 10 s
     LoopSink* sink_ = nullptr;
     std::uint64_t period_ = 0;
     int stepsWanted_ = 0;

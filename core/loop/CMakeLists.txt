@@ -7,6 +7,9 @@ zmp_add_library(zmp_loop
     ParameterExchange.h
     ParameterSet.cpp ParameterSet.h ParameterSpec.h
     SampleRing.h
+    Percentile.cpp Percentile.h
+    LatencyWindow.cpp LatencyWindow.h
+    LoopFigures.h
     WalkOutcome.cpp WalkOutcome.h
   PUBLIC_LIBS zmp_session_types Qt6::Core)
 

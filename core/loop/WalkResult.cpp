@@ -1,6 +1,7 @@
 #include "loop/WalkResult.h"
 
 #include "link/LinkStatisticsJson.h"
+#include "loop/Percentile.h"
 
 #include <algorithm>
 #include <cmath>
@@ -40,15 +41,7 @@ void WalkResult::addStep(int step, double xnRms, double nmRmsDeg, qulonglong sam
 }
 
 double WalkResult::latencyPercentile(double p) const {
-    if (latencies_.empty())
-        return std::nan("");
-    // The nearest-rank percentile: the smallest sample with at least p of them at or below it.
-    std::vector<double> v = latencies_;
-    const auto n = v.size();
-    const auto rank = static_cast<std::size_t>(std::ceil(p * static_cast<double>(n)));
-    const std::size_t k = std::min(rank == 0 ? 0 : rank - 1, n - 1);
-    std::nth_element(v.begin(), v.begin() + static_cast<long>(k), v.end());
-    return v[k];
+    return nearestRankPercentile(latencies_, p);
 }
 
 QJsonObject WalkResult::toJson(const QJsonObject& extra) const {

@@ -52,3 +52,5 @@ zmp_add_test(tst_sim_tcp_slot SOURCES sim/tst_SimTcpSlot.cpp LABEL integration
 target_compile_definitions(tst_sim_tcp_slot PRIVATE
   ZMP_ROBOT_SIM_PATH="$<TARGET_FILE:zmp-robot-sim>")
 add_dependencies(tst_sim_tcp_slot zmp-robot-sim)
+zmp_add_test(tst_connection_state SOURCES link/tst_ConnectionState.cpp LABEL integration
+  LIBS zmp_link TIMEOUT 120)

@@ -49,3 +49,5 @@ zmp_add_test(tst_text_file SOURCES control/tst_TextFile.cpp LABEL unit LIBS zmp_
 zmp_add_test(tst_description_input SOURCES robot/tst_DescriptionInput.cpp LABEL unit LIBS zmp_robot)
 zmp_add_test(tst_gait_cycle_input SOURCES gait/tst_GaitCycleInput.cpp LABEL unit LIBS zmp_gait)
 zmp_add_test(tst_hlaw_fit SOURCES estimation/tst_HLawFit.cpp LABEL unit LIBS zmp_estimation)
+zmp_add_test(tst_latency_window SOURCES loop/tst_LatencyWindow.cpp LABEL unit LIBS zmp_loop)
+zmp_add_test(tst_open_fault SOURCES link/tst_OpenFault.cpp LABEL unit LIBS zmp_link)

@@ -1,0 +1,117 @@
+#include "ConnectionDocks.h"
+
+#include "ConsoleSession.h"
+
+#include "widgets/DisturbancePanel.h"
+#include "widgets/LinkStatusPanel.h"
+
+#include <QDockWidget>
+#include <QMainWindow>
+#include <QScrollArea>
+
+#include <utility>
+
+namespace zmp::app {
+
+namespace {
+
+using Choice = widgets::ConnectionChoice;
+
+QDockWidget* dock(QMainWindow& window, QWidget* content, const QString& title, const char* name) {
+    auto* scroll = new QScrollArea(&window); // a small screen scrolls, it does not cut
+    scroll->setWidget(content);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    auto* d = new QDockWidget(title, &window);
+    d->setObjectName(QString::fromLatin1(name));
+    d->setWidget(scroll);
+    return d;
+}
+
+} // namespace
+
+// The panel's kinds and the targets', in one place.
+constexpr std::pair<ConnectionTarget::Kind, Choice::Kind> kKinds[] = {
+    {ConnectionTarget::Kind::Serial, Choice::Kind::Serial},
+    {ConnectionTarget::Kind::Tcp, Choice::Kind::Tcp},
+    {ConnectionTarget::Kind::Simulator, Choice::Kind::Simulator},
+};
+
+Choice choiceFor(const ConnectionTarget& target) {
+    Choice c;
+    for (const auto& [targetKind, choiceKind] : kKinds) {
+        if (targetKind == target.kind)
+            c.kind = choiceKind;
+    }
+    c.port = target.port;
+    c.baud = target.baud;
+    c.host = target.host;
+    c.tcpPort = target.tcpPort;
+    return c;
+}
+
+ConnectionTarget targetFor(const Choice& choice, const ConnectionTarget& base) {
+    ConnectionTarget t = base;
+    for (const auto& [targetKind, choiceKind] : kKinds) {
+        if (choiceKind == choice.kind)
+            t.kind = targetKind;
+    }
+    t.port = choice.port;
+    t.baud = choice.baud;
+    t.host = choice.host;
+    t.tcpPort = choice.tcpPort;
+    return t;
+}
+
+ConnectionDocks::ConnectionDocks(ConsoleSession& session, widgets::LinkStatusPanel& linkPanel,
+                                 QMainWindow& window)
+    : QObject(&window)
+    , session_(session)
+    , linkPanel_(linkPanel) {
+    panel_ = new widgets::ConnectionPanel;
+    panel_->setChoice(choiceFor(session.target())); // the command line's choice
+    connectionDock_ = dock(window, panel_, tr("Connection"), "connectionDock");
+    disturbances_ = new widgets::DisturbancePanel;
+    disturbanceDock_ =
+        dock(window, disturbances_, tr("Disturbances (simulated robot)"), "disturbanceDock");
+
+    connect(panel_, &widgets::ConnectionPanel::connectRequested, &session,
+            [this](const Choice& c) { session_.connectTo(targetFor(c, session_.target())); });
+    connect(panel_, &widgets::ConnectionPanel::disconnectRequested, &session,
+            &ConsoleSession::disconnectLink);
+    loop::BalanceLoop* loop = session.loop();
+    connect(loop, &loop::BalanceLoop::connectionChanged, panel_,
+            &widgets::ConnectionPanel::showState);
+    connect(loop, &loop::BalanceLoop::connectionChanged, &linkPanel,
+            &widgets::LinkStatusPanel::showConnection);
+    connect(loop, &loop::BalanceLoop::figuresUpdated, &linkPanel,
+            &widgets::LinkStatusPanel::setFigures);
+    connect(&session, &ConsoleSession::targetChanged, &linkPanel,
+            [this](const ConnectionTarget& t) { linkPanel_.setDescription(t.describe()); });
+    wireDisturbances();
+}
+
+void ConnectionDocks::wireDisturbances() {
+    using widgets::DisturbancePanel;
+    using Kind = sim::Disturbance::Kind;
+    const auto send = [this](Kind kind, double value, double durationS) {
+        sim::Disturbance d;
+        d.kind = kind;
+        d.value = value;
+        d.durationS = durationS;
+        session_.disturb(d);
+    };
+    connect(disturbances_, &DisturbancePanel::impulseRequested, this,
+            [send](double ns) { send(Kind::Impulse, ns, 0); });
+    connect(disturbances_, &DisturbancePanel::forceRequested, this,
+            [send](double n, double s) { send(Kind::Force, n, s); });
+    connect(disturbances_, &DisturbancePanel::sensorNoiseRequested, this,
+            [send](double sigma) { send(Kind::SensorNoise, sigma, 0); });
+    connect(disturbances_, &DisturbancePanel::linkDropRequested, this,
+            [send](double s) { send(Kind::LinkDrop, 0, s); });
+    connect(&session_, &ConsoleSession::disturbanceAvailabilityChanged, disturbances_,
+            &DisturbancePanel::setUnavailable);
+    disturbances_->setUnavailable(session_.disturbanceUnavailable());
+}
+
+} // namespace zmp::app

@@ -1,0 +1,52 @@
+#pragma once
+
+#include "ConnectionTarget.h"
+
+#include "widgets/ConnectionPanel.h"
+
+#include <QObject>
+
+class QDockWidget;
+class QMainWindow;
+
+namespace zmp::widgets {
+class DisturbancePanel;
+class LinkStatusPanel;
+} // namespace zmp::widgets
+
+namespace zmp::app {
+
+class ConsoleSession;
+
+/// The panel's fields for a target (the command line preselects the panel) and back; the
+/// simulator's pacing, seed and scripted disturbances are not the panel's: they come from
+/// `base` (the session's target).
+widgets::ConnectionChoice choiceFor(const ConnectionTarget& target);
+ConnectionTarget targetFor(const widgets::ConnectionChoice& choice, const ConnectionTarget& base);
+
+/// The connection panel and the disturbance panel as docks, wired to the session: connecting
+/// from the window, the state with its reason, the link panel's latency and the robot's own
+/// state, disturbances for the built-in simulated robot. The window only places the docks.
+class ConnectionDocks : public QObject {
+    Q_OBJECT
+public:
+    ConnectionDocks(ConsoleSession& session, widgets::LinkStatusPanel& linkPanel,
+                    QMainWindow& window);
+
+    QDockWidget* connectionDock() const { return connectionDock_; }
+    QDockWidget* disturbanceDock() const { return disturbanceDock_; }
+    widgets::ConnectionPanel* connectionPanel() const { return panel_; }
+    widgets::DisturbancePanel* disturbancePanel() const { return disturbances_; }
+
+private:
+    void wireDisturbances();
+
+    ConsoleSession& session_;
+    widgets::LinkStatusPanel& linkPanel_;
+    widgets::ConnectionPanel* panel_ = nullptr;
+    widgets::DisturbancePanel* disturbances_ = nullptr;
+    QDockWidget* connectionDock_ = nullptr;
+    QDockWidget* disturbanceDock_ = nullptr;
+};
+
+} // namespace zmp::app
