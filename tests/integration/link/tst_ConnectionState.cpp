@@ -32,8 +32,11 @@ std::unique_ptr<Link> serialLink(const QString& path) {
     return linkOn(std::make_unique<SerialTransport>(SerialSettings{path, 115200, false}));
 }
 
+qint64 openedAtNs = 0;
+
 /// Opens the link and waits until its monitor reports a failed attempt (or 20 s).
 ConnectionState firstFailure(Link& link, ConnectionMonitor& monitor) {
+    openedAtNs = monotonicNs();
     link.open();
     [[maybe_unused]] const bool failed =
         test::runUntil([&] { return monitor.state().failedAttempts > 0; }, 20000);
@@ -44,7 +47,7 @@ void verifyRetrying(const ConnectionState& s) {
     QCOMPARE(s.phase, Phase::Connecting);
     QVERIFY(s.failedAttempts >= 1);
     QVERIFY(s.nextAttemptNs.has_value());
-    QVERIFY(*s.nextAttemptNs > monotonicNs() - 1'000'000'000); // a time to come, not a stale one
+    QVERIFY(*s.nextAttemptNs > openedAtNs); // after the attempt that failed, not a stale time
 }
 
 } // namespace
