@@ -176,8 +176,10 @@ QString ConnectionPanel::problem() const {
 }
 
 void ConnectionPanel::addOptionRow(const QString& label, QWidget* field) {
-    field->setParent(this);
-    form_->insertRow(form_->indexOf(choiceError_), label, field);
+    int row = 0;
+    QFormLayout::ItemRole role{};
+    form_->getWidgetPosition(choiceError_, &row, &role);
+    form_->insertRow(row, label, field); // above the choice's error and the buttons
 }
 
 void ConnectionPanel::requestConnect() {

@@ -6,6 +6,7 @@
 #include "widgets/ConnectionPanel.h"
 
 #include <QComboBox>
+#include <QFormLayout>
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
@@ -158,6 +159,26 @@ private slots:
         panel.setChoice(c);
         QCOMPARE(panel.choice().port, c.port);
         QCOMPARE(panel.choice().baud, 57600);
+    }
+
+    // The place for a further option of the connection (the link's key, issue 16).
+    void anOptionRowGoesAboveTheButtons() {
+        ConnectionPanel panel(
+            nullptr, [] { return QList<QSerialPortInfo>{}; }, 0);
+        auto* key = new QLineEdit;
+        panel.addOptionRow(QStringLiteral("Key"), key);
+        auto* form = qobject_cast<QFormLayout*>(panel.layout());
+        QVERIFY(form);
+        const auto rowOf = [form](QWidget* w) {
+            int row = -1;
+            QFormLayout::ItemRole role{};
+            form->getWidgetPosition(w, &row, &role);
+            return row;
+        };
+        const int keyRow = rowOf(key);
+        QVERIFY(keyRow > rowOf(child<QComboBox>(panel, "baudRate")));
+        QVERIFY(keyRow < rowOf(child<QLabel>(panel, "choiceError")));
+        QCOMPARE(key->parentWidget(), &panel);
     }
 
     void theStateShowsTheReasonAndTheNextAttempt() {
