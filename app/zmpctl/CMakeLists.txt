@@ -4,6 +4,7 @@ add_executable(zmpctl
   main.cpp
   Command.h
   CommandTable.cpp
+  SubcommandTable.cpp SubcommandTable.h
   InfoCommand.cpp)
 target_include_directories(zmpctl PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(zmpctl PRIVATE zmp_cli Qt6::Core zmp_version Eigen3::Eigen LibSVM::LibSVM SQLite::SQLite3 mujoco::mujoco)
@@ -25,8 +26,13 @@ target_sources(zmpctl PRIVATE SessionCommand.cpp SessionSubcommands.h SessionSub
 target_link_libraries(zmpctl PRIVATE zmp_session)
 
 # walk (issue 8)
-target_sources(zmpctl PRIVATE WalkCommand.cpp WalkOptions.cpp WalkOptions.h)
-target_link_libraries(zmpctl PRIVATE zmp_balance zmp_app_common zmp_session)
+target_sources(zmpctl PRIVATE WalkCommand.cpp WalkOptions.cpp WalkOptions.h GaitOption.cpp GaitOption.h)
+target_link_libraries(zmpctl PRIVATE zmp_balance zmp_app_common zmp_session zmp_resources)
 # svr: SVR controller models (core/control).
 target_sources(zmpctl PRIVATE SvrCommand.cpp SvrCommand.h SvrInfoCommand.cpp SvrPredictCommand.cpp SvrTrainCommand.cpp)
 target_link_libraries(zmpctl PRIVATE zmp_control)
+# experiment: the paper's experiments on the simulated robot (issue 15)
+target_sources(zmpctl PRIVATE ExperimentCommand.cpp ExperimentTable1Command.cpp
+  ExperimentTable2Command.cpp ExperimentSupport.cpp ExperimentSupport.h ExperimentWalk.cpp
+  ExperimentWalk.h ExperimentPaper.h)
+target_link_libraries(zmpctl PRIVATE zmp_estimation zmp_session zmp_balance zmp_app_common)

@@ -4,13 +4,13 @@
 #include "Command.h"
 #include "ConnectionTarget.h"
 #include "DefaultSvr.h"
+#include "GaitOption.h"
 #include "TerminationSignals.h"
 #include "WalkOptions.h"
 
 #include "control/Errors.h"
 #include "control/SvrController.h"
 #include "core/Version.h"
-#include "gait/RecordedGait.h"
 #include "loop/BalanceParameters.h"
 #include "loop/GaitFile.h"
 #include "loop/LoopThread.h"
@@ -71,10 +71,7 @@ int runWalk(const QStringList& arguments) {
                       "Link loss after this long without a valid sensor frame (default: 3 of "
                       "the robot's periods, 30 ms at 100 Hz).",
                       "ms"});
-    parser.addOption({"gait-file",
-                      "Walk the gait cycle of this CSV file (docs/gait.md) instead of the "
-                      "designed gait.",
-                      "file.csv"});
+    addGaitOptions(parser);
     parser.addOption({"json", "The summary as one JSON object."});
     addParameterOptions(parser, *model);
     parser.allowRepeated({"push", "slope", "noise", "drop-link"}); // events, each at its time
@@ -106,43 +103,13 @@ int runWalk(const QStringList& arguments) {
         throw UsageError(std::string("--robot: ") + e.what());
     }
 
-    // The gait from file, checked against this walk's step length before anything connects.
-    loop::GaitFile gaitFile;
-    if (parser.isSet("gait-file")) {
-        try {
-            gaitFile = loop::loadGaitFile(parser.value("gait-file"));
-            gait::RecordedGait(robot, gaitFile.cycle)
-                .scaleFor(parameters.value(loop::param::kStepLength));
-        } catch (const gait::GaitFileIoError& e) {
-            throw IoFailure(e.what());
-        } catch (const std::invalid_argument& e) {
-            throw UsageError(std::string("--gait-file: ") + e.what());
-        }
-    }
+    // The gait, checked against this walk's step length before anything connects.
+    const double stepLength = parameters.value(loop::param::kStepLength);
+    const loop::GaitFile gaitFile = gaitFrom(parser, robot, {&stepLength, 1});
 
     std::shared_ptr<control::SvrController> svr;
     if (parameters.choice(loop::param::kController) == "svr") {
-        std::optional<std::filesystem::path> modelPath;
-        if (parser.isSet("model")) {
-            modelPath = parser.value("model").toStdString();
-        } else {
-            modelPath = app::defaultSvrModelPath();
-        }
-        if (!modelPath) {
-            throw UsageError(
-                "--controller svr needs --model FILE: no default model in resources/control "
-                "(scripts/train-default-svr makes it)");
-        }
-        try {
-            svr = app::loadSvrController(
-                *modelPath, parser.isSet("scaling") ? std::optional<std::filesystem::path>(
-                                                          parser.value("scaling").toStdString())
-                                                    : std::nullopt);
-        } catch (const control::FileError& e) {
-            throw IoFailure(e.what());
-        } catch (const std::exception& e) {
-            throw UsageError(std::string("--model: ") + e.what());
-        }
+        svr = svrFrom(parser);
     }
 
     session::Recorder recorder;
@@ -155,7 +122,9 @@ int runWalk(const QStringList& arguments) {
         metadata.values["parameters"] = parameters.toJson();
         metadata.values["target"] = target.describe().toStdString();
         metadata.values["steps"] = std::to_string(steps);
-        metadata.values["gait"] = gaitFile.cycle ? gaitFile.label() : std::string("designed");
+        metadata.values["gait"] = gaitFile.cycle
+                                      ? (gaitFile.human ? "human: " : "") + gaitFile.label()
+                                      : std::string("designed");
         try {
             recorder.open(parser.value("record").toStdString(), metadata);
         } catch (const std::exception& e) {
@@ -205,6 +174,9 @@ int runWalk(const QStringList& arguments) {
         {"controller", QString::fromStdString(parameters.choice(loop::param::kController))},
         {"gait",
          gaitFile.cycle ? QString::fromStdString(gaitFile.path) : QStringLiteral("designed")},
+        {"gait_kind", gaitFile.human   ? QStringLiteral("human")
+                      : gaitFile.cycle ? QStringLiteral("recorded")
+                                       : QStringLiteral("designed")},
         {"recorded", recorded ? QJsonValue(recordOk) : QJsonValue()},
         {"loop_scheduling", QString::fromStdString(scheduling)},
     });

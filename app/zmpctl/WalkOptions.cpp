@@ -2,9 +2,15 @@
 #include "WalkOptions.h"
 
 #include "Command.h"
+#include "DefaultSvr.h"
+
+#include "control/Errors.h"
+#include "control/SvrController.h"
 
 #include "loop/BalanceParameters.h"
 
+#include <filesystem>
+#include <optional>
 #include <stdexcept>
 
 namespace zmp::cli {
@@ -102,6 +108,29 @@ app::ConnectionTarget targetFrom(const CliParser& parser) {
         throw UsageError("--push, --slope, --noise and --drop-link need --simulate");
     }
     return t;
+}
+
+std::shared_ptr<control::SvrController> svrFrom(const CliParser& parser) {
+    std::optional<std::filesystem::path> modelPath;
+    if (parser.isSet("model")) {
+        modelPath = parser.value("model").toStdString();
+    } else {
+        modelPath = app::defaultSvrModelPath();
+    }
+    if (!modelPath) {
+        throw UsageError("the SVR needs --model FILE: no default model in resources/control "
+                         "(scripts/train-default-svr makes it)");
+    }
+    try {
+        return app::loadSvrController(*modelPath, parser.isSet("scaling")
+                                                      ? std::optional<std::filesystem::path>(
+                                                            parser.value("scaling").toStdString())
+                                                      : std::nullopt);
+    } catch (const control::FileError& e) {
+        throw IoFailure(e.what());
+    } catch (const std::exception& e) {
+        throw UsageError(std::string("--model: ") + e.what());
+    }
 }
 
 } // namespace zmp::cli

@@ -8,6 +8,10 @@
 
 #include <memory>
 
+namespace zmp::control {
+class SvrController;
+}
+
 namespace zmp::cli {
 
 /// One option per tunable parameter, with its range, unit and default in the help.
@@ -15,6 +19,10 @@ void addParameterOptions(CliParser& parser, const loop::ParameterModel& model);
 /// The parameter set the options ask for (UsageError naming the option when refused).
 loop::ParameterSet parametersFrom(const CliParser& parser,
                                   std::shared_ptr<const loop::ParameterModel> model);
+/// The SVR controller of --model (and --scaling), or the default model in resources/control
+/// without --model: UsageError when there is none or it is refused, IoFailure when it cannot be
+/// read.
+std::shared_ptr<control::SvrController> svrFrom(const CliParser& parser);
 /// Exactly one of --port, --tcp, --simulate, with the simulator's disturbances (UsageError).
 app::ConnectionTarget targetFrom(const CliParser& parser);
 

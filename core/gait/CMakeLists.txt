@@ -19,6 +19,8 @@ target_sources(zmp_gait PRIVATE ComPath.cpp ComPath.h FlatFeet.cpp FlatFeet.h Ga
 # The gait from file (issue 8): a recorded cycle, time-scaled and scaled to the robot.
 target_sources(zmp_gait PRIVATE GaitCycle.cpp GaitCycle.h PeriodicSpline.cpp PeriodicSpline.h
   RecordedGait.cpp RecordedGait.h)
+# The human gait (issue 15): a recorded cycle with its own body motion.
+target_sources(zmp_gait PRIVATE HumanGait.cpp HumanGait.h)
 target_link_libraries(zmp_gait PUBLIC zmp_robot)
 # The bounded reading of every text input (control/TextFile.h: one home for the bounds).
 target_link_libraries(zmp_gait PRIVATE zmp_control)

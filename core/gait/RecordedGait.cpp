@@ -34,12 +34,14 @@ std::string text(double v) {
 } // namespace
 
 RecordedGait::RecordedGait(const robot::RobotDescription& description,
-                           std::shared_ptr<const GaitCycle> cycle, WalkingGaitDesign design)
+                           std::shared_ptr<const GaitCycle> cycle, WalkingGaitDesign design,
+                           BodyMotion body)
     : Gait(description, design.lateralAmplitude)
     , description_(description)
     , kinematics_(description)
     , legs_(description)
     , cycle_(std::move(cycle))
+    , body_(body)
     , halfFoot_(description.link(robot::LinkId::LeftFoot).lengthM / 2)
     , clearance_(design.clearance)
     // The designed gait's standing posture (knees bent to its walking height): both gaits start
@@ -243,21 +245,30 @@ GaitTargets RecordedGait::legTargets(double t) {
         soles[robot::index(other)] = swing;
         targets.soleX[robot::index(other)] = swing.x();
     }
-    // The hip's height is the pattern's; its x puts the CoM on the designed path: the person's
-    // CoM motion is a dynamic walk's, which the robot, many times slower, cannot keep.
-    targets.comX = com_.at(t);
+    // BodyMotion::DesignedCom: the hip's height is the pattern's, its x puts the CoM on the
+    // designed path (the person's CoM motion is a dynamic walk's, which the robot, many times
+    // slower, may not keep). BodyMotion::Pattern: the hip is where the support leg's pattern puts
+    // it, its x as well: the pattern's own body motion (issue 15); the CoM goes where it goes.
+    const bool followPattern = body_ == BodyMotion::Pattern;
+    targets.comX = followPattern ? 0.0 : com_.at(t);
     double hipX = hip.x();
     targets.joints = homePosture(); // the lateral pendulum's angle is the base's
+    const auto placeLegs = [&](std::optional<Side> mayPitch, double* pitch) {
+        if (followPattern) {
+            return legs_.place(hip, soles, targets.joints, mayPitch, pitch);
+        }
+        return legs_.placeForCom(targets.comX, hip.y(), hipX, soles, targets.joints, mayPitch,
+                                 pitch);
+    };
     if (s.doubleSupport) {
-        targets.ikReached = legs_.placeForCom(targets.comX, hip.y(), hipX, soles, targets.joints);
+        targets.ikReached = placeLegs(std::nullopt, nullptr);
     } else {
         // A swinging sole that pitches (its ankle at a limit) is raised so that its toe or heel
         // stays above the ground.
         double pitch = 0;
         Eigen::Vector2d& swing = soles[robot::index(other)];
         for (int round = 0; round < 3; ++round) {
-            targets.ikReached = legs_.placeForCom(targets.comX, hip.y(), hipX, soles,
-                                                  targets.joints, other, &pitch);
+            targets.ikReached = placeLegs(other, &pitch);
             const double lowest = halfFoot_ * std::abs(std::sin(pitch));
             if (swing.y() >= lowest) {
                 break;
@@ -265,6 +276,12 @@ GaitTargets RecordedGait::legTargets(double t) {
             swing.y() = lowest;
         }
         targets.swingHeight = swing.y();
+    }
+    if (followPattern) {
+        // The CoM the posture has (eq. 1, torso upright), for whoever plots the gait's CoM.
+        robot::RobotPose pose;
+        kinematics_.solveFromTorso(targets.joints, robot::PlanarPose{{hipX, hip.y()}, 0.0}, pose);
+        targets.comX = pose.comM.x();
     }
     return targets;
 }

@@ -18,6 +18,16 @@
 
 namespace zmp::gait {
 
+/// How the body (the hip axis) moves under a recorded gait.
+enum class BodyMotion {
+    /// The hip's x puts the CoM on the designed gait's CoM path (gait::ComPath): the pattern's
+    /// hips and knees shape the legs, the designed path carries the body (docs/gait.md).
+    DesignedCom,
+    /// The hip is where the support leg's pattern puts it over the support foot: the pattern's
+    /// own body motion, as the paper's robot walked (gait::HumanGait, issue 15).
+    Pattern,
+};
+
 /// A gait from file (issue 8): a recorded cycle of joint angles (gait::GaitCycle, e.g. a
 /// person's), time-scaled to each step's timing and scaled to the robot (docs/gait.md, "Gait
 /// from file"):
@@ -40,7 +50,7 @@ class RecordedGait : public Gait {
 public:
     /// `design` gives the standing posture (the designed gait's) and the lateral pendulum.
     RecordedGait(const robot::RobotDescription& description, std::shared_ptr<const GaitCycle> cycle,
-                 WalkingGaitDesign design = {});
+                 WalkingGaitDesign design = {}, BodyMotion body = BodyMotion::DesignedCom);
 
     const robot::JointAngles& standingPosture() const override { return standing_; }
     std::string describe() const override;
@@ -57,6 +67,7 @@ public:
     /// How far the left sole is ahead of the right one in the pattern (torso upright, m).
     double soleDistance(double phase, double gain) const;
     const GaitCycle& cycle() const { return *cycle_; }
+    BodyMotion body() const { return body_; }
 
 private:
     double beginStep(double t) override;
@@ -73,6 +84,7 @@ private:
     robot::Kinematics kinematics_;
     FlatFeet legs_;
     std::shared_ptr<const GaitCycle> cycle_;
+    BodyMotion body_;
     double halfFoot_;  ///< m: sole centre to toe (or heel)
     double clearance_; ///< m: the designed gait's swing height, the lowest swing we allow
     robot::JointAngles standing_{};

@@ -1,6 +1,7 @@
 #include "loop/BalanceLoop.h"
 
 #include "control/SvrController.h"
+#include "gait/HumanGait.h"
 #include "gait/RecordedGait.h"
 #include "gait/WalkingGait.h"
 #include "link/MonotonicClock.h"
@@ -85,11 +86,18 @@ bool BalanceLoop::setGait(const GaitFile& file) {
     try {
         std::unique_ptr<gait::Gait> gait;
         if (file.cycle) {
-            auto recorded = std::make_unique<gait::RecordedGait>(description_, file.cycle);
+            std::unique_ptr<gait::RecordedGait> recorded;
+            if (file.human) {
+                recorded = std::make_unique<gait::HumanGait>(description_, file.cycle);
+            } else {
+                recorded = std::make_unique<gait::RecordedGait>(description_, file.cycle);
+            }
             const double step = pipeline_.currentPlan().stepLength;
-            text = "gait: recorded, from " + file.label() + ", amplitude scale " +
-                   std::to_string(recorded->scaleFor(step)) + " for " + std::to_string(step) +
-                   " m steps";
+            text =
+                std::string(file.human ? "gait: human (its own body motion)" : "gait: recorded") +
+                ", from " + file.label() + ", amplitude scale " +
+                std::to_string(recorded->scaleFor(step)) + " for " + std::to_string(step) +
+                " m steps";
             gait = std::move(recorded);
         } else {
             gait = std::make_unique<gait::WalkingGait>(description_, gait::WalkingGaitDesign{});

@@ -14,6 +14,9 @@ struct GaitFile {
     std::shared_ptr<const gait::GaitCycle> cycle;
     std::string path;
     std::string sha256; ///< of the file's bytes, lower-case hex
+    /// Walked as gait::HumanGait (the pattern's own body motion), not gait::RecordedGait on the
+    /// designed CoM path.
+    bool human = false;
 
     /// "FILE (sha256 HEX)", for events and metadata.
     std::string label() const;

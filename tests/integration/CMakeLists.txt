@@ -34,6 +34,10 @@ add_dependencies(tst_svr_cli zmpctl)
 zmp_add_test(tst_zmpctl_gait_file SOURCES zmpctl/tst_ZmpctlGaitFile.cpp LABEL integration TIMEOUT 120)
 target_compile_definitions(tst_zmpctl_gait_file PRIVATE ZMPCTL_PATH="$<TARGET_FILE:zmpctl>")
 add_dependencies(tst_zmpctl_gait_file zmpctl)
+zmp_add_test(tst_zmpctl_experiment SOURCES zmpctl/tst_ZmpctlExperiment.cpp LABEL integration
+  TIMEOUT 900)
+target_compile_definitions(tst_zmpctl_experiment PRIVATE ZMPCTL_PATH="$<TARGET_FILE:zmpctl>")
+add_dependencies(tst_zmpctl_experiment zmpctl)
 
 # The command-line layer, files, output and input bounds (issue 12): the three programs run.
 function(zmp_programs_test name source)

@@ -41,6 +41,7 @@ zmp_add_test(tst_protocol_reliability SOURCES link/tst_ProtocolReliability.cpp L
 zmp_add_test(tst_protocol_fuzz_corpus SOURCES link/tst_ProtocolFuzzCorpus.cpp ${PROJECT_SOURCE_DIR}/tests/fuzz/fuzz_decoder.cpp LABEL unit LIBS zmp_link_codec)
 zmp_add_test(tst_robot_rules SOURCES link/tst_RobotRules.cpp LABEL unit LIBS zmp_link_codec)
 zmp_add_test(tst_recorded_gait SOURCES gait/tst_RecordedGait.cpp LABEL unit LIBS zmp_gait zmp_robot)
+zmp_add_test(tst_human_gait SOURCES gait/tst_HumanGait.cpp LABEL unit LIBS zmp_gait zmp_robot)
 zmp_add_test(tst_balance_pipeline_gait SOURCES loop/tst_BalancePipelineGait.cpp LABEL unit LIBS zmp_balance)
 zmp_add_test(tst_resource_locator SOURCES resources/tst_ResourceLocator.cpp LABEL unit LIBS zmp_resources)
 zmp_add_test(tst_thread_scheduling SOURCES system/tst_ThreadScheduling.cpp LABEL unit LIBS zmp_system)
