@@ -1,8 +1,9 @@
 // The human gait (issue 15) against independent facts: in single support at full amplitude
-// the support leg's hip and knee are the recorded cycle's, scaled (standing + g·(recorded −
-// mean), computed here from the cycle's own rows), so the body is where the pattern puts it
-// and not on the designed CoM path; the gait's CoM is its posture's (forward kinematics); the
-// body never jumps, at step boundaries either; the walk starts and ends standing.
+// the hip stands over the support foot where the recorded cycle's posture, scaled (standing +
+// g·(recorded − mean), computed here from the cycle's own rows), puts it by forward
+// kinematics, so the body is where the pattern puts it and not on the designed CoM path; the gait's
+// CoM is its posture's (forward kinematics); the body never jumps, at step boundaries either; the
+// walk starts and ends standing.
 #include "gait/GaitCycle.h"
 #include "gait/HumanGait.h"
 #include "gait/RecordedGait.h"
@@ -58,20 +59,28 @@ private slots:
             }
             const double phase =
                 0.5 * static_cast<double>(s.step) + s.timeInStep / (2 * plan.stepTime());
+            // The pattern's posture, from the cycle's rows: hips and knees standing + g·(recorded
+            // − mean), ankles keeping the soles flat under the upright torso.
             const auto recorded = cycle->at(phase);
-            const robot::Leg leg = robot::leg(s.support);
-            for (JointId j : {leg.hip, leg.knee}) {
-                const std::size_t i = robot::index(j);
-                const double expected =
-                    walk.standingPosture()[i] + g * (recorded[i] - cycle->mean()[i]);
-                QVERIFY2(std::abs(targets.joints[i] - expected) < 1e-6,
-                         qPrintable(QString("t %1 %2: %3 vs %4")
-                                        .arg(t)
-                                        .arg(QString::fromUtf8(robot::name(j).data(),
-                                                               robot::name(j).size()))
-                                        .arg(targets.joints[i])
-                                        .arg(expected)));
+            robot::JointAngles pattern = walk.standingPosture();
+            for (Side side : {Side::Left, Side::Right}) {
+                const robot::Leg leg = robot::leg(side);
+                for (JointId j : {leg.hip, leg.knee}) {
+                    const std::size_t i = robot::index(j);
+                    pattern[i] = walk.standingPosture()[i] + g * (recorded[i] - cycle->mean()[i]);
+                }
+                pattern[robot::index(leg.ankle)] =
+                    -(pattern[robot::index(leg.hip)] + pattern[robot::index(leg.knee)]);
             }
+            // The hip stands over the support foot where the pattern puts it (its height blends
+            // from the previous support leg's over the step; its x is the pattern's).
+            const auto torso = robot::index(robot::LinkId::Torso);
+            const double patternHip = fk.solve(pattern, s.support).links[torso].positionM.x();
+            const double hip = fk.solve(targets.joints, s.support).links[torso].positionM.x();
+            QVERIFY2(
+                std::abs(hip - patternHip) < 1e-6,
+                qPrintable(
+                    QString("t %1: hip %2 m, the pattern's %3 m").arg(t).arg(hip).arg(patternHip)));
             // The CoM it reports is its posture's, standing on the support foot's footprint.
             const robot::RobotPose pose = fk.solve(targets.joints, s.support);
             const double comX = targets.soleX[robot::index(s.support)] + pose.comM.x();
