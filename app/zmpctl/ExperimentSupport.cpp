@@ -169,6 +169,16 @@ ExperimentWalk Experiment::walk(const loop::ParameterSet& parameters, std::uint6
     return w;
 }
 
+int Experiment::status() const {
+    return interrupted_ ? loop::exitCode(loop::WalkOutcome::Interrupted) : status_;
+}
+
+void Experiment::printSessionsLine() const {
+    if (keepsSessions()) {
+        std::printf("sessions in %s\n", folder_.c_str());
+    }
+}
+
 QJsonObject Experiment::header() const {
     QJsonArray seeds;
     for (auto s : seeds_) {

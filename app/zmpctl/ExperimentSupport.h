@@ -71,8 +71,11 @@ public:
     std::string sessionPath(const std::string& label) const;
     /// Whether the sessions are kept (--output) or thrown away with a temporary folder.
     bool keepsSessions() const { return !temporary_; }
-    /// Exit status: 0 when every walk walked, else the first other walk's (loop::exitCode).
-    int status() const { return status_; }
+    /// Exit status: 130 when interrupted, 0 when every walk walked, else the first other
+    /// walk's (loop::exitCode).
+    int status() const;
+    /// "sessions in DIR" on standard output, when they are kept.
+    void printSessionsLine() const;
     /// Members of every experiment's JSON object: its name, the software's version, the seeds,
     /// the steps, the gait, the output folder.
     QJsonObject header() const;

@@ -189,10 +189,11 @@ int runExperimentTable1(const QStringList& arguments) {
                     "paper a_e", "paper H_e");
         for (const Row& row : rows) {
             const auto p = paper::table1At(row.swingTime_s);
-            std::printf("%-8g %-7s %-16s %-16s %-9s %s\n", row.swingTime_s,
+            // Padded by characters, not bytes: "±" is two bytes of UTF-8.
+            std::printf("%-8g %-7s %s %s %-9s %s\n", row.swingTime_s,
                         qPrintable(QString("%1/%2").arg(row.h.size()).arg(row.walks)),
-                        qPrintable(spreadText(spreadOf(row.alpha), 3)),
-                        qPrintable(spreadText(spreadOf(row.h), 3)),
+                        qPrintable(spreadText(spreadOf(row.alpha), 3).leftJustified(16)),
+                        qPrintable(spreadText(spreadOf(row.h), 3).leftJustified(16)),
                         p ? qPrintable(QString::number(p->alphaE)) : "",
                         p ? qPrintable(QString::number(p->hE)) : "");
         }
@@ -200,14 +201,10 @@ int runExperimentTable1(const QStringList& arguments) {
                     qPrintable(spreadText(spreadOf(allAlpha), 3)), paper::kAlphaE);
         std::printf("H law (eq. 11): %s (paper: H_e(T_s) = %g·T_s + %g)\n", qPrintable(lawText),
                     paper::kHSlope, paper::kHIntercept);
-        if (experiment.keepsSessions()) {
-            std::printf("sessions in %s\n",
-                        qPrintable(experiment.header().value("sessions").toString()));
-        }
+        experiment.printSessionsLine();
     }
     std::fflush(stdout);
-    return experiment.interrupted() ? loop::exitCode(loop::WalkOutcome::Interrupted)
-                                    : experiment.status();
+    return experiment.status();
 }
 
 } // namespace zmp::cli

@@ -143,10 +143,12 @@ int runExperimentTable2(const QStringList& arguments) {
                     group.push_back(&cell);
                 }
             }
+            // Null when no reference walked every time.
+            const QString order = orderOf(group);
             orders.append(QJsonObject{{"step_length_m", condition.stepLength_m},
                                       {"swing_time_s", condition.swingTime_s},
                                       {"controller", controller},
-                                      {"by_xn_rms", orderOf(group)}});
+                                      {"by_xn_rms", order.isEmpty() ? QJsonValue() : order}});
         }
     }
     for (const Cell& cell : cells) {
@@ -186,11 +188,12 @@ int runExperimentTable2(const QStringList& arguments) {
             const bool paperCell = p && cell.controller == "svr";
             const QString gaitText = QString::number(cell.condition.stepLength_m) + " m, " +
                                      QString::number(cell.condition.swingTime_s) + " s";
-            std::printf("%-14s %-9s %-10s %-7s %-16s %-16s %-8s %s\n", qPrintable(gaitText),
+            // Padded by characters, not bytes: "±" is two bytes of UTF-8.
+            std::printf("%-14s %-9s %-10s %-7s %s %s %-8s %s\n", qPrintable(gaitText),
                         qPrintable(cell.reference), qPrintable(cell.controller),
                         qPrintable(QString("%1/%2").arg(cell.xn.size()).arg(cell.walks)),
-                        qPrintable(spreadText(spreadOf(cell.xn), 3)),
-                        qPrintable(spreadText(spreadOf(cell.nm), 2)),
+                        qPrintable(spreadText(spreadOf(cell.xn), 3).leftJustified(16)),
+                        qPrintable(spreadText(spreadOf(cell.nm), 2).leftJustified(16)),
                         paperCell ? qPrintable(QString::number(p->xnRms, 'f', 3)) : "",
                         paperCell ? qPrintable(QString::number(p->nmRmsDeg, 'f', 3)) : "");
         }
@@ -200,17 +203,15 @@ int runExperimentTable2(const QStringList& arguments) {
                         order.value("step_length_m").toDouble(),
                         order.value("swing_time_s").toDouble(),
                         qPrintable(order.value("controller").toString()),
-                        qPrintable(order.value("by_xn_rms").toString()));
+                        order.value("by_xn_rms").isNull()
+                            ? "no reference walked every time"
+                            : qPrintable(order.value("by_xn_rms").toString()));
         }
         std::printf("the paper's order by XN_RMS (SVR): proposed < fixed < kurt at both gaits\n");
-        if (experiment.keepsSessions()) {
-            std::printf("sessions in %s\n",
-                        qPrintable(experiment.header().value("sessions").toString()));
-        }
+        experiment.printSessionsLine();
     }
     std::fflush(stdout);
-    return experiment.interrupted() ? loop::exitCode(loop::WalkOutcome::Interrupted)
-                                    : experiment.status();
+    return experiment.status();
 }
 
 } // namespace zmp::cli
