@@ -207,6 +207,35 @@ private slots:
         QCOMPARE(o["order"].toArray().size(), 4);
     }
 
+    void badCommandLinesExit2NamingWhat_data() {
+        QTest::addColumn<QStringList>("arguments");
+        QTest::addColumn<QString>("message");
+        QTest::newRow("gait") << QStringList{"walk", "--simulate", "--gait", "robotic"}
+                              << "--gait: 'robotic' is neither designed nor human";
+        QTest::newRow("experiment gait")
+            << QStringList{"experiment", "table1", "--gait", "robotic"} << "--gait: 'robotic'";
+        QTest::newRow("controllers")
+            << QStringList{"experiment", "table2", "--controllers", "svr,lqr"}
+            << "--controllers: 'lqr' is none of svr, pd, none";
+        QTest::newRow("controllers twice")
+            << QStringList{"experiment", "table2", "--controllers", "pd,pd"}
+            << "--controllers: name each of svr, pd, none at most once";
+        QTest::newRow("swing times")
+            << QStringList{"experiment", "table1", "--swing-times", "1.8,x"}
+            << "--swing-times: 'x' is not a swing time";
+        QTest::newRow("subcommand")
+            << QStringList{"experiment", "figures"} << "unknown subcommand 'figures'";
+        QTest::newRow("no subcommand")
+            << QStringList{"experiment"} << "missing the subcommand (table1, table2)";
+    }
+    void badCommandLinesExit2NamingWhat() {
+        QFETCH(QStringList, arguments);
+        QFETCH(QString, message);
+        const Run r = zmpctl(arguments, 60000);
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY2(r.err.contains(message), qPrintable(r.err));
+    }
+
     void sigintStopsTheBatch() {
         QTemporaryDir dir;
         const QString out = dir.path() + "/int";
