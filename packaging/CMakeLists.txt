@@ -29,6 +29,10 @@ install(FILES
   DESTINATION share/zmp-console/control)
 install(FILES "${PROJECT_SOURCE_DIR}/resources/gait/human-like-cycle.csv"
   DESTINATION share/zmp-console/gait)
+# The user guide that Help > User guide shows (app/console/UserGuideLocation), with its images.
+install(FILES "${PROJECT_SOURCE_DIR}/docs/user-guide.md" DESTINATION share/zmp-console/doc)
+install(DIRECTORY "${PROJECT_SOURCE_DIR}/docs/images/" DESTINATION share/zmp-console/doc/images
+  FILES_MATCHING PATTERN "*.png")
 
 # Debian's copyright and changelog (gzip -9n: no name, no time stamp, as lintian wants).
 install(FILES copyright DESTINATION "${doc_dir}")

@@ -4,6 +4,9 @@ zmp_add_library(zmp_widgets
     AboutDialog.cpp AboutDialog.h
     Channel.cpp Channel.h
     ChannelSeries.cpp ChannelSeries.h
+    ColorScheme.cpp ColorScheme.h
+    DockScroll.cpp DockScroll.h
+    EmergencyStopKeys.cpp EmergencyStopKeys.h
     EventLog.cpp EventLog.h
     GaitSelector.cpp GaitSelector.h
     LinkStatusPanel.cpp LinkStatusPanel.h
@@ -12,4 +15,15 @@ zmp_add_library(zmp_widgets
     LivePlots.cpp LivePlots.h
     ParameterPanel.cpp ParameterPanel.h
     SampleHistory.cpp SampleHistory.h
+    SettingsStore.cpp SettingsStore.h
+    UserGuideDialog.cpp UserGuideDialog.h
   PUBLIC_LIBS Qt6::Widgets Qwt::Qwt zmp_version zmp_loop zmp_balance zmp_link zmp_robot)
+
+# The console's icons, SVG so that they stay sharp at any scale (HiDPI); the application's own
+# icon is resources/icons/zmp-console.svg, the one the package installs.
+set_source_files_properties("${PROJECT_SOURCE_DIR}/resources/icons/zmp-console.svg"
+  PROPERTIES QT_RESOURCE_ALIAS zmp-console.svg)
+qt6_add_resources(zmp_widgets "zmp_icons" PREFIX "/icons" BASE icons
+  FILES icons/stand.svg icons/walk.svg icons/stop.svg icons/resume.svg icons/emergency.svg
+        icons/connect.svg icons/disconnect.svg
+        "${PROJECT_SOURCE_DIR}/resources/icons/zmp-console.svg")

@@ -44,6 +44,9 @@ LivePlots::LivePlots(const SampleHistory& history, const Normalisation& normalis
 QwtPlot* LivePlots::makePlot(const QString& title, const std::vector<Channel>& channels,
                              const std::vector<QColor>& colours) {
     auto* plot = new QwtPlot(QwtText(title), this);
+    // QwtPlot's own MinimumExpanding makes its size hint its minimum: it must shrink to fit
+    // 1280x720 (tst_main_window::fitsTheSmallScreensAndEveryDockIsInView).
+    plot->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
     plot->setAutoReplot(false);
     plot->insertLegend(new QwtLegend(plot), QwtPlot::BottomLegend);
     plot->setAxisTitle(QwtPlot::xBottom, tr("robot time (s)"));

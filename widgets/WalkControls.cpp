@@ -1,10 +1,14 @@
 #include "widgets/WalkControls.h"
 
+#include <QAction>
+#include <QFontMetrics>
 #include <QGridLayout>
+#include <QIcon>
 #include <QLabel>
 #include <QPushButton>
-#include <QShortcut>
 #include <QSpinBox>
+
+#include <algorithm>
 
 namespace zmp::widgets {
 
@@ -28,6 +32,14 @@ QString stateName(session::LoopState s) {
     return {};
 }
 
+// Red while it can act, unmistakably grey when it cannot (a stylesheet's background would
+// otherwise hide the disabled look).
+constexpr auto kEmergencyStyle =
+    "QPushButton { background: #c62828; color: white; font-weight: bold; padding: 8px;"
+    " border: 1px solid #7f0000; border-radius: 3px }"
+    "QPushButton:pressed { background: #8e0000 }"
+    "QPushButton:disabled { background: #bdbdbd; color: #6d6d6d; border-color: #9e9e9e }";
+
 } // namespace
 
 WalkControls::WalkControls(QWidget* parent)
@@ -40,21 +52,28 @@ WalkControls::WalkControls(QWidget* parent)
     bold.setBold(true);
     bold.setPointSizeF(bold.pointSizeF() * 1.3);
     stateLabel_->setFont(bold);
+    stateLabel_->setFixedHeight(QFontMetrics(bold).height() + 4);
+    stateLabel_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
+    // Two lines, always: a reason of any length never pushes the buttons down.
     reasonLabel_ = new QLabel(this);
     reasonLabel_->setObjectName("reasonLabel");
     reasonLabel_->setWordWrap(true);
-    grid->addWidget(stateLabel_, 0, 0, 1, 3);
-    grid->addWidget(reasonLabel_, 1, 0, 1, 3);
+    reasonLabel_->setAlignment(Qt::AlignLeft | Qt::AlignTop);
+    reasonLabel_->setFixedHeight(2 * reasonLabel_->fontMetrics().lineSpacing() + 2);
+    reasonLabel_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
+    grid->addWidget(stateLabel_, 0, 0, 1, 2);
+    grid->addWidget(reasonLabel_, 1, 0, 1, 2);
 
-    connect_ = button(tr("Connect"), "connectButton");
-    disconnect_ = button(tr("Disconnect"), "disconnectButton");
-    stand_ = button(tr("Stand"), "standButton");
-    walk_ = button(tr("Walk"), "walkButton");
-    stop_ = button(tr("Stop"), "stopButton");
-    resume_ = button(tr("Resume"), "resumeButton");
-    emergency_ = button(tr("EMERGENCY STOP (Esc)"), "emergencyButton");
-    emergency_->setStyleSheet(
-        QStringLiteral("background: #c62828; color: white; font-weight: bold; padding: 8px"));
+    connect_ = button(tr("Connect"), "connectButton", "connect");
+    disconnect_ = button(tr("Disconnect"), "disconnectButton", "disconnect");
+    stand_ = button(tr("Stand"), "standButton", "stand");
+    walk_ = button(tr("Walk"), "walkButton", "walk");
+    stop_ = button(tr("Stop"), "stopButton", "stop");
+    resume_ = button(tr("Resume"), "resumeButton", "resume");
+    emergency_ = button(tr("EMERGENCY STOP (Esc, Space)"), "emergencyButton", "emergency");
+    emergency_->setStyleSheet(QString::fromLatin1(kEmergencyStyle));
+    emergency_->setToolTip(tr("Holds the robot at once. Esc anywhere in the console; Space "
+                              "too where it is not typed text"));
     steps_ = new QSpinBox(this);
     steps_->setObjectName("stepsBox");
     steps_->setRange(0, 1000);
@@ -80,23 +99,58 @@ WalkControls::WalkControls(QWidget* parent)
     QObject::connect(resume_, &QPushButton::clicked, this, &WalkControls::resumeRequested);
     QObject::connect(emergency_, &QPushButton::clicked, this,
                      &WalkControls::emergencyStopRequested);
-    auto* esc = new QShortcut(QKeySequence(Qt::Key_Escape), this);
-    esc->setContext(Qt::ApplicationShortcut);
-    QObject::connect(esc, &QShortcut::activated, this, &WalkControls::emergencyStopRequested);
+    actions_ = {actionFor(stand_, tr("&Stand"), QKeySequence(Qt::Key_F5), "actionStand"),
+                actionFor(walk_, tr("&Walk"), QKeySequence(Qt::Key_F6), "actionWalk"),
+                actionFor(stop_, tr("S&top at the end of the step"), QKeySequence(Qt::Key_F7),
+                          "actionStop"),
+                actionFor(resume_, tr("&Resume"), QKeySequence(Qt::Key_F8), "actionResume")};
+    // The emergency stop's keys are EmergencyStopKeys': shown in the menu, not a shortcut here.
+    auto* emergency = new QAction(tr("&Emergency stop") + QStringLiteral("\tEsc, Space"), this);
+    emergency->setObjectName("actionEmergencyStop");
+    emergency->setIcon(emergency_->icon());
+    QObject::connect(emergency, &QAction::triggered, emergency_, &QPushButton::click);
+    actions_ << emergency;
     setState(state_, {});
 }
 
-QPushButton* WalkControls::button(const QString& text, const char* name) {
-    auto* b = new QPushButton(text, this);
+QPushButton* WalkControls::button(const QString& text, const char* name, const char* icon) {
+    auto* b = new QPushButton(QIcon(QStringLiteral(":/icons/%1.svg").arg(QLatin1String(icon))),
+                              text, this);
     b->setObjectName(QString::fromLatin1(name));
     return b;
 }
 
+QAction* WalkControls::actionFor(QPushButton* b, const QString& text, const QKeySequence& keys,
+                                 const char* name) {
+    auto* action = new QAction(text, this);
+    action->setObjectName(QString::fromLatin1(name));
+    action->setShortcut(keys);
+    action->setIcon(b->icon());
+    addAction(action); // its keys work wherever this widget's window is active
+    QObject::connect(action, &QAction::triggered, b, &QPushButton::click);
+    b->setToolTip(tr("%1 (%2)").arg(b->text(), keys.toString(QKeySequence::NativeText)));
+    return action;
+}
+
 void WalkControls::setState(session::LoopState state, const QString& reason) {
     state_ = state;
+    reason_ = reason;
     stateLabel_->setText(stateName(state));
-    reasonLabel_->setText(reason);
+    showReason();
     updateEnabled();
+}
+
+void WalkControls::resizeEvent(QResizeEvent* event) {
+    QWidget::resizeEvent(event);
+    showReason();
+}
+
+void WalkControls::showReason() {
+    // Elided to the two lines it has; the whole reason in its tooltip.
+    const QFontMetrics metrics = reasonLabel_->fontMetrics();
+    const int width = std::max(reasonLabel_->width(), 50);
+    reasonLabel_->setText(metrics.elidedText(reason_, Qt::ElideRight, 2 * width - 20));
+    reasonLabel_->setToolTip(reason_);
 }
 
 void WalkControls::updateEnabled() {
@@ -109,6 +163,10 @@ void WalkControls::updateEnabled() {
     stop_->setEnabled(state_ == S::Walking);
     resume_->setEnabled(state_ == S::Holding);
     emergency_->setEnabled(state_ != S::Disconnected);
+    const QList<QPushButton*> pressed = {stand_, walk_, stop_, resume_, emergency_};
+    for (qsizetype i = 0; i < actions_.size() && i < pressed.size(); ++i) {
+        actions_[i]->setEnabled(pressed[i]->isEnabled());
+    }
 }
 
 } // namespace zmp::widgets

@@ -2,8 +2,11 @@
 
 #include "session/LoopSample.h"
 
+#include <QKeySequence>
+#include <QList>
 #include <QWidget>
 
+class QAction;
 class QLabel;
 class QPushButton;
 class QSpinBox;
@@ -11,13 +14,20 @@ class QSpinBox;
 namespace zmp::widgets {
 
 /// The operator's commands to the balance loop, enabled only where the loop's state allows
-/// them, and the state with its reason. The emergency stop is always within reach (Esc).
+/// them, and the state with its reason. Each command is also an action with its shortcut (for
+/// the window's Robot menu; the buttons' tooltips name the keys). The emergency stop's keys
+/// (Esc, Space) are the application's (EmergencyStopKeys), not this widget's. Nothing moves
+/// when the state or its reason changes: the labels keep a fixed height (a long reason is
+/// elided, whole in its tooltip).
 class WalkControls : public QWidget {
     Q_OBJECT
 public:
     explicit WalkControls(QWidget* parent = nullptr);
 
     session::LoopState state() const { return state_; }
+    /// Stand, Walk, Stop, Resume, then the emergency stop: triggering one is pressing its
+    /// button (enabled alike).
+    QList<QAction*> commandActions() const { return actions_; }
 
 public slots:
     void setState(zmp::session::LoopState state, const QString& reason);
@@ -31,11 +41,20 @@ signals:
     void emergencyStopRequested();
     void resumeRequested();
 
+protected:
+    void resizeEvent(QResizeEvent* event) override;
+
 private:
-    QPushButton* button(const QString& text, const char* name);
+    QPushButton* button(const QString& text, const char* name, const char* icon);
+    /// The action that presses `b`, with `keys` shown in its tooltip.
+    QAction* actionFor(QPushButton* b, const QString& text, const QKeySequence& keys,
+                       const char* name);
     void updateEnabled();
+    void showReason();
 
     session::LoopState state_ = session::LoopState::Disconnected;
+    QString reason_;
+    QList<QAction*> actions_;
     QLabel* stateLabel_ = nullptr;
     QLabel* reasonLabel_ = nullptr;
     QSpinBox* steps_ = nullptr;

@@ -1,11 +1,16 @@
 # The window lives in a library so the GUI tests can open it; main.cpp only starts it.
 zmp_add_library(zmp_console_app
   SOURCES
+    ApplicationSetup.cpp ApplicationSetup.h
     ConsoleOptions.cpp ConsoleOptions.h
     ConsoleSession.cpp ConsoleSession.h
+    LetGoGuard.cpp LetGoGuard.h
     MainWindow.cpp MainWindow.h
     ScriptedWalk.cpp ScriptedWalk.h
-  PUBLIC_LIBS zmp_widgets zmp_balance zmp_app_common zmp_cli zmp_session Qt6::Widgets zmp_version)
+    SessionWiring.cpp SessionWiring.h
+    UserGuideLocation.cpp UserGuideLocation.h
+    WindowMenus.cpp WindowMenus.h
+  PUBLIC_LIBS zmp_widgets zmp_balance zmp_app_common zmp_cli zmp_session zmp_resources Qt6::Widgets zmp_version)
 target_include_directories(zmp_console_app PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 
 add_executable(zmp-console main.cpp)

@@ -191,7 +191,10 @@ void ConsoleSession::stop() {
     thread_->invoke([](loop::BalanceLoop& l) { l.stop(); });
 }
 void ConsoleSession::emergencyStop() {
-    thread_->invoke([](loop::BalanceLoop& l) { l.emergencyStop(); });
+    // Never waits on the loop's thread, and overtakes what is queued to it.
+    if (thread_) {
+        thread_->loop()->requestEmergencyStop();
+    }
 }
 void ConsoleSession::resume() {
     thread_->invoke([](loop::BalanceLoop& l) { l.resume(); });

@@ -1,24 +1,32 @@
 #include "MainWindow.h"
 
 #include "ConsoleSession.h"
+#include "LetGoGuard.h"
+#include "SessionWiring.h"
+#include "UserGuideLocation.h"
+#include "WindowMenus.h"
 
 #include "core/Version.h"
-#include "loop/LoopStateMachine.h"
 #include "widgets/AboutDialog.h"
+#include "widgets/DockScroll.h"
+#include "widgets/EmergencyStopKeys.h"
 #include "widgets/EventLog.h"
 #include "widgets/GaitSelector.h"
 #include "widgets/LinkStatusPanel.h"
 #include "widgets/LivePlots.h"
 #include "widgets/ParameterPanel.h"
+#include "widgets/SettingsStore.h"
+#include "widgets/UserGuideDialog.h"
 #include "widgets/WalkControls.h"
 #include "widgets/WalkSummary.h"
 
 #include <QAction>
 #include <QApplication>
+#include <QCloseEvent>
 #include <QDockWidget>
 #include <QLabel>
-#include <QMenuBar>
-#include <QScrollArea>
+#include <QMenu>
+#include <QScreen>
 #include <QStatusBar>
 #include <QVBoxLayout>
 
@@ -28,156 +36,151 @@ MainWindow::MainWindow(ConsoleSession& session, QWidget* parent)
     : QMainWindow(parent)
     , session_(session) {
     setObjectName("mainWindow");
-    setWindowTitle(QStringLiteral("%1 %2 — %3")
-                       .arg(QString::fromUtf8(kApplicationName), QString::fromUtf8(kVersion),
-                            session.target().describe()));
-    resize(1400, 900);
+    setWindowTitle(titleFor(session.target().kind == ConnectionTarget::Kind::Simulator
+                                ? tr("simulated robot")
+                                : session.target().describe()));
+    setDockOptions(AnimatedDocks | AllowTabbedDocks | AllowNestedDocks);
+    // Esc and Space stop the robot from anywhere in the application while this window lives.
+    auto* keys = new widgets::EmergencyStopKeys(this);
+    connect(keys, &widgets::EmergencyStopKeys::triggered, &session_,
+            &ConsoleSession::emergencyStop);
     plots_ = new widgets::LivePlots(session.history(), session.robot().normalisation, this);
     setCentralWidget(plots_);
-    createMenus();
+    menus_ = new WindowMenus(*this);
+    letGo_ = new LetGoGuard(session_, *this);
     createDocks();
-    linkState_ = new QLabel(tr("Not connected"), this);
-    linkState_->setObjectName("linkStateLabel");
-    statusBar()->addPermanentWidget(linkState_);
-    connectSession();
-    if (!session.recordingError().isEmpty()) {
-        // Never silent: the operator sees that this run leaves no recording, and why.
-        const QString text = tr("NOT RECORDING: %1").arg(session.recordingError());
-        statusBar()->showMessage(text);
-        events_->addText(QStringLiteral("recording"), text);
-    } else {
-        statusBar()->showMessage(session.recordingPath().isEmpty()
-                                     ? tr("Not recording")
-                                     : tr("Recording to %1").arg(session.recordingPath()));
-    }
-}
+    panels_.linkState = new QLabel(tr("Not connected"), this);
+    panels_.linkState->setObjectName("linkStateLabel");
+    statusBar()->addPermanentWidget(panels_.linkState);
 
-void MainWindow::createMenus() {
-    auto* file = menuBar()->addMenu(tr("&File"));
+    auto* file = menus_->file();
     auto* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
     quit->setObjectName("actionQuit");
     quit->setShortcut(QKeySequence::Quit);
-
-    auto* help = menuBar()->addMenu(tr("&Help"));
-    auto* about = help->addAction(tr("&About %1").arg(QString::fromUtf8(kApplicationName)), this,
-                                  &MainWindow::showAbout);
-    about->setObjectName("actionAbout");
+    auto* robot = menus_->robot();
+    robot->addAction(tr("&Connect"), &session_, &ConsoleSession::connectLink)
+        ->setObjectName("actionConnect");
+    robot->addAction(tr("&Disconnect"), letGo_, &LetGoGuard::requestDisconnect)
+        ->setObjectName("actionDisconnect");
+    robot->addSeparator();
+    const auto commands = panels_.controls->commandActions();
+    robot->addActions(commands.mid(0, commands.size() - 1));
+    robot->addSeparator();
+    robot->addAction(commands.last()); // the emergency stop, apart
+    auto* help = menus_->help();
+    auto* guide = help->addAction(tr("&User guide"), this, &MainWindow::showUserGuide);
+    guide->setObjectName("actionUserGuide");
+    guide->setShortcut(QKeySequence::HelpContents);
+    help->addAction(tr("&About %1").arg(QString::fromUtf8(kApplicationName)), this,
+                    &MainWindow::showAbout)
+        ->setObjectName("actionAbout");
     help->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt);
+
+    panels_.status = statusBar();
+    SessionWiring::connect(session_, panels_, *letGo_);
+    showRecordingState();
+    fitToScreen();
+    widgets::SettingsStore::restoreWindow(*this); // the operator's layout, when there is one
+}
+
+MainWindow::~MainWindow() = default;
+
+QString MainWindow::titleFor(const QString& target) {
+    // The application's display name is not set (main): the platform would append it and
+    // name the application twice.
+    return QStringLiteral("%1 %2 — %3")
+        .arg(QString::fromUtf8(kApplicationName), QString::fromUtf8(kVersion), target);
+}
+
+QDockWidget* MainWindow::addDock(QWidget* content, const QString& title, Qt::DockWidgetArea area) {
+    auto* dock = new QDockWidget(title, this);
+    dock->setObjectName(content->objectName() + QStringLiteral("Dock"));
+    dock->setFeatures(QDockWidget::DockWidgetClosable | QDockWidget::DockWidgetMovable |
+                      QDockWidget::DockWidgetFloatable);
+    dock->setWidget(new widgets::DockScroll(content, dock));
+    addDockWidget(area, dock);
+    QAction* toggle = dock->toggleViewAction();
+    toggle->setObjectName(QStringLiteral("actionShow_") + dock->objectName());
+    menus_->panels()->addAction(toggle);
+    return dock;
 }
 
 void MainWindow::createDocks() {
-    auto* side = new QWidget(this);
-    auto* sideLayout = new QVBoxLayout(side);
-    controls_ = new widgets::WalkControls(side);
-    walk_ = new widgets::WalkSummary(side);
-    gait_ = new widgets::GaitSelector(side);
-    parameters_ = new widgets::ParameterPanel(session_.initialParameters(), side);
-    auto* scroll = new QScrollArea(side);
-    scroll->setWidget(parameters_);
-    scroll->setWidgetResizable(true);
-    sideLayout->addWidget(controls_);
-    sideLayout->addWidget(walk_);
-    sideLayout->addWidget(gait_);
-    sideLayout->addWidget(scroll, 1);
-    auto* sideDock = new QDockWidget(tr("Walk and parameters"), this);
-    sideDock->setObjectName("walkDock");
-    sideDock->setWidget(side);
-    addDockWidget(Qt::RightDockWidgetArea, sideDock);
+    auto* walkPanel = new QWidget(this);
+    walkPanel->setObjectName("walkPanel");
+    auto* walkLayout = new QVBoxLayout(walkPanel);
+    panels_.controls = new widgets::WalkControls(walkPanel);
+    panels_.walk = new widgets::WalkSummary(walkPanel);
+    panels_.gait = new widgets::GaitSelector(walkPanel);
+    walkLayout->addWidget(panels_.controls);
+    walkLayout->addWidget(panels_.walk);
+    walkLayout->addWidget(panels_.gait);
+    walkLayout->addStretch(1);
+    auto* walkDock = addDock(walkPanel, tr("Walk"), Qt::RightDockWidgetArea);
 
-    link_ = new widgets::LinkStatusPanel(this);
-    link_->setDescription(session_.target().describe());
-    auto* linkDock = new QDockWidget(tr("Link"), this);
-    linkDock->setObjectName("linkDock");
-    linkDock->setWidget(link_);
-    addDockWidget(Qt::BottomDockWidgetArea, linkDock);
+    panels_.parameters = new widgets::ParameterPanel(session_.initialParameters(), this);
+    auto* parameterDock = addDock(panels_.parameters, tr("Parameters"), Qt::RightDockWidgetArea);
+    splitDockWidget(walkDock, parameterDock, Qt::Vertical);
 
-    events_ = new widgets::EventLog(this);
-    auto* eventDock = new QDockWidget(tr("Events"), this);
-    eventDock->setObjectName("eventDock");
-    eventDock->setWidget(events_);
-    addDockWidget(Qt::BottomDockWidgetArea, eventDock);
+    panels_.link = new widgets::LinkStatusPanel(this);
+    panels_.link->setDescription(session_.target().describe());
+    auto* linkDock = addDock(panels_.link, tr("Link"), Qt::BottomDockWidgetArea);
+
+    panels_.events = new widgets::EventLog(this);
+    auto* eventDock = addDock(panels_.events, tr("Events"), Qt::BottomDockWidgetArea);
+    splitDockWidget(linkDock, eventDock, Qt::Horizontal);
+    // The plots keep most of the height; the docks scroll what does not fit.
+    const int line = fontMetrics().lineSpacing();
+    resizeDocks({linkDock, eventDock}, {9 * line, 9 * line}, Qt::Vertical);
+    resizeDocks({walkDock}, {22 * line}, Qt::Horizontal);
 }
 
-void MainWindow::connectSession() {
-    using widgets::WalkControls;
-    connect(controls_, &WalkControls::connectRequested, &session_, &ConsoleSession::connectLink);
-    connect(controls_, &WalkControls::disconnectRequested, &session_,
-            &ConsoleSession::disconnectLink);
-    connect(controls_, &WalkControls::standRequested, &session_, &ConsoleSession::stand);
-    connect(controls_, &WalkControls::walkRequested, &session_, &ConsoleSession::walk);
-    connect(controls_, &WalkControls::stopRequested, &session_, &ConsoleSession::stop);
-    connect(controls_, &WalkControls::emergencyStopRequested, &session_,
-            &ConsoleSession::emergencyStop);
-    connect(controls_, &WalkControls::resumeRequested, &session_, &ConsoleSession::resume);
-    connect(parameters_, &widgets::ParameterPanel::edited, &session_, &ConsoleSession::publish);
-
-    loop::BalanceLoop* loop = session_.loop();
-    connect(loop, &loop::BalanceLoop::stateChanged, this,
-            [this](session::LoopState, session::LoopState to, const QString& reason) {
-                controls_->setState(to, reason);
-                gait_->setState(to);
-                linkState_->setText(QString::fromLatin1(loop::toString(to)));
-                if (to == session::LoopState::Holding) {
-                    // Whose hold and why (the operator's, a fall, the robot's own watchdog).
-                    statusBar()->showMessage(tr("Holding: %1").arg(reason));
-                }
-            });
-    connect(loop, &loop::BalanceLoop::eventOccurred, events_, &widgets::EventLog::addEvent);
-    connect(loop, &loop::BalanceLoop::refused, this, &MainWindow::showRefusal);
-    connect(loop, &loop::BalanceLoop::statisticsUpdated, link_,
-            &widgets::LinkStatusPanel::setStatistics);
-    connect(loop, &loop::BalanceLoop::parametersApplied, parameters_,
-            &widgets::ParameterPanel::setAppliedVersion);
-    connect(loop, &loop::BalanceLoop::stepFinished, this,
-            [this](int step, double xn, double nm, qulonglong samples) {
-                events_->addText(QStringLiteral("metrics"),
-                                 tr("step %1: XN_RMS %2, NM_RMS %3° (%4 samples)")
-                                     .arg(step)
-                                     .arg(xn, 0, 'f', 3)
-                                     .arg(nm, 0, 'f', 2)
-                                     .arg(samples));
-            });
-    connectWalk();
-    connectGait();
+void MainWindow::fitToScreen() {
+    // The screen's usable area (without panels), less the frame the window manager adds.
+    const QScreen* s = screen() ? screen() : QGuiApplication::primaryScreen();
+    if (!s) {
+        return;
+    }
+    const QRect available = s->availableGeometry();
+    const QSize size(available.width() * 95 / 100, available.height() * 92 / 100);
+    resize(size.boundedTo(available.size()));
+    move(available.center() - QPoint(width() / 2, height() / 2));
 }
 
-void MainWindow::connectWalk() {
-    // The walk is the session's loop::WalkRun (the button's and --walk's alike): its start, its
-    // steps as they end, and its typed outcome with the result from WalkRun::finished.
-    connect(&session_, &ConsoleSession::walkStarted, walk_, &widgets::WalkSummary::showStarted);
-    connect(session_.loop(), &loop::BalanceLoop::stepFinished, walk_,
-            &widgets::WalkSummary::showStepEnded);
-    connect(&session_, &ConsoleSession::walkFinished, this, [this](const loop::WalkResult& r) {
-        walk_->showResult(r);
-        const QString line = walk_->text().replace(QLatin1Char('\n'), QStringLiteral(" — "));
-        events_->addText(QStringLiteral("walk"), line);
-        statusBar()->showMessage(line);
-    });
-    connect(&session_, &ConsoleSession::walkRefused, this,
-            [this](const QString& why) { showRefusal(QStringLiteral("walk"), why); });
+void MainWindow::showRecordingState() {
+    if (!session_.recordingError().isEmpty()) {
+        // Never silent: the operator sees that this run leaves no recording, and why.
+        const QString text = tr("NOT RECORDING: %1").arg(session_.recordingError());
+        statusBar()->showMessage(text);
+        panels_.events->addText(QStringLiteral("recording"), text);
+    } else {
+        statusBar()->showMessage(session_.recordingPath().isEmpty()
+                                     ? tr("Not recording")
+                                     : tr("Recording to %1").arg(session_.recordingPath()));
+    }
 }
 
-void MainWindow::connectGait() {
-    gait_->setGaitInUse(session_.gaitDescription());
-    connect(session_.loop(), &loop::BalanceLoop::gaitChanged, gait_,
-            &widgets::GaitSelector::setGaitInUse);
-    connect(gait_, &widgets::GaitSelector::designedRequested, &session_,
-            [this] { session_.chooseGait({}); });
-    connect(gait_, &widgets::GaitSelector::fileRequested, &session_, &ConsoleSession::chooseGait);
-    connect(
-        &session_, &ConsoleSession::gaitFileRefused, this,
-        [this](const QString&, const QString& why) { showRefusal(QStringLiteral("gait"), why); });
-}
-
-void MainWindow::showRefusal(const QString& what, const QString& why) {
-    events_->addText(QStringLiteral("refused"), what + QStringLiteral(": ") + why);
-    statusBar()->showMessage(tr("Refused: %1: %2").arg(what, why));
+void MainWindow::closeEvent(QCloseEvent* event) {
+    if (!letGo_->allowClose()) {
+        event->ignore(); // asked, or holding the robot first: closes again once the link is
+        return;
+    }
+    widgets::SettingsStore::saveWindow(*this);
+    event->accept();
 }
 
 void MainWindow::showAbout() {
+    // Not modal: the emergency stop's button stays within reach while it is open.
     auto* dialog = new widgets::AboutDialog(this);
     dialog->setAttribute(Qt::WA_DeleteOnClose);
-    dialog->open(); // window-modal, returns at once
+    dialog->show();
+}
+
+void MainWindow::showUserGuide() {
+    const UserGuideLocation where = UserGuideLocation::find();
+    auto* dialog = new widgets::UserGuideDialog(where.path, where.searched, this);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    dialog->show();
 }
 
 } // namespace zmp::app

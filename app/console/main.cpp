@@ -1,3 +1,4 @@
+#include "ApplicationSetup.h"
 #include "CliOptions.h"
 #include "ConsoleOptions.h"
 #include "ConsoleSession.h"
@@ -43,10 +44,7 @@ int main(int argc, char** argv) {
         return zmp::cli::finishStandardOutput("zmp-console", zmp::cli::Ok);
     }
     QApplication app(argc, argv);
-    QApplication::setApplicationName(QStringLiteral("zmp-console"));
-    QApplication::setApplicationDisplayName(QString::fromUtf8(zmp::kApplicationName));
-    QApplication::setApplicationVersion(QString::fromUtf8(zmp::kVersion));
-    QApplication::setOrganizationName(QString::fromUtf8(zmp::kOrganisation));
+    zmp::app::setUpApplication(); // names (QSettings), icon, colours: once, here
 
     zmp::robot::RobotDescription robot;
     try {

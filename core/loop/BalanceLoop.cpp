@@ -6,6 +6,8 @@
 #include "link/MonotonicClock.h"
 #include "loop/BalanceParameters.h"
 
+#include <QCoreApplication>
+#include <QEvent>
 #include <QMetaType>
 
 #include <algorithm>
@@ -17,6 +19,9 @@ namespace {
 constexpr std::size_t kGuiRingCapacity = 8192; // 80 s at 100 Hz: a stalled GUI loses nothing soon
 // Only until the robot's HELLO names its period (onEstablished): no period runs before it.
 constexpr double kPeriodBeforeHello_s = 0.01;
+// requestEmergencyStop()'s wake-up: posted at Qt::HighEventPriority, so that it overtakes the
+// loop's queued calls and is never delayed by work asked before it.
+const QEvent::Type kEmergencyEvent = static_cast<QEvent::Type>(QEvent::registerEventType());
 
 std::string describe(const ParameterSet& set, const std::vector<std::size_t>& indices) {
     std::string text;
@@ -52,6 +57,33 @@ BalanceLoop::BalanceLoop(const robot::RobotDescription& description,
             emit statisticsUpdated(link_->statistics(), ring_.dropped());
         }
     });
+    holdBeforeCloseTimer_.setParent(this);
+    holdBeforeCloseTimer_.setSingleShot(true);
+    connect(&holdBeforeCloseTimer_, &QTimer::timeout, this, [this] {
+        if (closeAfterHold_) {
+            finishClose("the robot did not report its hold within " +
+                        std::to_string(kHoldBeforeClose_ms) + " ms; the link closes anyway");
+        }
+    });
+}
+
+void BalanceLoop::requestEmergencyStop() {
+    emergencyRequested_.store(true);
+    QCoreApplication::postEvent(this, new QEvent(kEmergencyEvent), Qt::HighEventPriority);
+}
+
+bool BalanceLoop::event(QEvent* e) {
+    if (e->type() == kEmergencyEvent) {
+        takeEmergencyRequest();
+        return true;
+    }
+    return QObject::event(e);
+}
+
+void BalanceLoop::takeEmergencyRequest() {
+    if (emergencyRequested_.exchange(false)) {
+        emergencyStop();
+    }
 }
 
 BalanceLoop::~BalanceLoop() = default;
@@ -139,6 +171,11 @@ void BalanceLoop::connectLink() {
         emit refused(QStringLiteral("connect"), QStringLiteral("no transport"));
         return;
     }
+    if (closeAfterHold_) {
+        emit refused(QStringLiteral("connect"),
+                     QStringLiteral("the link is closing (waiting for the robot's hold)"));
+        return;
+    }
     for (const auto& note : systemNotes_) {
         emitEvent(session::SessionEvent::Kind::System, note);
     }
@@ -149,9 +186,36 @@ void BalanceLoop::connectLink() {
 }
 
 void BalanceLoop::disconnectLink() {
+    if (!link_ || closeAfterHold_) {
+        return;
+    }
+    if (!commanding() || link_->state() != link::Link::State::Established) {
+        closeLink();
+        return;
+    }
+    // The robot is left holding, never walking, when the console lets go: hold first, close
+    // once the robot says it holds (onSensorFrame), so that it is not left to its watchdog.
+    emitEvent(session::SessionEvent::Kind::Operator,
+              "disconnect: the robot is put on hold before the link closes");
+    take(machine_.consoleHold("disconnect"), "hold");
+    holdCause_ = {WalkOutcome::Stopped, "disconnected by the operator"};
+    awaitingRelease_ = false;
+    link_->engageHold();
+    closeAfterHold_ = true;
+    holdBeforeCloseTimer_.start(kHoldBeforeClose_ms);
+}
+
+void BalanceLoop::finishClose(const std::string& how) {
+    emitEvent(session::SessionEvent::Kind::Link, how);
+    closeLink();
+}
+
+void BalanceLoop::closeLink() {
     if (!link_) {
         return;
     }
+    closeAfterHold_ = false;
+    holdBeforeCloseTimer_.stop();
     if (commanding()) {
         link_->engageHold(); // the robot is left holding, never walking, when the console lets go
     }
@@ -234,6 +298,11 @@ void BalanceLoop::onLinkState(link::Link::State state, const QString& reason) {
 }
 
 void BalanceLoop::onLinkLost(const QString& reason) {
+    if (closeAfterHold_) {
+        finishClose("the link was lost (" + reason.toStdString() +
+                    ") before the robot reported its hold");
+        return;
+    }
     if (machine_.state() == LoopState::Connected) {
         take(machine_.linkClosed(reason.toStdString()), "link lost");
     } else {
@@ -401,6 +470,7 @@ void BalanceLoop::applyParameters(bool atBoundary) {
 }
 
 void BalanceLoop::onSensorFrame(const link::ReceivedSensorFrame& frame) {
+    takeEmergencyRequest(); // the next tick at the latest, whatever is queued
     ++period_;
     const LoopState state = machine_.state();
     const bool walking = state == LoopState::Walking || state == LoopState::Stopping;
@@ -501,6 +571,10 @@ void BalanceLoop::onSensorFrame(const link::ReceivedSensorFrame& frame) {
     }
     if (ended) {
         endWalk(ended->outcome, ended->reason);
+    }
+    if (closeAfterHold_ && frame.frame.has(link::StatusBit::HoldActive)) {
+        // After this frame's sample is out: the recording and the plots show the hold.
+        finishClose("the robot reports its hold: the link closes");
     }
 }
 

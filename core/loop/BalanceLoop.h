@@ -16,6 +16,7 @@
 #include <QObject>
 #include <QTimer>
 
+#include <atomic>
 #include <functional>
 #include <memory>
 #include <string>
@@ -81,10 +82,29 @@ public:
     double periodS() const { return pipeline_.periodS(); }
     /// Whether a walk is asked for and has not ended (pending the standing posture included).
     bool walkActive() const { return walkActive_; }
+    /// Whether disconnectLink() waits for the robot to report its hold before closing.
+    bool closingAfterHold() const { return closeAfterHold_; }
+
+    /// The emergency stop from any thread, never waiting: an atomic request the loop takes
+    /// before any other queued work (a high-priority event) or, at the latest, at the start of
+    /// the next sensor frame, whichever comes first. Safe to call from the GUI thread while the
+    /// loop's thread is busy: it returns at once.
+    void requestEmergencyStop();
+
+    /// How long disconnectLink() waits for the robot to report its hold before it closes the
+    /// link anyway (saying so).
+    static constexpr int kHoldBeforeClose_ms = 2000;
 
 public slots:
     void connectLink();
+    /// The operator's disconnect. While the loop commands the robot (standing, walking,
+    /// stopping) the robot is put on hold first and the link closes once a sensor frame reports
+    /// HOLD_ACTIVE (or after kHoldBeforeClose_ms, the lack of it recorded): the robot is left
+    /// holding, never walking, and never left to its command watchdog. Otherwise it closes now.
     void disconnectLink();
+    /// Closes the link now (the program ends: LoopThread's destructor). A hold is still sent
+    /// first when the loop was commanding, but nothing waits for the robot's report.
+    void closeLink();
     void stand();
     /// Walks `steps` steps (0: until stop()). Asked while the robot is still moving into its
     /// standing posture, the walk starts as soon as it is there.
@@ -118,7 +138,13 @@ signals:
     /// had to drop (never silent).
     void statisticsUpdated(const zmp::link::LinkStatistics& link, quint64 guiDrops);
 
+protected:
+    bool event(QEvent* e) override;
+
 private:
+    /// Takes a pending requestEmergencyStop(), once.
+    void takeEmergencyRequest();
+    void finishClose(const std::string& how);
     void onSensorFrame(const link::ReceivedSensorFrame& frame);
     void onEstablished(const link::Hello& robot);
     void onLinkLost(const QString& reason);
@@ -150,7 +176,10 @@ private:
     bool stopRequested_ = false;       ///< the operator's stop() during this walk
     bool awaitingRelease_ = false;     ///< HOLD RELEASE sent, the robot still reports its hold
     std::optional<WalkEnd> abandoned_; ///< abandonWalk(): ends once the robot holds
-    WalkEnd holdCause_;                ///< why the loop holds, as a walk's end
+    std::atomic<bool> emergencyRequested_{false}; ///< requestEmergencyStop(), any thread
+    bool closeAfterHold_ = false; ///< disconnectLink(): closes when the robot reports its hold
+    QTimer holdBeforeCloseTimer_;
+    WalkEnd holdCause_; ///< why the loop holds, as a walk's end
     session::PerformanceAccumulator metrics_;
     QTimer statisticsTimer_;
     double lastRobotTime_ = 0;

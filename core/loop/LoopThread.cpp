@@ -20,7 +20,7 @@ LoopThread::LoopThread(const robot::RobotDescription& description,
 }
 
 LoopThread::~LoopThread() {
-    invokeAndWait([](BalanceLoop& loop) { loop.disconnectLink(); });
+    invokeAndWait([](BalanceLoop& loop) { loop.closeLink(); });
     thread_.quit();
     thread_.wait();
 }

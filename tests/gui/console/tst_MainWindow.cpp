@@ -1,8 +1,10 @@
 // The console's window on the real built-in simulator (lock-step), offscreen: it opens, shows
 // what it is, and its controls drive the balance loop through connect, stand and emergency stop.
+#include "ApplicationSetup.h"
 #include "ConsoleSession.h"
 #include "MainWindow.h"
 #include "ScriptedWalk.h"
+#include "WindowMenus.h"
 
 #include "core/Version.h"
 #include "robot/DescriptionLoader.h"
@@ -11,12 +13,20 @@
 #include "widgets/LinkStatusPanel.h"
 #include "widgets/LivePlots.h"
 #include "widgets/ParameterPanel.h"
+#include "widgets/SettingsStore.h"
+#include "widgets/UserGuideDialog.h"
 
 #include <QAction>
+#include <QApplication>
 #include <QComboBox>
+#include <QDockWidget>
 #include <QLabel>
+#include <QMenu>
 #include <QPlainTextEdit>
 #include <QPushButton>
+#include <QScreen>
+#include <QScrollArea>
+#include <QSettings>
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QtTest>
@@ -30,16 +40,23 @@ using test::stateText;
 class TestMainWindow : public QObject {
     Q_OBJECT
 private slots:
-    void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+    void initTestCase() {
+        QStandardPaths::setTestModeEnabled(true);
+        app::setUpApplication(); // the console's names: its settings' place
+        QSettings().clear();
+    }
+    void cleanup() { QSettings().clear(); }
 
-    void titleNamesTheApplicationVersionAndRobot() {
+    // The target once, and no display name for the platform to append a second time.
+    void titleNamesTheApplicationVersionAndRobotOnce() {
         app::ConsoleSession session(robot::paperRobot(), simulated(false));
         app::MainWindow window(session);
         window.show();
         QVERIFY(QTest::qWaitForWindowExposed(&window));
-        QVERIFY(window.windowTitle().contains(QStringLiteral("ZMP Console")));
-        QVERIFY(window.windowTitle().contains(QString::fromUtf8(kVersion)));
-        QVERIFY(window.windowTitle().contains(QStringLiteral("simulated robot")));
+        QCOMPARE(
+            window.windowTitle(),
+            QStringLiteral("ZMP Console %1 — simulated robot").arg(QString::fromUtf8(kVersion)));
+        QCOMPARE(QGuiApplication::applicationDisplayName(), QCoreApplication::applicationName());
         QCOMPARE(stateText(window), QStringLiteral("Disconnected"));
         QVERIFY(!button(window, "walkButton")->isEnabled());
     }
@@ -51,6 +68,7 @@ private slots:
         auto* about = window.findChild<QAction*>(QStringLiteral("actionAbout"));
         QVERIFY(about);
         about->trigger();
+        QCOMPARE(QApplication::activeModalWidget(), nullptr); // the E-stop button stays usable
         QDialog* dialog = nullptr;
         QTRY_VERIFY((dialog = window.findChild<widgets::AboutDialog*>()) != nullptr &&
                     dialog->isVisible());
@@ -124,6 +142,127 @@ private slots:
         QTRY_COMPARE_WITH_TIMEOUT(stateText(window), QStringLiteral("Holding"), 5000);
         QVERIFY(button(window, "resumeButton")->isEnabled());
         QVERIFY(log->toPlainText().contains(QStringLiteral("emergency stop")));
+    }
+
+    // Usable at 1280x720: the smallest the window can be fits, and every dock scrolls, can be
+    // closed and moved, and is brought back from View > Panels.
+    void fitsTheSmallScreensAndEveryDockIsInView() {
+        app::ConsoleSession session(robot::paperRobot(), simulated(false));
+        app::MainWindow window(session);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        const QSize minimum = window.minimumSizeHint().expandedTo(window.minimumSize());
+        QVERIFY2(minimum.width() <= 1280 && minimum.height() <= 720,
+                 qPrintable(QStringLiteral("%1x%2").arg(minimum.width()).arg(minimum.height())));
+        QVERIFY(window.screen()->availableGeometry().contains(window.geometry()));
+        const auto* panels = window.findChild<QMenu*>(QStringLiteral("panelsMenu"));
+        QVERIFY(panels);
+        const auto docks = window.findChildren<QDockWidget*>();
+        QVERIFY(docks.size() >= 4);
+        for (auto* dock : docks) {
+            QVERIFY2(panels->actions().contains(dock->toggleViewAction()),
+                     qPrintable(dock->objectName()));
+            QVERIFY(dock->features() & QDockWidget::DockWidgetClosable);
+            QVERIFY(dock->features() & QDockWidget::DockWidgetMovable);
+            QVERIFY(qobject_cast<QScrollArea*>(dock->widget()));
+            QVERIFY(!dock->objectName().isEmpty()); // its place in the saved layout
+        }
+        QDockWidget* events = window.findChild<QDockWidget*>(QStringLiteral("eventLogDock"));
+        QVERIFY(events && events->isVisible());
+        events->toggleViewAction()->trigger();
+        QTRY_VERIFY(!events->isVisible());
+        events->toggleViewAction()->trigger();
+        QTRY_VERIFY(events->isVisible());
+    }
+
+    // QSettings: the layout comes back in the next window; a panel's section round-trips.
+    void theLayoutAndThePanelsSettingsAreRemembered() {
+        app::ConsoleSession session(robot::paperRobot(), simulated(false));
+        {
+            app::MainWindow window(session);
+            window.show();
+            QVERIFY(QTest::qWaitForWindowExposed(&window));
+            window.findChild<QDockWidget*>(QStringLiteral("linkStatusPanelDock"))->close();
+            QVERIFY(window.close()); // nothing commanded: closes, and saves
+        }
+        app::MainWindow again(session);
+        again.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&again));
+        QVERIFY(!again.findChild<QDockWidget*>(QStringLiteral("linkStatusPanelDock"))->isVisible());
+        QVERIFY(again.findChild<QDockWidget*>(QStringLiteral("eventLogDock"))->isVisible());
+
+        const QVariantMap connection{{QStringLiteral("kind"), QStringLiteral("serial")},
+                                     {QStringLiteral("port"), QStringLiteral("/dev/ttyUSB0")},
+                                     {QStringLiteral("baud"), 115200}};
+        widgets::SettingsStore::setSection(QStringLiteral("connection"), connection);
+        QCOMPARE(widgets::SettingsStore::section(QStringLiteral("connection")), connection);
+        widgets::SettingsStore::setSection(QStringLiteral("connection"),
+                                           {{QStringLiteral("kind"), QStringLiteral("simulator")}});
+        QCOMPARE(widgets::SettingsStore::section(QStringLiteral("connection")).size(), 1);
+    }
+
+    // Robot menu: each command with its key, the same key in its button's tooltip; the key
+    // works (F5 stands the connected robot).
+    void theCommandsKeysAreInTheRobotMenuAndTooltips() {
+        app::ConsoleSession session(robot::paperRobot(), simulated(false));
+        app::MainWindow window(session);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        const auto* robotMenu = window.findChild<QMenu*>(QStringLiteral("robotMenu"));
+        QVERIFY(robotMenu);
+        const std::pair<const char*, const char*> commands[] = {{"actionStand", "standButton"},
+                                                                {"actionWalk", "walkButton"},
+                                                                {"actionStop", "stopButton"},
+                                                                {"actionResume", "resumeButton"}};
+        for (const auto& [actionName, buttonName] : commands) {
+            auto* action = window.findChild<QAction*>(QString::fromLatin1(actionName));
+            QVERIFY2(action && robotMenu->actions().contains(action), actionName);
+            QVERIFY(!action->shortcut().isEmpty());
+            QVERIFY(!action->icon().isNull());
+            QVERIFY(button(window, buttonName)
+                        ->toolTip()
+                        .contains(action->shortcut().toString(QKeySequence::NativeText)));
+        }
+        auto* emergency = window.findChild<QAction*>(QStringLiteral("actionEmergencyStop"));
+        QVERIFY(emergency && robotMenu->actions().contains(emergency));
+        QVERIFY(emergency->text().contains(QStringLiteral("Esc")));
+        // SVG icons: as sharp at 96 px as at 24.
+        const QIcon icon = button(window, "standButton")->icon();
+        QCOMPARE(icon.pixmap(QSize(96, 96)).size(), QSize(96, 96));
+
+        QTest::mouseClick(button(window, "connectButton"), Qt::LeftButton);
+        QTRY_VERIFY_WITH_TIMEOUT(button(window, "standButton")->isEnabled(), 10000);
+        QTest::keyClick(window.windowHandle(), Qt::Key_F5);
+        QTRY_COMPARE_WITH_TIMEOUT(stateText(window), QStringLiteral("Standing"), 10000);
+    }
+
+    // View > Colours: dark and light palettes, the choice remembered.
+    void theColourChoiceAppliesAndIsRemembered() {
+        app::ConsoleSession session(robot::paperRobot(), simulated(false));
+        app::MainWindow window(session);
+        window.findChild<QAction*>(QStringLiteral("actionColours_dark"))->trigger();
+        QVERIFY(QApplication::palette().color(QPalette::Window).lightness() < 100);
+        QCOMPARE(widgets::SettingsStore::section(QStringLiteral("appearance"))
+                     .value(QStringLiteral("scheme"))
+                     .toString(),
+                 QStringLiteral("dark"));
+        window.findChild<QAction*>(QStringLiteral("actionColours_light"))->trigger();
+        QVERIFY(QApplication::palette().color(QPalette::Window).lightness() > 180);
+        window.findChild<QAction*>(QStringLiteral("actionColours_desktop"))->trigger();
+    }
+
+    // Help > User guide shows docs/user-guide.md in the console, not modal.
+    void theUserGuideOpens() {
+        app::ConsoleSession session(robot::paperRobot(), simulated(false));
+        app::MainWindow window(session);
+        window.show();
+        window.findChild<QAction*>(QStringLiteral("actionUserGuide"))->trigger();
+        widgets::UserGuideDialog* guide = nullptr;
+        QTRY_VERIFY((guide = window.findChild<widgets::UserGuideDialog*>()) && guide->isVisible());
+        QCOMPARE(QApplication::activeModalWidget(), nullptr);
+        QVERIFY2(guide->text().contains(QStringLiteral("the emergency stop")),
+                 qPrintable(guide->text()));
+        QVERIFY(guide->text().contains(QStringLiteral("Esc")));
     }
 };
 

@@ -6,6 +6,7 @@
 
 #include "robot/DescriptionLoader.h"
 #include "tst_ConsoleWindow.h"
+#include "tst_StandingConsole.h"
 #include "widgets/WalkSummary.h"
 
 #include <QSignalSpy>
@@ -19,45 +20,11 @@ using test::stateText;
 
 namespace {
 
-// Lock-step robot time runs at the machine's pace: generous limits, never a fixed sleep.
-constexpr int kStepTimeout_ms = 60000;
+using test::kStepTimeout_ms;
 
-/// A console window on the simulator, shown, connected and standing with the buttons.
-struct StandingConsole {
-    app::ConsoleSession session{robot::paperRobot(), test::simulated()};
-    app::MainWindow window{session};
-
-    /// Shows the window, connects and stands; false if it did not get there.
-    bool stand() {
-        window.show();
-        if (!QTest::qWaitForWindowExposed(&window))
-            return false;
-        QTest::mouseClick(button(window, "connectButton"), Qt::LeftButton);
-        if (!QTest::qWaitFor([&] { return button(window, "standButton")->isEnabled(); }, 10000))
-            return false;
-        QTest::mouseClick(button(window, "standButton"), Qt::LeftButton);
-        return QTest::qWaitFor([&] { return button(window, "walkButton")->isEnabled(); }, 10000);
-    }
-    /// Sets the steps box and presses Walk.
-    void walk(int steps) {
-        window.findChild<QSpinBox*>(QStringLiteral("stepsBox"))->setValue(steps);
-        QTest::mouseClick(button(window, "walkButton"), Qt::LeftButton);
-    }
-    /// stand(), then walk() a long walk and wait until the loop walks.
-    bool walkingLong() {
-        if (!stand())
-            return false;
-        walk(1000);
-        return QTest::qWaitFor([&] { return stateText(window) == QStringLiteral("Walking"); },
-                               kStepTimeout_ms);
-    }
+struct StandingConsole : test::StandingConsole {
     widgets::WalkSummary* summary() {
         return window.findChild<widgets::WalkSummary*>(QStringLiteral("walkSummary"));
-    }
-    session::LoopState loopState() {
-        auto state = session::LoopState::Disconnected;
-        session.loopThread().invokeAndWait([&state](loop::BalanceLoop& l) { state = l.state(); });
-        return state;
     }
 };
 
@@ -134,6 +101,10 @@ private slots:
         StandingConsole c;
         QVERIFY(c.walkingLong());
         QTest::mouseClick(button(c.window, "disconnectButton"), Qt::LeftButton);
+        // Asked first (LetGoGuard), then held and closed.
+        QPushButton* confirm = nullptr;
+        QTRY_VERIFY((confirm = c.window.findChild<QPushButton*>(QStringLiteral("letGoConfirm"))));
+        QTest::mouseClick(confirm, Qt::LeftButton);
         QTRY_COMPARE_WITH_TIMEOUT(c.summary()->outcome(), QStringLiteral("stopped"), 5000);
         QVERIFY(c.summary()->text().contains(QStringLiteral("disconnected")));
         QCOMPARE(c.loopState(), session::LoopState::Disconnected);

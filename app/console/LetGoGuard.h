@@ -1,0 +1,56 @@
+#pragma once
+
+#include "session/LoopSample.h"
+
+#include <QMessageBox>
+#include <QObject>
+#include <QPointer>
+#include <QTimer>
+
+class QWidget;
+
+namespace zmp::app {
+
+class ConsoleSession;
+
+/// The asking before the console lets go of a robot that it commands. Closing the window,
+/// Quit and Disconnect while the robot stands, walks or finishes its step first ask; whatever
+/// the answer to go ahead, the session's disconnect puts the robot on hold and closes the link
+/// only once the robot reports its hold (loop::BalanceLoop::disconnectLink, the one home of
+/// that rule). Cancelled, nothing changes. The question is not modal: the emergency stop stays
+/// within reach while it is open. With no robot commanded nothing is asked.
+class LetGoGuard : public QObject {
+    Q_OBJECT
+public:
+    LetGoGuard(ConsoleSession& session, QWidget& window);
+
+    /// The Disconnect button's and menu's request: asks first when the robot is commanded.
+    void requestDisconnect();
+    /// From the window's closeEvent: true when the window may close now; otherwise the question
+    /// is open (or the hold is under way) and the window is closed again once the link is.
+    bool allowClose();
+    /// The question on screen, or null.
+    QMessageBox* question() const { return question_; }
+
+    /// How long after the operator's go-ahead the window closes even if the loop never said
+    /// it disconnected (the loop's own bound is shorter: BalanceLoop::kHoldBeforeClose_ms).
+    static constexpr int kCloseBackstop_ms = 5000;
+
+private:
+    bool commanding() const;
+    /// Asks `text`; `goAhead` runs when the operator confirms.
+    void ask(const QString& text, const QString& confirm, void (LetGoGuard::*goAhead)());
+    void disconnectNow();
+    void quitAfterHold();
+    void closeAfterHold();
+
+    ConsoleSession& session_;
+    QWidget& window_;
+    session::LoopState state_ = session::LoopState::Disconnected;
+    QPointer<QMessageBox> question_;
+    bool closing_ = false;  ///< the operator confirmed quitting: closes once disconnected
+    bool mayClose_ = false; ///< the link is closed: the window's close goes through
+    QTimer backstop_;
+};
+
+} // namespace zmp::app

@@ -1,0 +1,35 @@
+#pragma once
+
+#include <QObject>
+
+class QAction;
+class QMainWindow;
+class QMenu;
+
+namespace zmp::app {
+
+/// The window's menu bar: File, Robot (the commands with their keys), View (every dock's
+/// toggle under Panels, the colour scheme), Help. Panels add their own entries to these.
+class WindowMenus : public QObject {
+    Q_OBJECT
+public:
+    explicit WindowMenus(QMainWindow& window);
+
+    QMenu* file() const { return file_; }
+    QMenu* robot() const { return robot_; }
+    QMenu* view() const { return view_; }
+    /// View ▸ Panels: one toggle per dock (MainWindow::addDock puts them there).
+    QMenu* panels() const { return panels_; }
+    QMenu* help() const { return help_; }
+
+private:
+    void addAppearance();
+
+    QMenu* file_ = nullptr;
+    QMenu* robot_ = nullptr;
+    QMenu* view_ = nullptr;
+    QMenu* panels_ = nullptr;
+    QMenu* help_ = nullptr;
+};
+
+} // namespace zmp::app
