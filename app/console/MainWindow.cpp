@@ -40,6 +40,7 @@ MainWindow::MainWindow(ConsoleSession& session, QWidget* parent)
                                 ? tr("simulated robot")
                                 : session.target().describe()));
     setDockOptions(AnimatedDocks | AllowTabbedDocks | AllowNestedDocks);
+    setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea); // the walk column, full height
     // Esc and Space stop the robot from anywhere in the application while this window lives.
     auto* keys = new widgets::EmergencyStopKeys(this);
     connect(keys, &widgets::EmergencyStopKeys::triggered, &session_,
@@ -133,6 +134,8 @@ void MainWindow::createDocks() {
     const int line = fontMetrics().lineSpacing();
     resizeDocks({linkDock, eventDock}, {9 * line, 9 * line}, Qt::Vertical);
     resizeDocks({walkDock}, {22 * line}, Qt::Horizontal);
+    // The walk's state and buttons whole; the parameters scroll.
+    resizeDocks({walkDock}, {walkPanel->sizeHint().height() + 2 * line}, Qt::Vertical);
 }
 
 void MainWindow::fitToScreen() {
