@@ -117,6 +117,9 @@ QPushButton* WalkControls::button(const QString& text, const char* name, const c
     auto* b = new QPushButton(QIcon(QStringLiteral(":/icons/%1.svg").arg(QLatin1String(icon))),
                               text, this);
     b->setObjectName(QString::fromLatin1(name));
+    // No keyboard focus: the commands' keys are F5-F8, Esc and Space stop; a button that is
+    // disabled under the focus would otherwise hand it on and scroll the dock away from the state.
+    b->setFocusPolicy(Qt::NoFocus);
     return b;
 }
 

@@ -154,8 +154,10 @@ private slots:
 
     // No button moves when the state or its reason changes, however long the reason.
     void noButtonMovesWhenTheStateTextChanges() {
+        // As in a dock's scroll area: the controls as tall as they ask to be, at a fixed width.
         widgets::WalkControls controls;
-        controls.resize(320, 400);
+        controls.setFixedWidth(320);
+        controls.adjustSize();
         controls.show();
         QVERIFY(QTest::qWaitForWindowExposed(&controls));
         auto geometries = [&] {
@@ -170,9 +172,11 @@ private slots:
                                          "in time (HOLD_ACTIVE + COMMAND_TIMEOUT); it ignores "
                                          "commands until resumed, and more words besides"));
         QApplication::processEvents();
+        controls.adjustSize();
         QCOMPARE(geometries(), before);
         controls.setState(session::LoopState::Holding, QString());
         QApplication::processEvents();
+        controls.adjustSize();
         QCOMPARE(geometries(), before);
     }
 };
