@@ -1,13 +1,13 @@
 #include "ConnectionDocks.h"
 
 #include "ConsoleSession.h"
+#include "LetGoGuard.h"
+#include "MainWindow.h"
 
 #include "widgets/DisturbancePanel.h"
 #include "widgets/LinkStatusPanel.h"
 
 #include <QDockWidget>
-#include <QMainWindow>
-#include <QScrollArea>
 
 #include <utility>
 
@@ -16,17 +16,6 @@ namespace zmp::app {
 namespace {
 
 using Choice = widgets::ConnectionChoice;
-
-QDockWidget* dock(QMainWindow& window, QWidget* content, const QString& title, const char* name) {
-    auto* scroll = new QScrollArea(&window); // a small screen scrolls, it does not cut
-    scroll->setWidget(content);
-    scroll->setWidgetResizable(true);
-    scroll->setFrameShape(QFrame::NoFrame);
-    auto* d = new QDockWidget(title, &window);
-    d->setObjectName(QString::fromLatin1(name));
-    d->setWidget(scroll);
-    return d;
-}
 
 } // namespace
 
@@ -64,21 +53,28 @@ ConnectionTarget targetFor(const Choice& choice, const ConnectionTarget& base) {
 }
 
 ConnectionDocks::ConnectionDocks(ConsoleSession& session, widgets::LinkStatusPanel& linkPanel,
-                                 QMainWindow& window)
+                                 MainWindow& window)
     : QObject(&window)
     , session_(session)
     , linkPanel_(linkPanel) {
     panel_ = new widgets::ConnectionPanel;
     panel_->setChoice(choiceFor(session.target())); // the command line's choice
-    connectionDock_ = dock(window, panel_, tr("Connection"), "connectionDock");
+    connectionDock_ = window.addDock(panel_, tr("Connection"), Qt::LeftDockWidgetArea);
     disturbances_ = new widgets::DisturbancePanel;
     disturbanceDock_ =
-        dock(window, disturbances_, tr("Disturbances (simulated robot)"), "disturbanceDock");
+        window.addDock(disturbances_, tr("Disturbances (simulated robot)"), Qt::LeftDockWidgetArea);
+    window.tabifyDockWidget(connectionDock_, disturbanceDock_);
+    connectionDock_->raise();
 
-    connect(panel_, &widgets::ConnectionPanel::connectRequested, &session,
-            [this](const Choice& c) { session_.connectTo(targetFor(c, session_.target())); });
-    connect(panel_, &widgets::ConnectionPanel::disconnectRequested, &session,
-            &ConsoleSession::disconnectLink);
+    // Both ask first while the robot is commanded (LetGoGuard), as the Robot menu's do.
+    LetGoGuard& guard = window.letGo();
+    connect(panel_, &widgets::ConnectionPanel::connectRequested, &guard,
+            [this, &guard](const Choice& c) {
+                const ConnectionTarget target = targetFor(c, session_.target());
+                guard.requestSwitch([this, target] { session_.connectTo(target); });
+            });
+    connect(panel_, &widgets::ConnectionPanel::disconnectRequested, &guard,
+            &LetGoGuard::requestDisconnect);
     loop::BalanceLoop* loop = session.loop();
     connect(loop, &loop::BalanceLoop::connectionChanged, panel_,
             &widgets::ConnectionPanel::showState);

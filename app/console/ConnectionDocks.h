@@ -7,7 +7,6 @@
 #include <QObject>
 
 class QDockWidget;
-class QMainWindow;
 
 namespace zmp::widgets {
 class DisturbancePanel;
@@ -17,6 +16,7 @@ class LinkStatusPanel;
 namespace zmp::app {
 
 class ConsoleSession;
+class MainWindow;
 
 /// The panel's fields for a target (the command line preselects the panel) and back; the
 /// simulator's pacing, seed and scripted disturbances are not the panel's: they come from
@@ -26,12 +26,13 @@ ConnectionTarget targetFor(const widgets::ConnectionChoice& choice, const Connec
 
 /// The connection panel and the disturbance panel as docks, wired to the session: connecting
 /// from the window, the state with its reason, the link panel's latency and the robot's own
-/// state, disturbances for the built-in simulated robot. The window only places the docks.
+/// state, disturbances for the built-in simulated robot: two docks of the window (its addDock),
+/// tabbed on the left.
 class ConnectionDocks : public QObject {
     Q_OBJECT
 public:
     ConnectionDocks(ConsoleSession& session, widgets::LinkStatusPanel& linkPanel,
-                    QMainWindow& window);
+                    MainWindow& window);
 
     QDockWidget* connectionDock() const { return connectionDock_; }
     QDockWidget* disturbanceDock() const { return disturbanceDock_; }

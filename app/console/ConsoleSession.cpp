@@ -68,11 +68,31 @@ void ConsoleSession::connectTo(const ConnectionTarget& target) {
     if (!thread_) {
         return; // finished
     }
-    thread_->invokeAndWait([](loop::BalanceLoop& l) {
-        if (l.link() && l.link()->state() != link::Link::State::Closed) {
+    bool closing = false;
+    thread_->invokeAndWait([&closing](loop::BalanceLoop& l) {
+        if (l.state() != session::LoopState::Disconnected) {
             l.disconnectLink(); // the robot holds before the link closes, as by the button
+            closing = l.state() != session::LoopState::Disconnected;
         }
     });
+    QObject::disconnect(switchAfterClose_);
+    if (closing) {
+        // A commanded robot: the link closes only once it reports its hold (or the loop's own
+        // bound passes); the new target's transport goes in after that, never under it.
+        switchAfterClose_ =
+            connect(loop(), &loop::BalanceLoop::stateChanged, this,
+                    [this, target](session::LoopState, session::LoopState to, const QString&) {
+                        if (to == session::LoopState::Disconnected) {
+                            QObject::disconnect(switchAfterClose_);
+                            switchTo(target);
+                        }
+                    });
+        return;
+    }
+    switchTo(target);
+}
+
+void ConsoleSession::switchTo(const ConnectionTarget& target) {
     ConnectionTarget next = target;
     next.realTime = options_.target.realTime; // the simulator's pacing, seed and script stay
     next.seed = options_.target.seed;         // the command line's
@@ -248,7 +268,10 @@ void ConsoleSession::stop() {
     thread_->invoke([](loop::BalanceLoop& l) { l.stop(); });
 }
 void ConsoleSession::emergencyStop() {
-    thread_->invoke([](loop::BalanceLoop& l) { l.emergencyStop(); });
+    // Never waits on the loop's thread, and overtakes what is queued to it.
+    if (thread_) {
+        thread_->loop()->requestEmergencyStop();
+    }
 }
 void ConsoleSession::resume() {
     thread_->invoke([](loop::BalanceLoop& l) { l.resume(); });

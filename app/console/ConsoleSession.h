@@ -118,6 +118,8 @@ signals:
     void disturbanceAvailabilityChanged(const QString& whyNot);
 
 private:
+    /// connectTo()'s second half, once the old link is closed: the new transport, connected.
+    void switchTo(const ConnectionTarget& target);
     void startRecording();
     /// Makes the loop's link for options_.target (on the loop's thread, waiting for it).
     void installTransport();
@@ -136,8 +138,9 @@ private:
     widgets::SampleHistory history_;
     QTimer drainTimer_;
     std::string scheduling_;
-    std::shared_ptr<loop::WalkRun> run_; ///< the walk in progress or the last one
-    bool connected_ = false;             ///< the loop's link is up (connectionChanged)
+    std::shared_ptr<loop::WalkRun> run_;       ///< the walk in progress or the last one
+    bool connected_ = false;                   ///< the loop's link is up (connectionChanged)
+    QMetaObject::Connection switchAfterClose_; ///< connectTo() waiting for the link to close
 };
 
 } // namespace zmp::app
