@@ -49,8 +49,7 @@ std::vector<std::size_t> ActiveParameters::stepBoundary() {
 }
 
 const std::string& ActiveParameters::choice(const char* name) const {
-    const std::size_t i = model().indexOf(name);
-    return model().specs()[i].choices.at(static_cast<std::size_t>(values_[i]));
+    return model().choice(values_, name);
 }
 
 } // namespace zmp::loop

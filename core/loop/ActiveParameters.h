@@ -31,6 +31,8 @@ public:
     double value(std::size_t index) const { return values_.at(index); }
     double value(const char* name) const { return values_.at(model().indexOf(name)); }
     const std::string& choice(const char* name) const;
+    /// Every value in force, in the model's order.
+    std::span<const double> values() const { return values_; }
     /// The newest offered version whose every change is in force.
     std::uint32_t version() const { return version_; }
     bool pending() const { return !deferred_.empty(); }

@@ -153,4 +153,27 @@ std::shared_ptr<const ParameterModel> makeBalanceParameterModel() {
     return std::make_shared<const ParameterModel>(std::move(specs));
 }
 
+std::vector<bool> parametersInUse(const ParameterModel& model, std::span<const double> values) {
+    const auto chosen = [&](const char* name) -> const std::string& {
+        return model.choice(values, name);
+    };
+    const std::string& reference = chosen(param::kReference);
+    const bool proposed = reference == "proposed";
+    const bool shifted = proposed || reference == "shifted"; // fixed and Kurt's have α = 0
+    const bool constantH = chosen(param::kHMode) == "constant";
+    const bool pd = chosen(param::kController) == "pd";
+    std::vector<bool> inUse(model.specs().size(), true);
+    const auto set = [&](const char* name, bool used) {
+        inUse[model.indexOf(name)] = used;
+    };
+    set(param::kAlpha, shifted);
+    set(param::kHMode, proposed);
+    set(param::kH, proposed && constantH);
+    set(param::kHSlope, proposed && !constantH);
+    set(param::kHIntercept, proposed && !constantH);
+    set(param::kKp, pd);
+    set(param::kKd, pd);
+    return inUse;
+}
+
 } // namespace zmp::loop

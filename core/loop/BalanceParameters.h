@@ -3,6 +3,8 @@
 #include "loop/ParameterSet.h"
 
 #include <memory>
+#include <span>
+#include <vector>
 
 namespace zmp::loop {
 
@@ -10,6 +12,12 @@ namespace zmp::loop {
 /// options): the reference and its α and H, the gait's step length and swing time, the
 /// controller and its filter. Defaults are the paper's robot (Table 1, eq. 11, Fig. 3).
 std::shared_ptr<const ParameterModel> makeBalanceParameterModel();
+
+/// For each parameter of `model` (makeBalanceParameterModel's), whether it takes part with these
+/// `values`: α only in the shifted and proposed references (eqs. 4-8), the H mode only in the
+/// proposed one, then the constant H or the law's slope and intercept (eq. 11) by that mode,
+/// K_p and K_d only for the PD controller. The rest always does.
+std::vector<bool> parametersInUse(const ParameterModel& model, std::span<const double> values);
 
 /// Names, so that callers do not spell them twice.
 namespace param {

@@ -7,6 +7,7 @@
 #include "gait/WalkingGait.h"
 #include "link/Messages.h"
 #include "loop/BalanceParameters.h"
+#include "loop/ReferencePlan.h"
 
 #include <algorithm>
 #include <cmath>
@@ -20,16 +21,6 @@ using robot::JointId;
 using robot::Side;
 
 constexpr double kWireAngleLimit_rad = link::kMaxWireAngleRad; // the wire carries no more
-
-gait::StepPlan stepPlan(const ActiveParameters& p) {
-    // The paper gives T_s (swing) for the robot and T0 with DSP for the references; one walk
-    // needs both to agree: the double support is 2*T0/DSP of the step time T0 = T_ds + T_s, so
-    // T0 = T_s * DSP / (DSP - 2) (docs/gait.md).
-    const double swing = p.value(param::kSwingTime);
-    const double dsp = p.value(param::kDsp);
-    const double stepTime = swing * dsp / (dsp - 2.0);
-    return {stepTime - swing, swing, p.value(param::kStepLength)};
-}
 
 } // namespace
 
@@ -64,24 +55,10 @@ bool BalancePipeline::setPeriod(double period_s) {
 
 void BalancePipeline::configure(const ActiveParameters& p) {
     // Reference: eqs. 2, 4-5, 7-8 with this walk's timing and the robot's half foot length.
-    gait::ReferenceParameters r;
-    const auto kind = gait::referenceKindFromString(p.choice(param::kReference));
-    r.kind = kind.value_or(gait::ReferenceKind::Proposed);
-    const gait::StepPlan plan = stepPlan(p);
+    const gait::StepPlan plan = stepPlan(p.model(), p.values());
     gait_->checkPlan(plan); // e.g. a step length the gait from file cannot reach
     plan_ = plan;
-    r.stepLength = plan_.stepLength;
-    r.halfFoot = description_.link(robot::LinkId::LeftFoot).lengthM / 2;
-    r.stepTime = plan_.stepTime();
-    r.dsp = p.value(param::kDsp);
-    r.omega = p.value(param::kOmega);
-    r.alpha = p.value(param::kAlpha);
-    r.swingTime = plan_.singleSupportTime;
-    if (p.choice(param::kHMode) == "constant") {
-        r.constantH = p.value(param::kH);
-    }
-    r.hLaw.slope = p.value(param::kHSlope);
-    r.hLaw.intercept = p.value(param::kHIntercept);
+    const gait::ReferenceParameters r = referenceParameters(p.model(), p.values(), description_);
     reference_ = std::make_unique<gait::Reference>(r, gait::Side::Left);
     gait_->setPlan(plan_);
 

@@ -5,6 +5,8 @@ zmp_add_library(zmp_loop
     BalanceParameters.cpp BalanceParameters.h
     LoopStateMachine.cpp LoopStateMachine.h
     ParameterExchange.h
+    ParameterPreset.cpp ParameterPreset.h
+    PendingParameters.cpp PendingParameters.h
     ParameterSet.cpp ParameterSet.h ParameterSpec.h
     SampleRing.h
     WalkOutcome.cpp WalkOutcome.h
@@ -17,6 +19,7 @@ zmp_add_library(zmp_balance
     LoopThread.cpp LoopThread.h
     RecorderSink.h
     BalancePipeline.cpp BalancePipeline.h
+    ReferencePlan.cpp ReferencePlan.h
     GaitFile.cpp GaitFile.h
     WalkResult.cpp WalkResult.h
     WalkRun.cpp WalkRun.h

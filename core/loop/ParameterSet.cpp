@@ -1,5 +1,9 @@
 #include "loop/ParameterSet.h"
 
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QJsonValue>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -14,6 +18,15 @@ std::string formatNumber(double v, int digits = 17) {
     char buffer[32];
     std::snprintf(buffer, sizeof buffer, "%.*g", digits, v);
     return buffer;
+}
+
+// "fixed, kurt, shifted, proposed": a choice's names, for messages.
+std::string choiceList(const ParameterSpec& spec) {
+    std::string list;
+    for (const auto& c : spec.choices) {
+        list += (list.empty() ? "" : ", ") + c;
+    }
+    return list;
 }
 
 } // namespace
@@ -99,26 +112,39 @@ ParameterSet ParameterSet::withChoice(const std::string& name, const std::string
     const auto& choices = model_->specs()[i].choices;
     const auto it = std::find(choices.begin(), choices.end(), choice);
     if (it == choices.end()) {
-        std::string list;
-        for (const auto& c : choices) {
-            list += (list.empty() ? "" : ", ") + c;
-        }
-        throw ParameterError(name + ": '" + choice + "' is not one of " + list);
+        throw ParameterError(name + ": '" + choice + "' is not one of " +
+                             choiceList(model_->specs()[i]));
     }
     return with(name, static_cast<double>(it - choices.begin()));
+}
+
+ParameterSet ParameterSet::withValues(std::vector<double> values) const {
+    if (values.size() != values_.size()) {
+        throw ParameterError("a parameter set takes " + std::to_string(values_.size()) +
+                             " values, not " + std::to_string(values.size()));
+    }
+    for (std::size_t i = 0; i < values.size(); ++i) {
+        model_->check(i, values[i]);
+    }
+    return ParameterSet(model_, std::move(values), version_ + 1);
 }
 
 double ParameterSet::value(const std::string& name) const {
     return values_[model_->indexOf(name)];
 }
 
-const std::string& ParameterSet::choice(const std::string& name) const {
-    const std::size_t i = model_->indexOf(name);
-    const auto& s = model_->specs()[i];
+const std::string& ParameterModel::choice(std::span<const double> values,
+                                          const std::string& name) const {
+    const std::size_t i = indexOf(name);
+    const auto& s = specs_[i];
     if (!s.isChoice()) {
         throw ParameterError(name + ": not a choice");
     }
-    return s.choices.at(static_cast<std::size_t>(values_[i]));
+    return s.choices.at(static_cast<std::size_t>(values[i]));
+}
+
+const std::string& ParameterSet::choice(const std::string& name) const {
+    return model_->choice(values_, name);
 }
 
 std::vector<std::size_t> ParameterSet::differences(const ParameterSet& other) const {
@@ -141,6 +167,51 @@ std::string parametersJson(const ParameterModel& model, std::span<const double> 
                     : formatNumber(values[i]);
     }
     return json + "}";
+}
+
+std::vector<double> parametersFromJson(const ParameterModel& model, std::string_view json) {
+    QJsonParseError error{};
+    const QJsonDocument document = QJsonDocument::fromJson(
+        QByteArray(json.data(), static_cast<qsizetype>(json.size())), &error);
+    if (error.error != QJsonParseError::NoError) {
+        throw ParameterError("not JSON: " + error.errorString().toStdString() + " at offset " +
+                             std::to_string(error.offset));
+    }
+    if (!document.isObject()) {
+        throw ParameterError("not a JSON object of parameters");
+    }
+    const QJsonObject object = document.object();
+    for (auto it = object.begin(); it != object.end(); ++it) {
+        if (!model.find(it.key().toStdString())) {
+            throw ParameterError("unknown parameter '" + it.key().toStdString() + "'");
+        }
+    }
+    const auto specs = model.specs();
+    std::vector<double> values;
+    values.reserve(specs.size());
+    for (std::size_t i = 0; i < specs.size(); ++i) {
+        const ParameterSpec& spec = specs[i];
+        const QJsonValue v = object.value(QString::fromStdString(spec.name));
+        if (v.isUndefined()) {
+            throw ParameterError("parameter '" + spec.name + "' is missing");
+        }
+        double value = 0;
+        if (spec.isChoice()) {
+            const auto it =
+                std::find(spec.choices.begin(), spec.choices.end(), v.toString().toStdString());
+            if (!v.isString() || it == spec.choices.end()) {
+                throw ParameterError(spec.name + ": takes one of " + choiceList(spec));
+            }
+            value = static_cast<double>(it - spec.choices.begin());
+        } else if (v.isDouble()) {
+            value = v.toDouble();
+        } else {
+            throw ParameterError(spec.name + ": not a number");
+        }
+        model.check(i, value);
+        values.push_back(value);
+    }
+    return values;
 }
 
 std::string ParameterSet::toJson() const {

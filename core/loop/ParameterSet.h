@@ -8,6 +8,7 @@
 #include <span>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace zmp::loop {
@@ -31,6 +32,9 @@ public:
     /// Throws ParameterError when `value` is not finite or outside the spec's range, or not a
     /// whole index of a choice.
     void check(std::size_t index, double value) const;
+    /// The name chosen for the choice parameter `name` among `values` (one per spec, in spec
+    /// order); throws ParameterError when `name` is unknown or not a choice.
+    const std::string& choice(std::span<const double> values, const std::string& name) const;
 
 private:
     std::vector<ParameterSpec> specs_;
@@ -48,6 +52,10 @@ public:
     ParameterSet with(const std::string& name, double value) const;
     /// A copy with a choice set by its name ("proposed"); throws ParameterError.
     ParameterSet withChoice(const std::string& name, const std::string& choice) const;
+    /// A copy with every value replaced (one per spec, in spec order) and the version
+    /// incremented: a preset, or the running set again; throws ParameterError naming the first
+    /// value refused.
+    ParameterSet withValues(std::vector<double> values) const;
 
     std::uint32_t version() const { return version_; }
     double value(const std::string& name) const;
@@ -75,6 +83,11 @@ private:
 /// Values of `model`'s parameters as a JSON object, name: value (choices by name, numbers to
 /// the last bit): ParameterSet::toJson and the values in force (ActiveParameters::toJson).
 std::string parametersJson(const ParameterModel& model, std::span<const double> values);
+
+/// The inverse of parametersJson: the values of a JSON object that names every parameter of
+/// `model` once, choices by name, numbers within their range. Throws ParameterError naming what
+/// is wrong: not JSON, not an object, an unknown, missing or mistyped parameter, a value refused.
+std::vector<double> parametersFromJson(const ParameterModel& model, std::string_view json);
 
 /// How sets travel between threads and through Qt signals.
 using ParameterSetPtr = std::shared_ptr<const ParameterSet>;
