@@ -10,6 +10,9 @@ zmp_add_library(zmp_widgets
     WalkControls.cpp WalkControls.h
     WalkSummary.cpp WalkSummary.h
     LivePlots.cpp LivePlots.h
+    ControllerPanel.cpp ControllerPanel.h
+    ParameterField.cpp ParameterField.h
     ParameterPanel.cpp ParameterPanel.h
+    ReferencePreview.cpp ReferencePreview.h
     SampleHistory.cpp SampleHistory.h
   PUBLIC_LIBS Qt6::Widgets Qwt::Qwt zmp_version zmp_loop zmp_balance zmp_link zmp_robot)

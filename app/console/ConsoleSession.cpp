@@ -2,6 +2,7 @@
 
 #include "DefaultSvr.h"
 
+#include "control/SvrFiles.h"
 #include "core/Version.h"
 #include "gait/RecordedGait.h"
 #include "loop/BalanceParameters.h"
@@ -31,18 +32,14 @@ ConsoleSession::ConsoleSession(const robot::RobotDescription& robot, const Conso
     thread_->setTransport([target, description] { return makeTransport(target, description); },
                           linkSettings);
     loop::LoopSink* sink = sink_.get();
-    std::shared_ptr<control::SvrController> svr;
+    thread_->invokeAndWait([sink](loop::BalanceLoop& l) { l.setSink(sink); });
     if (const auto model = defaultSvrModelPath()) {
         try {
-            svr = loadSvrController(*model); // the "svr" controller choice uses it
+            useSvr(std::make_shared<const control::LoadedSvr>(control::loadSvr(*model)));
         } catch (const std::exception& e) {
             qWarning("zmp-console: the default SVR model was refused: %s", e.what());
         }
     }
-    thread_->invokeAndWait([sink, svr](loop::BalanceLoop& l) {
-        l.setSink(sink);
-        l.setSvr(svr);
-    });
     connect(&drainTimer_, &QTimer::timeout, this, &ConsoleSession::drain);
     drainTimer_.start(20);
 }
@@ -195,6 +192,16 @@ void ConsoleSession::emergencyStop() {
 }
 void ConsoleSession::resume() {
     thread_->invoke([](loop::BalanceLoop& l) { l.resume(); });
+}
+
+void ConsoleSession::useSvr(std::shared_ptr<const control::LoadedSvr> files) {
+    // The "svr" controller choice uses it from the loop's next period on.
+    std::shared_ptr<control::SvrController> svr;
+    if (files) {
+        svr = std::make_shared<control::SvrController>(files->model, files->scaling);
+    }
+    svrFiles_ = std::move(files);
+    thread_->invoke([svr](loop::BalanceLoop& l) { l.setSvr(svr); });
 }
 
 void ConsoleSession::publish(loop::ParameterSetPtr set) {

@@ -2,6 +2,8 @@
 
 #include "ConsoleOptions.h"
 
+#include "control/SvrFiles.h"
+
 #include "loop/GaitFile.h"
 #include "loop/LoopThread.h"
 #include "loop/RecorderSink.h"
@@ -34,6 +36,8 @@ public:
     loop::BalanceLoop* loop() const { return thread_->loop(); }
     /// The loop's thread, for a loop::WalkRun.
     loop::LoopThread& loopThread() const { return *thread_; }
+    /// The SVR model in the loop (the default one at start), or nullptr.
+    std::shared_ptr<const control::LoadedSvr> svrFiles() const { return svrFiles_; }
     /// The file this session records into; empty when not recording.
     QString recordingPath() const { return recordingPath_; }
     /// Why the session is not recorded although it was asked to be (empty otherwise).
@@ -79,6 +83,8 @@ public slots:
     void emergencyStop();
     void resume();
     void publish(zmp::loop::ParameterSetPtr set);
+    /// The SVR model the "svr" controller choice uses from now on (nullptr: none).
+    void useSvr(std::shared_ptr<const zmp::control::LoadedSvr> files);
     /// Walks the gait cycle of the file at `path` from now on, or the designed gait when `path`
     /// is empty. A file that readGaitFile() refuses (at the step length last published):
     /// gaitFileRefused(). Otherwise as useGait().
@@ -113,6 +119,7 @@ private:
     QTimer drainTimer_;
     std::string scheduling_;
     std::shared_ptr<loop::WalkRun> run_; ///< the walk in progress or the last one
+    std::shared_ptr<const control::LoadedSvr> svrFiles_;
 };
 
 } // namespace zmp::app

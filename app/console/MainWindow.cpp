@@ -71,7 +71,8 @@ void MainWindow::createDocks() {
     controls_ = new widgets::WalkControls(side);
     walk_ = new widgets::WalkSummary(side);
     gait_ = new widgets::GaitSelector(side);
-    parameters_ = new widgets::ParameterPanel(session_.initialParameters(), side);
+    parameters_ = new widgets::ParameterPanel(session_.initialParameters(), session_.robot(), side);
+    parameters_->setRunningModel(session_.svrFiles());
     auto* scroll = new QScrollArea(side);
     scroll->setWidget(parameters_);
     scroll->setWidgetResizable(true);
@@ -110,6 +111,7 @@ void MainWindow::connectSession() {
             &ConsoleSession::emergencyStop);
     connect(controls_, &WalkControls::resumeRequested, &session_, &ConsoleSession::resume);
     connect(parameters_, &widgets::ParameterPanel::edited, &session_, &ConsoleSession::publish);
+    connect(parameters_, &widgets::ParameterPanel::svrChosen, &session_, &ConsoleSession::useSvr);
 
     loop::BalanceLoop* loop = session_.loop();
     connect(loop, &loop::BalanceLoop::stateChanged, this,

@@ -114,7 +114,8 @@ private slots:
         // A parameter edit is applied and logged.
         auto* reference = qobject_cast<QComboBox*>(
             window.findChild<widgets::ParameterPanel*>()->editor("reference"));
-        reference->setCurrentIndex(1); // kurt
+        reference->setCurrentIndex(1); // kurt: pending until applied
+        QTest::mouseClick(button(window, "applyButton"), Qt::LeftButton);
         auto* log = window.findChild<QPlainTextEdit*>(QStringLiteral("eventLog"));
         QTRY_VERIFY_WITH_TIMEOUT(log->toPlainText().contains(QStringLiteral("reference = kurt")),
                                  5000);
