@@ -9,11 +9,11 @@
 namespace zmp::widgets {
 namespace {
 
-// "default-svr.model: 326 support vectors, 2 features, rbf kernel; trained on
-// default-svr-training.csv (1777 rows)": what the model and its sidecar say.
+// "default-svr.model", "326 support vectors, 2 features, rbf kernel", "trained on
+// default-svr-training.csv (1777 rows)": what the model and its sidecar say, a line each.
 QString describe(const control::LoadedSvr& svr) {
     const QString file = QFileInfo(QString::fromStdString(svr.modelPath.string())).fileName();
-    QString text = QObject::tr("%1: %2 support vectors, %3 features, %4 kernel%5")
+    QString text = QObject::tr("%1\n%2 support vectors, %3 features, %4 kernel%5")
                        .arg(file)
                        .arg(svr.model.supportVectorCount())
                        .arg(svr.model.dimension())
@@ -22,12 +22,12 @@ QString describe(const control::LoadedSvr& svr) {
     const auto source = svr.sidecar ? svr.sidecar->get("training.source") : std::nullopt;
     if (source) {
         const auto rows = svr.sidecar->get("training.rows");
-        text += QObject::tr("; trained on %1%2")
+        text += QObject::tr("\ntrained on %1%2")
                     .arg(QString::fromStdString(*source),
                          rows ? QObject::tr(" (%1 rows)").arg(QString::fromStdString(*rows))
                               : QString());
     } else {
-        text += QObject::tr("; its training data is not recorded (no sidecar)");
+        text += QObject::tr("\nits training data is not recorded (no sidecar)");
     }
     return text;
 }
@@ -40,8 +40,7 @@ ControllerPanel::ControllerPanel(QWidget* parent)
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     text_ = new QLabel(this);
-    text_->setObjectName("svrModelLabel");
-    text_->setWordWrap(true);
+    text_->setObjectName("svrModelLabel"); // a line each: file, vectors, training data
     text_->setTextInteractionFlags(Qt::TextSelectableByMouse);
     refusal_ = new QLabel(this);
     refusal_->setObjectName("svrRefusalLabel");

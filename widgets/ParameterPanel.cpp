@@ -111,11 +111,12 @@ QWidget* ParameterPanel::makeButtons() {
     auto* buttons = new QHBoxLayout;
     buttons->addWidget(applyButton_);
     buttons->addWidget(revertButton_);
-    buttons->addStretch(1);
-    buttons->addWidget(save);
-    buttons->addWidget(load);
+    auto* presets = new QHBoxLayout;
+    presets->addWidget(save);
+    presets->addWidget(load);
     grid->addWidget(status_);
     grid->addLayout(buttons);
+    grid->addLayout(presets);
     grid->addWidget(message_);
     return box;
 }
@@ -390,10 +391,12 @@ void ParameterPanel::refresh() {
         labels_[i]->setFont(font);
         editors_[i]->setEnabled(inUse[i]);
         labels_[i]->setEnabled(inUse[i]);
-        refused = refused || !problems_[i]->isHidden();
+        const bool refusedHere = !problems_[i]->isHidden();
+        refused = refused || refusedHere;
         const auto* field = qobject_cast<const ParameterField*>(editors_[i]);
         if (state != State::Pending && field && !field->isUnchanged()) {
-            changed << QString::fromStdString(specs[i].label) + tr(" (typed)");
+            changed << QString::fromStdString(specs[i].label) +
+                           (refusedHere ? tr(" (refused)") : tr(" (typed)"));
         }
     }
     if (controller_->pending()) {

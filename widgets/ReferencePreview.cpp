@@ -27,10 +27,15 @@ ReferencePreview::ReferencePreview(const robot::RobotDescription& robot, QWidget
     setObjectName("referencePreview");
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
-    plot_ = new QwtPlot(QwtText(tr("Reference preview: two steps")), this);
+    QwtText title(tr("Preview: two steps, pending over running"));
+    QFont font = title.font();
+    font.setPointSizeF(font.pointSizeF() * 0.9);
+    font.setBold(true);
+    title.setFont(font);
+    plot_ = new QwtPlot(title, this);
     plot_->setObjectName("previewPlot");
     plot_->setAutoReplot(false);
-    plot_->setMinimumHeight(220);
+    plot_->setFixedHeight(260); // readable, and the panel still scrolls in a 768 px screen
     plot_->setAxisTitle(QwtPlot::xBottom, tr("t (s)"));
     plot_->setAxisTitle(QwtPlot::yLeft, tr("x (m)"));
     plot_->insertLegend(new QwtLegend(plot_), QwtPlot::BottomLegend);

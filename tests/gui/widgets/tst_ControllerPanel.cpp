@@ -32,7 +32,7 @@ private slots:
         QVERIFY(panel.running() && !panel.pending());
         // What the shipped model's sidecar says (resources/control/default-svr.model.meta).
         const QString text = panel.description();
-        QVERIFY2(text.contains(QStringLiteral("default-svr.model: 326 support vectors, 2 "
+        QVERIFY2(text.contains(QStringLiteral("default-svr.model\n326 support vectors, 2 "
                                               "features, rbf kernel")),
                  qPrintable(text));
         QVERIFY(text.contains(QStringLiteral("trained on default-svr-training.csv (1777 rows)")));

@@ -89,6 +89,9 @@ private slots:
         QCOMPARE(qobject_cast<ParameterField*>(step)->text(), QStringLiteral("0.8")); // as typed
         QCOMPARE(panel.pendingValue(loop::param::kStepLength), 0.07);
         QVERIFY(!button(panel, "applyButton")->isEnabled());
+        QVERIFY(panel.findChild<QLabel*>(QStringLiteral("pendingStatus"))
+                    ->text()
+                    .contains(QStringLiteral("Step length (refused)")));
         // Neither the shortcut nor apply() sends anything while it is refused.
         QTest::keyClick(step, Qt::Key_Return, Qt::ControlModifier);
         panel.apply();
