@@ -182,6 +182,11 @@ double ParameterPanel::pendingValue(const std::string& name) const {
     return pending_.value(pending_.model().indexOf(name));
 }
 
+loop::ParameterSet ParameterPanel::pendingSet() const {
+    return pending_.running().withValues(
+        std::vector<double>(pending_.values().begin(), pending_.values().end()));
+}
+
 bool ParameterPanel::hasPendingChanges() const {
     return pending_.hasChanges() || controller_->pending();
 }
@@ -309,8 +314,7 @@ bool ParameterPanel::savePreset(const QString& path) {
         return false;
     }
     try {
-        loop::preset::save(path, pending_.running().withValues(std::vector<double>(
-                                     pending_.values().begin(), pending_.values().end())));
+        loop::preset::save(path, pendingSet());
     } catch (const std::exception& e) {
         showMessage(tr("Not saved: %1").arg(QString::fromUtf8(e.what())), true);
         return false;

@@ -37,6 +37,9 @@ public:
     const loop::ParameterSet& running() const { return pending_.running(); }
     /// The pending value of `name` (as edited; the running one when not edited).
     double pendingValue(const std::string& name) const;
+    /// The pending values as a set of the running set's model (its version means nothing), to
+    /// change a few of them and give it back: setPending(pendingSet().with("alpha", a)).
+    loop::ParameterSet pendingSet() const;
     /// Whether anything (a parameter or the SVR model) is edited and not sent.
     bool hasPendingChanges() const;
     /// The editor of `name` (a ParameterField or a QComboBox), for tests and shortcuts.

@@ -229,10 +229,14 @@ private slots:
 
     void othersFillThePendingSet() {
         ParameterPanel panel(defaults(), robot_);
+        panel.show();
         QSignalSpy spy(&panel, &ParameterPanel::edited);
         // e.g. α_e and H_e estimated from a session (replay)
-        const auto estimate = defaults().with(loop::param::kAlpha, 0.14).with(loop::param::kH, 0.4);
+        typeInto(panel.editor(loop::param::kKp), QStringLiteral("1.5"));
+        const auto estimate =
+            panel.pendingSet().with(loop::param::kAlpha, 0.14).with(loop::param::kH, 0.4);
         QVERIFY(panel.setPending(estimate));
+        QCOMPARE(panel.pendingValue(loop::param::kKp), 1.5); // the other edits stay
         QCOMPARE(panel.pendingValue(loop::param::kAlpha), 0.14);
         QCOMPARE(mark(panel, loop::param::kAlpha), QStringLiteral("pending, next step"));
         QCOMPARE(spy.count(), 0);
