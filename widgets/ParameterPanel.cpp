@@ -81,7 +81,8 @@ QWidget* ParameterPanel::makeButtons() {
 
     applyAction_ = new QAction(tr("&Apply parameters"), this);
     applyAction_->setObjectName("actionApplyParameters");
-    applyAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Return));
+    applyAction_->setShortcuts(
+        {QKeySequence(Qt::CTRL | Qt::Key_Return), QKeySequence(Qt::CTRL | Qt::Key_Enter)});
     applyAction_->setShortcutContext(Qt::WindowShortcut);
     applyAction_->setToolTip(tr("Send the pending parameters whole (Ctrl+Return)"));
     connect(applyAction_, &QAction::triggered, this, &ParameterPanel::apply);
