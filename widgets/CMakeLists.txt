@@ -15,7 +15,10 @@ zmp_add_library(zmp_widgets
     WalkControls.cpp WalkControls.h
     WalkSummary.cpp WalkSummary.h
     LivePlots.cpp LivePlots.h
+    ControllerPanel.cpp ControllerPanel.h
+    ParameterField.cpp ParameterField.h
     ParameterPanel.cpp ParameterPanel.h
+    ReferencePreview.cpp ReferencePreview.h
     SampleHistory.cpp SampleHistory.h
     SettingsStore.cpp SettingsStore.h
     UserGuideDialog.cpp UserGuideDialog.h

@@ -68,6 +68,9 @@ MainWindow::MainWindow(ConsoleSession& session, QWidget* parent)
     const auto commands = panels_.controls->commandActions();
     robot->addActions(commands.mid(0, commands.size() - 1));
     robot->addSeparator();
+    robot->addAction(panels_.parameters->applyAction()); // Ctrl+Return, the pending set whole
+    robot->addAction(panels_.parameters->revertAction());
+    robot->addSeparator();
     robot->addAction(commands.last()); // the emergency stop, apart
     auto* help = menus_->help();
     auto* guide = help->addAction(tr("&User guide"), this, &MainWindow::showUserGuide);
@@ -120,7 +123,9 @@ void MainWindow::createDocks() {
     walkLayout->addStretch(1);
     auto* walkDock = addDock(walkPanel, tr("Walk"), Qt::RightDockWidgetArea);
 
-    panels_.parameters = new widgets::ParameterPanel(session_.initialParameters(), this);
+    panels_.parameters =
+        new widgets::ParameterPanel(session_.initialParameters(), session_.robot(), this);
+    panels_.parameters->setRunningModel(session_.svrFiles());
     auto* parameterDock = addDock(panels_.parameters, tr("Parameters"), Qt::RightDockWidgetArea);
     splitDockWidget(walkDock, parameterDock, Qt::Vertical);
 

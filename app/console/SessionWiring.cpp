@@ -34,6 +34,8 @@ void SessionWiring::connect(ConsoleSession& session, const ConsolePanels& p, Let
     QObject::connect(c, &WalkControls::resumeRequested, &session, &ConsoleSession::resume);
     QObject::connect(p.parameters, &widgets::ParameterPanel::edited, &session,
                      &ConsoleSession::publish);
+    QObject::connect(p.parameters, &widgets::ParameterPanel::svrChosen, &session,
+                     &ConsoleSession::useSvr);
     connectLoop(session, p);
     connectWalk(session, p);
     connectGait(session, p);
