@@ -1,85 +1,274 @@
 #include "widgets/LivePlots.h"
 
 #include "widgets/ChannelSeries.h"
+#include "widgets/PlotCursor.h"
+#include "widgets/PlotExport.h"
+#include "widgets/SupportShading.h"
 
 #include <QCheckBox>
+#include <QComboBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QPen>
+#include <QPushButton>
 #include <QVBoxLayout>
-#include <qwt_legend.h>
 #include <qwt_plot.h>
 #include <qwt_plot_canvas.h>
 #include <qwt_plot_curve.h>
 #include <qwt_plot_grid.h>
+#include <qwt_plot_legenditem.h>
+#include <qwt_plot_magnifier.h>
+#include <qwt_plot_marker.h>
+#include <qwt_plot_panner.h>
+#include <qwt_scale_draw.h>
+#include <qwt_scale_engine.h>
+#include <qwt_scale_widget.h>
 #include <qwt_text.h>
 
 #include <algorithm>
+#include <cmath>
 
 namespace zmp::widgets {
+
+namespace {
+
+constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
+constexpr double kMinAngleSpan_deg = 2.0; // a still angle is drawn flat, not as noise blown up
+constexpr double kEqual_s = 1e-9;
+
+struct CurveStyle {
+    QColor colour;
+    Qt::PenStyle style;
+};
+
+/// The measured signal solid, its reference or design dashed and darker (per plot, in order).
+const std::vector<std::vector<CurveStyle>>& curveStyles() {
+    static const std::vector<std::vector<CurveStyle>> styles = {
+        {{QColor(0, 90, 200), Qt::SolidLine},
+         {QColor(220, 60, 40), Qt::SolidLine},
+         {QColor(110, 110, 110), Qt::DashLine}},
+        {{QColor(140, 60, 170), Qt::SolidLine}},
+        {{QColor(40, 150, 60), Qt::SolidLine}, {QColor(20, 70, 30), Qt::DashLine}},
+        {{QColor(220, 130, 0), Qt::SolidLine}, {QColor(110, 60, 0), Qt::DashLine}},
+    };
+    return styles;
+}
+
+const std::vector<std::pair<QString, double>>& windowChoices() {
+    static const std::vector<std::pair<QString, double>> choices = {
+        {QStringLiteral("5 s"), 5},     {QStringLiteral("10 s"), 10},
+        {QStringLiteral("20 s"), 20},   {QStringLiteral("30 s"), 30},
+        {QStringLiteral("1 min"), 60},  {QStringLiteral("2 min"), 120},
+        {QStringLiteral("5 min"), 300}, {QStringLiteral("10 min"), 600},
+    };
+    return choices;
+}
+
+} // namespace
 
 LivePlots::LivePlots(const SampleHistory& history, const Normalisation& normalisation,
                      QWidget* parent)
     : QWidget(parent)
-    , history_(history) {
+    , history_(history)
+    , sensorX_m_(normalisation.xZmpM) {
     setObjectName("livePlots");
     auto* layout = new QVBoxLayout(this);
-    normalisedBox_ = new QCheckBox(tr("Normalised (paper's scale: X_S, 25°, 10°, 55°)"), this);
-    normalisedBox_->setObjectName("normalisedBox");
-    normalisedBox_->setChecked(normalised_);
-    connect(normalisedBox_, &QCheckBox::toggled, this, &LivePlots::setNormalised);
-    layout->addWidget(normalisedBox_);
-
-    zmpPlot_ = makePlot(tr("X_ZMP and its reference"), zmpChannels(normalisation),
-                        {QColor(0, 90, 200), QColor(220, 60, 40)});
-    zmpPlot_->setObjectName("zmpPlot");
-    anglePlot_ = makePlot(tr("Angles"), angleChannels(normalisation),
-                          {QColor(60, 160, 60), QColor(140, 60, 170), QColor(230, 150, 20)});
-    anglePlot_->setObjectName("anglePlot");
-    layout->addWidget(zmpPlot_, 1);
-    layout->addWidget(anglePlot_, 1);
+    layout->setContentsMargins(2, 2, 2, 2);
+    layout->setSpacing(0);
+    layout->addWidget(makeControls());
+    const auto groups = livePlotChannels(normalisation);
+    for (std::size_t i = 0; i < groups.size(); ++i) {
+        makePlot(groups[i], i == 0);
+        layout->addWidget(plots_.back(), 1);
+    }
+    makeFootEdges(normalisation);
+    for (QwtPlot* plot : plots_) {
+        plot->enableAxis(QwtPlot::xBottom, plot == plots_.back()); // one time axis, at the bottom
+    }
+    plots_.back()->setAxisTitle(QwtPlot::xBottom, tr("time (s)"));
+    export_ = new PlotExport(plots_, this);
+    showComCurve(false); // optional, off at first
 
     connect(&timer_, &QTimer::timeout, this, &LivePlots::refresh);
     setRefreshRate(30.0);
-    updateAxes();
+    for (QwtPlot* plot : plots_) {
+        plot->setAxisScale(QwtPlot::xBottom, 0.0, window_s_); // until the first samples
+    }
+    updateUnits();
+    replotAll();
 }
 
-QwtPlot* LivePlots::makePlot(const QString& title, const std::vector<Channel>& channels,
-                             const std::vector<QColor>& colours) {
-    auto* plot = new QwtPlot(QwtText(title), this);
+QWidget* LivePlots::makeControls() {
+    auto* bar = new QWidget(this);
+    auto* row = new QHBoxLayout(bar);
+    row->setContentsMargins(4, 2, 4, 2);
+    pauseButton_ = new QPushButton(tr("Pause"), bar);
+    pauseButton_->setObjectName("pauseButton");
+    pauseButton_->setCheckable(true);
+    pauseButton_->setToolTip(tr("Freeze the plots (the recording goes on); zoom (drag), pan "
+                                "(middle button) and the wheel freeze them too"));
+    connect(pauseButton_, &QPushButton::toggled, this, &LivePlots::setPaused);
+    auto* reset = new QPushButton(tr("Live"), bar);
+    reset->setObjectName("liveButton");
+    reset->setToolTip(tr("Follow the newest samples again, zooms forgotten"));
+    connect(reset, &QPushButton::clicked, this, &LivePlots::resetView);
+    windowBox_ = new QComboBox(bar);
+    windowBox_->setObjectName("windowBox");
+    windowBox_->setToolTip(tr("The time the plots show"));
+    for (const auto& [text, seconds] : windowChoices()) {
+        windowBox_->addItem(text, seconds);
+    }
+    windowBox_->setCurrentIndex(windowBox_->findData(window_s_));
+    connect(windowBox_, &QComboBox::activated, this,
+            [this](int i) { setTimeWindow(windowBox_->itemData(i).toDouble()); });
+    normalisedBox_ = new QCheckBox(tr("Paper's units (X_S, 55°, 25°, 10°)"), bar);
+    normalisedBox_->setObjectName("normalisedBox");
+    normalisedBox_->setToolTip(tr("Normalised as in the paper's figures: X_ZMP by X_S, the "
+                                  "lateral, torso and ankle angles by 55°, 25° and 10°"));
+    connect(normalisedBox_, &QCheckBox::toggled, this, &LivePlots::setNormalised);
+    comBox_ = new QCheckBox(tr("X_CoM reference"), bar);
+    comBox_->setObjectName("comReferenceBox");
+    connect(comBox_, &QCheckBox::toggled, this, &LivePlots::setComReferenceShown);
+    stateLabel_ = new QLabel(bar);
+    stateLabel_->setObjectName("plotStateLabel");
+    auto* key = new QLabel(bar);
+    key->setText(tr("<span style='background:%1'>&nbsp;single support&nbsp;</span> "
+                    "<span style='background:%2'>&nbsp;double support&nbsp;</span>")
+                     .arg(SupportShading::singleSupportColour().name(QColor::HexArgb),
+                          SupportShading::doubleSupportColour().name(QColor::HexArgb)));
+    row->addWidget(pauseButton_);
+    row->addWidget(reset);
+    row->addWidget(new QLabel(tr("Window:"), bar));
+    row->addWidget(windowBox_);
+    row->addWidget(comBox_);
+    row->addWidget(normalisedBox_);
+    row->addStretch(1);
+    row->addWidget(key);
+    row->addWidget(stateLabel_);
+    return bar;
+}
+
+void LivePlots::makePlot(const PlotChannels& channels, bool numberSteps) {
+    const std::size_t index = plotData_.size();
+    auto* plot = new QwtPlot(this);
+    plot->setObjectName(index == 0 ? QStringLiteral("zmpPlot")
+                                   : QStringLiteral("anglePlot%1").arg(index));
     plot->setAutoReplot(false);
-    plot->insertLegend(new QwtLegend(plot), QwtPlot::BottomLegend);
-    plot->setAxisTitle(QwtPlot::xBottom, tr("robot time (s)"));
+    plot->setMinimumHeight(80);
     auto* canvas = new QwtPlotCanvas(plot); // raster canvas: works offscreen and everywhere
     canvas->setPaintAttribute(QwtPlotCanvas::BackingStore, true);
     plot->setCanvas(canvas);
+    // The left axes line up whatever their labels, so the four canvases share one time axis.
+    plot->axisScaleDraw(QwtPlot::yLeft)
+        ->setMinimumExtent(fontMetrics().horizontalAdvance(QStringLiteral("-8888.8")) + 10);
     auto* grid = new QwtPlotGrid;
     grid->setMajorPen(QColor(200, 200, 200), 0, Qt::DotLine);
     grid->attach(plot);
-    for (std::size_t i = 0; i < channels.size(); ++i) {
-        auto* curve = new QwtPlotCurve(channels[i].name);
-        curve->setPen(colours[i % colours.size()], 1.5);
+    (new SupportShading(history_, numberSteps))->attach(plot);
+
+    Plot p;
+    p.plot = plot;
+    p.channels = channels;
+    const auto& styles = curveStyles()[std::min(index, curveStyles().size() - 1)];
+    for (std::size_t i = 0; i < channels.channels.size(); ++i) {
+        auto* curve = new QwtPlotCurve(channels.channels[i].name);
+        const CurveStyle& style = styles[std::min(i, styles.size() - 1)];
+        curve->setPen(style.colour, 1.5, style.style);
         curve->setRenderHint(QwtPlotItem::RenderAntialiased, false);
         // Thousands of points on a few hundred pixels: let Qwt drop what cannot be seen.
         curve->setPaintAttribute(QwtPlotCurve::FilterPointsAggressive, true);
         curve->setPaintAttribute(QwtPlotCurve::ClipPolygons, true);
-        auto* series = new ChannelSeries(history_, channels[i], normalised_);
+        auto* series = new ChannelSeries(history_, channels.channels[i], normalised_);
         curve->setData(series); // the curve owns the series
-        series_.push_back(series);
-        channels_.push_back(channels[i]);
         curve->attach(plot);
+        p.series.push_back(series);
+        p.curves.push_back(curve);
     }
-    return plot;
+    auto* legend = new QwtPlotLegendItem; // inside the canvas: no height taken from the plot
+    legend->setAlignmentInCanvas(Qt::AlignTop | Qt::AlignRight);
+    legend->setMaxColumns(static_cast<uint>(channels.channels.size()));
+    legend->setBackgroundMode(QwtPlotLegendItem::LegendBackground);
+    legend->setBackgroundBrush(QColor(255, 255, 255, 210));
+    legend->setBorderPen(QPen(QColor(180, 180, 180)));
+    legend->setMargin(2);
+    legend->attach(plot);
+
+    p.cursor = new PlotCursor(plot, channels.unit);
+    connect(p.cursor, &PlotCursor::zoomBeginning, this, [this] { setPaused(true); });
+    auto* panner = new QwtPlotPanner(plot->canvas());
+    panner->setMouseButton(Qt::MiddleButton);
+    auto* magnifier = new QwtPlotMagnifier(plot->canvas());
+    magnifier->setAxisEnabled(QwtPlot::yLeft, false); // the wheel zooms time, on every plot
+    magnifier->setMouseButton(Qt::NoButton);
+    magnifier->setWheelFactor(1.1); // wheel forward zooms in, as on a map
+    // Qwt tells a scale's change during the replot that made it: follow it afterwards.
+    connect(
+        plot->axisWidget(QwtPlot::xBottom), &QwtScaleWidget::scaleDivChanged, this,
+        [this, plot] { followTime(plot); }, Qt::QueuedConnection);
+    plotData_.push_back(std::move(p));
+    plots_.push_back(plot);
+}
+
+void LivePlots::makeFootEdges(const Normalisation&) {
+    QwtPlot* plot = zmpPlot();
+    const auto edge = [plot](const QString& label, Qt::Alignment align) {
+        auto* m = new QwtPlotMarker(label);
+        m->setLineStyle(QwtPlotMarker::HLine);
+        m->setLinePen(QColor(90, 90, 90), 1, Qt::DashDotLine);
+        QwtText text(label);
+        text.setColor(QColor(70, 70, 70));
+        m->setLabel(text);
+        m->setLabelAlignment(align);
+        m->attach(plot);
+        return m;
+    };
+    toeEdge_ = edge(tr("toe +X_S"), Qt::AlignLeft | Qt::AlignBottom);
+    heelEdge_ = edge(tr("heel −X_S"), Qt::AlignLeft | Qt::AlignTop);
 }
 
 void LivePlots::setNormalised(bool normalised) {
-    normalised_ = normalised;
     if (normalisedBox_->isChecked() != normalised) {
-        normalisedBox_->setChecked(normalised);
+        normalisedBox_->setChecked(normalised); // comes back here through toggled()
+        return;
     }
-    for (auto* s : series_) {
-        s->setNormalised(normalised);
+    if (normalised == normalised_)
+        return;
+    normalised_ = normalised;
+    updateUnits();
+}
+
+void LivePlots::updateUnits() {
+    for (Plot& p : plotData_) {
+        for (auto* s : p.series) {
+            s->setNormalised(normalised_);
+        }
+        const Channel& first = p.channels.channels.front();
+        QString title;
+        if (!normalised_) {
+            title = tr("%1 (%2)").arg(p.channels.quantity, p.channels.unit);
+        } else if (first.unit == QStringLiteral("mm")) {
+            title = tr("%1 / X_S").arg(p.channels.quantity);
+        } else {
+            title = tr("%1 / %2°")
+                        .arg(p.channels.quantity)
+                        .arg(first.normaliser * kDegPerRad, 0, 'g', 3);
+        }
+        p.plot->setAxisTitle(QwtPlot::yLeft, title);
+        p.cursor->setUnit(normalised_ ? QString() : p.channels.unit);
+        p.yRange.reset();
     }
-    shownRevision_ = ~std::uint64_t{0};
-    updateAxes();
-    refresh();
+    const double edge = normalised_ ? 1.0 : 1000.0 * sensorX_m_;
+    toeEdge_->setYValue(edge);
+    heelEdge_->setYValue(-edge);
+    if (paused_) {
+        for (Plot& p : plotData_) {
+            fitY(p);
+        }
+        replotAll();
+    } else {
+        shownRevision_ = ~std::uint64_t{0};
+        refresh();
+    }
 }
 
 void LivePlots::setRefreshRate(double hz) {
@@ -87,31 +276,179 @@ void LivePlots::setRefreshRate(double hz) {
     timer_.start(static_cast<int>(1000.0 / hz));
 }
 
-void LivePlots::updateAxes() {
-    if (normalised_) {
-        zmpPlot_->setAxisTitle(QwtPlot::yLeft, tr("X_ZMP / X_S"));
-        anglePlot_->setAxisTitle(QwtPlot::yLeft, tr("angle / its scale"));
-        zmpPlot_->setAxisScale(QwtPlot::yLeft, -1.2, 1.2);
-        anglePlot_->setAxisScale(QwtPlot::yLeft, -1.2, 1.2);
+void LivePlots::setTimeWindow(double seconds) {
+    if (!std::isfinite(seconds))
+        return;
+    window_s_ = std::clamp(seconds, kMinWindow_s, kMaxWindow_s);
+    const int item = windowBox_->findData(window_s_);
+    if (item >= 0) {
+        windowBox_->setCurrentIndex(item);
+    }
+    if (paused_) {
+        // Frozen: the new window ends where the view ends.
+        const double end = plots_.front()->axisScaleDiv(QwtPlot::xBottom).upperBound();
+        for (QwtPlot* plot : plots_) {
+            plot->setAxisScale(QwtPlot::xBottom, end - window_s_, end);
+        }
+        replotAll();
     } else {
-        zmpPlot_->setAxisTitle(QwtPlot::yLeft, tr("X_ZMP (mm)"));
-        anglePlot_->setAxisTitle(QwtPlot::yLeft, tr("angle (°)"));
-        zmpPlot_->setAxisAutoScale(QwtPlot::yLeft, true);
-        anglePlot_->setAxisAutoScale(QwtPlot::yLeft, true);
+        shownRevision_ = ~std::uint64_t{0};
+        refresh();
     }
 }
 
+void LivePlots::setComReferenceShown(bool shown) {
+    if (comBox_->isChecked() != shown) {
+        comBox_->setChecked(shown);
+        return;
+    }
+    showComCurve(shown);
+    plotData_.front().yRange.reset();
+    fitY(plotData_.front());
+    zmpPlot()->replot();
+}
+
+void LivePlots::showComCurve(bool shown) {
+    const Plot& zmp = plotData_.front();
+    for (std::size_t i = 0; i < zmp.curves.size(); ++i) {
+        if (zmp.series[i]->channel().id == Channel::Id::XComRef) {
+            zmp.curves[i]->setVisible(shown);
+            zmp.curves[i]->setItemAttribute(QwtPlotItem::Legend, shown);
+        }
+    }
+}
+
+bool LivePlots::comReferenceShown() const {
+    return comBox_->isChecked();
+}
+
+QVariantMap LivePlots::choices() const {
+    return {{QStringLiteral("window_s"), window_s_},
+            {QStringLiteral("normalised"), normalised_},
+            {QStringLiteral("com_reference"), comReferenceShown()}};
+}
+
+void LivePlots::setChoices(const QVariantMap& choices) {
+    bool ok = false;
+    const double window = choices.value(QStringLiteral("window_s")).toDouble(&ok);
+    if (ok && window >= kMinWindow_s && window <= kMaxWindow_s) {
+        setTimeWindow(window);
+    }
+    if (choices.contains(QStringLiteral("normalised"))) {
+        setNormalised(choices.value(QStringLiteral("normalised")).toBool());
+    }
+    if (choices.contains(QStringLiteral("com_reference"))) {
+        setComReferenceShown(choices.value(QStringLiteral("com_reference")).toBool());
+    }
+}
+
+void LivePlots::setPaused(bool paused) {
+    if (pauseButton_->isChecked() != paused) {
+        pauseButton_->setChecked(paused); // comes back here through toggled()
+        return;
+    }
+    if (paused == paused_)
+        return;
+    paused_ = paused;
+    stateLabel_->setText(paused ? tr("<b>paused</b> — recording goes on") : tr("live"));
+    if (paused) {
+        for (Plot& p : plotData_) {
+            p.cursor->setZoomBase(false); // "back to the start" is the frozen view
+        }
+    } else {
+        for (Plot& p : plotData_) {
+            p.yRange.reset();
+        }
+        shownRevision_ = ~std::uint64_t{0};
+        refresh();
+    }
+    emit pausedChanged(paused);
+}
+
+void LivePlots::resetView() {
+    setPaused(false);
+}
+
+void LivePlots::fitY(Plot& p) {
+    AxisRange range{1e300, -1e300};
+    for (std::size_t i = 0; i < p.curves.size(); ++i) {
+        if (!p.curves[i]->isVisible())
+            continue;
+        const QRectF r = p.series[i]->boundingRect();
+        if (r.width() < 0 || r.height() < 0)
+            continue; // no samples in the window
+        range.lo = std::min(range.lo, r.top());
+        range.hi = std::max(range.hi, r.bottom());
+    }
+    const bool zmp = &p == &plotData_.front();
+    const double unit = normalised_ ? 1.0 : p.series.front()->scale();
+    if (zmp) {
+        // The foot's edges are always in view: X_ZMP is read against them.
+        const double edge = normalised_ ? 1.0 : 1000.0 * sensorX_m_;
+        range.lo = std::min(range.lo, -edge);
+        range.hi = std::max(range.hi, edge);
+    } else if (range.lo > range.hi) {
+        range = {0, 0};
+    }
+    const double minSpan =
+        zmp ? 0.0
+            : kMinAngleSpan_deg / kDegPerRad * (normalised_ ? p.series.front()->scale() : unit);
+    const AxisRange fitted = fitAxis(p.yRange, range, minSpan);
+    double lo = fitted.lo;
+    double hi = fitted.hi;
+    double step = 0;
+    QwtLinearScaleEngine engine;
+    engine.autoScale(5, lo, hi, step);
+    p.plot->setAxisScaleDiv(QwtPlot::yLeft, engine.divideScale(lo, hi, 5, 4, step));
+    p.yRange = AxisRange{lo, hi};
+}
+
 void LivePlots::refresh() {
-    if (history_.revision() == shownRevision_ || !isVisible()) {
+    if (paused_ || !isVisible() || history_.revision() == shownRevision_) {
         return;
     }
     shownRevision_ = history_.revision();
-    const double end = std::max(history_.latestTime(), history_.window());
-    for (auto* plot : {zmpPlot_, anglePlot_}) {
-        plot->setAxisScale(QwtPlot::xBottom, end - history_.window(), end);
-        plot->replot();
+    const double end = history_.empty()
+                           ? window_s_
+                           : std::max(history_.latestTime(), history_.earliestTime() + window_s_);
+    for (Plot& p : plotData_) {
+        p.plot->setAxisScale(QwtPlot::xBottom, end - window_s_, end);
+        for (auto* s : p.series) {
+            s->setTimeWindow(end - window_s_, end);
+        }
+        fitY(p);
+    }
+    replotAll();
+}
+
+void LivePlots::replotAll() {
+    // Qwt takes a scale set by setAxisScale() into axisScaleDiv() only in updateAxes().
+    for (QwtPlot* plot : plots_) {
+        plot->updateAxes();
+    }
+    const QwtScaleDiv& shown = plots_.front()->axisScaleDiv(QwtPlot::xBottom);
+    shownT0_ = shown.lowerBound();
+    shownT1_ = shown.upperBound();
+    for (Plot& p : plotData_) {
+        for (auto* s : p.series) {
+            s->setTimeWindow(shownT0_, shownT1_);
+        }
+        p.plot->replot();
     }
     ++replots_;
+}
+
+void LivePlots::followTime(QwtPlot* source) {
+    const QwtScaleDiv x = source->axisScaleDiv(QwtPlot::xBottom);
+    if (std::abs(x.lowerBound() - shownT0_) < kEqual_s &&
+        std::abs(x.upperBound() - shownT1_) < kEqual_s)
+        return; // as this class set it: not the operator
+    // A zoom, a pan or the wheel on this plot: the view freezes there, and every plot follows.
+    setPaused(true);
+    for (QwtPlot* plot : plots_) {
+        plot->setAxisScale(QwtPlot::xBottom, x.lowerBound(), x.upperBound());
+    }
+    replotAll();
 }
 
 } // namespace zmp::widgets

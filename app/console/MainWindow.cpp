@@ -9,7 +9,9 @@
 #include "widgets/GaitSelector.h"
 #include "widgets/LinkStatusPanel.h"
 #include "widgets/LivePlots.h"
+#include "widgets/MetricsTable.h"
 #include "widgets/ParameterPanel.h"
+#include "widgets/PlotExport.h"
 #include "widgets/WalkControls.h"
 #include "widgets/WalkSummary.h"
 
@@ -54,6 +56,12 @@ MainWindow::MainWindow(ConsoleSession& session, QWidget* parent)
 
 void MainWindow::createMenus() {
     auto* file = menuBar()->addMenu(tr("&File"));
+    file->addAction(plots_->exporter()->action());
+    connect(plots_->exporter(), &widgets::PlotExport::exported, this, [this](const QString& path) {
+        statusBar()->showMessage(tr("Plots saved: %1").arg(path));
+    });
+    connect(plots_->exporter(), &widgets::PlotExport::failed, this,
+            [this](const QString&, const QString& why) { showRefusal(tr("export"), why); });
     auto* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
     quit->setObjectName("actionQuit");
     quit->setShortcut(QKeySequence::Quit);
@@ -96,6 +104,12 @@ void MainWindow::createDocks() {
     eventDock->setObjectName("eventDock");
     eventDock->setWidget(events_);
     addDockWidget(Qt::BottomDockWidgetArea, eventDock);
+
+    metrics_ = new widgets::MetricsTable(this);
+    auto* metricsDock = new QDockWidget(tr("Metrics"), this);
+    metricsDock->setObjectName("metricsDock");
+    metricsDock->setWidget(metrics_);
+    tabifyDockWidget(eventDock, metricsDock);
 }
 
 void MainWindow::connectSession() {
@@ -147,6 +161,9 @@ void MainWindow::connectWalk() {
     connect(&session_, &ConsoleSession::walkStarted, walk_, &widgets::WalkSummary::showStarted);
     connect(session_.loop(), &loop::BalanceLoop::stepFinished, walk_,
             &widgets::WalkSummary::showStepEnded);
+    connect(&session_, &ConsoleSession::walkStarted, metrics_, &widgets::MetricsTable::beginWalk);
+    connect(session_.loop(), &loop::BalanceLoop::stepFinished, metrics_,
+            &widgets::MetricsTable::addStep);
     connect(&session_, &ConsoleSession::walkFinished, this, [this](const loop::WalkResult& r) {
         walk_->showResult(r);
         const QString line = walk_->text().replace(QLatin1Char('\n'), QStringLiteral(" — "));

@@ -9,6 +9,7 @@ class EventLog;
 class GaitSelector;
 class LinkStatusPanel;
 class LivePlots;
+class MetricsTable;
 class ParameterPanel;
 class WalkControls;
 class WalkSummary;
@@ -46,6 +47,7 @@ private:
     widgets::ParameterPanel* parameters_ = nullptr;
     widgets::LinkStatusPanel* link_ = nullptr;
     widgets::EventLog* events_ = nullptr;
+    widgets::MetricsTable* metrics_ = nullptr;
     QLabel* linkState_ = nullptr;
 };
 

@@ -61,24 +61,28 @@ std::optional<StepIndexes> PerformanceAccumulator::finish() {
     return step;
 }
 
-WalkIndexes PerformanceAccumulator::walk() const {
+WalkIndexes walkIndexes(std::vector<StepIndexes> steps) {
     WalkIndexes walk;
-    walk.steps = finished_;
-    if (finished_.empty()) {
+    walk.steps = std::move(steps);
+    if (walk.steps.empty()) {
         walk.xnRms = std::numeric_limits<double>::quiet_NaN();
         walk.nmRms_deg = std::numeric_limits<double>::quiet_NaN();
         return walk;
     }
     double xn = 0;
     double nm = 0;
-    for (const StepIndexes& s : finished_) {
+    for (const StepIndexes& s : walk.steps) {
         xn += s.xnRms;
         nm += s.nmRms_deg;
     }
-    const double k = static_cast<double>(finished_.size());
+    const double k = static_cast<double>(walk.steps.size());
     walk.xnRms = xn / k;     // eq. 12: (1/k) sum over steps
     walk.nmRms_deg = nm / k; // eq. 13
     return walk;
+}
+
+WalkIndexes PerformanceAccumulator::walk() const {
+    return walkIndexes(finished_);
 }
 
 WalkIndexes performanceIndexes(std::span<const LoopSample> samples, double sensorX_m) {

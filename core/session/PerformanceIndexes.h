@@ -28,6 +28,9 @@ struct WalkIndexes {
     double nmRms_deg = 0; ///< NM_RMS in degrees, eq. 13; NaN when no step finished
 };
 
+/// A walk's indexes from its finished steps: the means over them (eqs. 12-13), NaN for none.
+WalkIndexes walkIndexes(std::vector<StepIndexes> steps);
+
 /// True for the loop states whose samples belong to a walk (walking, and stopping, which
 /// finishes the step in progress). The paper's indexes are over the steps of a walk, so standing
 /// and holding samples are left out. *Our choice*: the paper does not say which samples count.

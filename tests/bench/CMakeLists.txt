@@ -8,3 +8,5 @@ if(TARGET bench_decoder)
   endif()
 zmp_add_benchmark(bench_svr SOURCES bench_svr.cpp LIBS zmp_control LibSVM::LibSVM Eigen3::Eigen)
 zmp_add_benchmark(bench_pipeline SOURCES bench_pipeline.cpp LIBS zmp_balance)
+
+zmp_add_benchmark(bench_plots SOURCES bench_plots.cpp LIBS zmp_widgets zmp_sim_transport)

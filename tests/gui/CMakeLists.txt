@@ -1,6 +1,9 @@
 # GUI tests: offscreen (QT_QPA_PLATFORM=offscreen), each in its own process.
 zmp_add_test(tst_main_window SOURCES console/tst_MainWindow.cpp LABEL gui LIBS zmp_console_app TIMEOUT 120)
 zmp_add_test(tst_live_plots SOURCES widgets/tst_LivePlots.cpp LABEL gui LIBS zmp_widgets)
+zmp_add_test(tst_plot_scales SOURCES widgets/tst_PlotScales.cpp LABEL gui LIBS zmp_widgets zmp_sim_transport
+  TIMEOUT 180)
+zmp_add_test(tst_metrics_table SOURCES widgets/tst_MetricsTable.cpp LABEL gui LIBS zmp_widgets)
 zmp_add_test(tst_parameter_panel SOURCES widgets/tst_ParameterPanel.cpp LABEL gui LIBS zmp_widgets)
 zmp_add_test(tst_console_cli SOURCES console/tst_ConsoleCli.cpp LABEL gui LIBS zmp_session zmp_link_codec TIMEOUT 180)
 target_compile_definitions(tst_console_cli PRIVATE ZMP_CONSOLE_PATH="$<TARGET_FILE:zmp-console>"

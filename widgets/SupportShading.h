@@ -1,0 +1,31 @@
+#pragma once
+
+#include "widgets/SampleHistory.h"
+
+#include <QColor>
+#include <qwt_plot_item.h>
+
+namespace zmp::widgets {
+
+/// The plots' backdrop from the history: single and double support shaded in two colours,
+/// each step's number at its start (on the plot that shows them), and a line where a new run
+/// began (a reconnect). Drawn from SampleHistory::phases() and runBreaks() within the visible
+/// time, behind the curves.
+class SupportShading : public QwtPlotItem {
+public:
+    static constexpr int kRtti = QwtPlotItem::Rtti_PlotUserItem + 13;
+    static QColor singleSupportColour();
+    static QColor doubleSupportColour();
+
+    SupportShading(const SampleHistory& history, bool numberSteps);
+
+    int rtti() const override { return kRtti; }
+    void draw(QPainter* painter, const QwtScaleMap& xMap, const QwtScaleMap& yMap,
+              const QRectF& canvasRect) const override;
+
+private:
+    const SampleHistory& history_;
+    bool numberSteps_;
+};
+
+} // namespace zmp::widgets
