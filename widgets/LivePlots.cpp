@@ -85,7 +85,9 @@ LivePlots::LivePlots(const SampleHistory& history, const Normalisation& normalis
     for (QwtPlot* plot : plots_) {
         plot->enableAxis(QwtPlot::xBottom, plot == plots_.back()); // one time axis, at the bottom
     }
-    plots_.back()->setAxisTitle(QwtPlot::xBottom, tr("time (s)"));
+    QwtText time(tr("time (s)"));
+    time.setFont(font());
+    plots_.back()->setAxisTitle(QwtPlot::xBottom, time);
     export_ = new PlotExport(plots_, this);
     showComCurve(false); // optional, off at first
 
@@ -253,7 +255,14 @@ void LivePlots::updateUnits() {
                         .arg(p.channels.quantity)
                         .arg(first.normaliser * kDegPerRad, 0, 'g', 3);
         }
-        p.plot->setAxisTitle(QwtPlot::yLeft, title);
+        // One line, in the plots' font: a wrapped title would widen one axis and the canvases
+        // would no longer line up on the shared time axis.
+        QwtText axisTitle(title);
+        QFont titleFont = font();
+        titleFont.setBold(false);
+        axisTitle.setFont(titleFont);
+        axisTitle.setRenderFlags(Qt::AlignHCenter);
+        p.plot->setAxisTitle(QwtPlot::yLeft, axisTitle);
         p.cursor->setUnit(normalised_ ? QString() : p.channels.unit);
         p.yRange.reset();
     }
