@@ -156,7 +156,10 @@ void LivePlots::makePlot(const PlotChannels& channels, bool numberSteps) {
     plot->setObjectName(index == 0 ? QStringLiteral("zmpPlot")
                                    : QStringLiteral("anglePlot%1").arg(index));
     plot->setAutoReplot(false);
-    plot->setMinimumHeight(80);
+    // QwtPlot's own MinimumExpanding makes its size hint its minimum: it must shrink to fit
+    // 1280x720 (the shell's tst_main_window::fitsTheSmallScreensAndEveryDockIsInView).
+    plot->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
+    plot->setMinimumHeight(60);
     auto* canvas = new QwtPlotCanvas(plot); // raster canvas: works offscreen and everywhere
     canvas->setPaintAttribute(QwtPlotCanvas::BackingStore, true);
     plot->setCanvas(canvas);
