@@ -2,6 +2,7 @@
 zmp_add_library(zmp_widgets
   SOURCES
     AboutDialog.cpp AboutDialog.h
+    AxisFit.cpp AxisFit.h
     Channel.cpp Channel.h
     ChannelSeries.cpp ChannelSeries.h
     ColorScheme.cpp ColorScheme.h
@@ -16,13 +17,17 @@ zmp_add_library(zmp_widgets
     WalkSummary.cpp WalkSummary.h
     LivePlots.cpp LivePlots.h
     ControllerPanel.cpp ControllerPanel.h
+    MetricsTable.cpp MetricsTable.h
     ParameterField.cpp ParameterField.h
     ParameterPanel.cpp ParameterPanel.h
     ReferencePreview.cpp ReferencePreview.h
+    PlotCursor.cpp PlotCursor.h
+    PlotExport.cpp PlotExport.h
     SampleHistory.cpp SampleHistory.h
+    SupportShading.cpp SupportShading.h
     SettingsStore.cpp SettingsStore.h
     UserGuideDialog.cpp UserGuideDialog.h
-  PUBLIC_LIBS Qt6::Widgets Qt6::SerialPort Qwt::Qwt zmp_version zmp_loop zmp_balance zmp_link zmp_robot)
+  PUBLIC_LIBS Qt6::Widgets Qt6::Svg Qt6::SerialPort Qwt::Qwt zmp_version zmp_loop zmp_balance zmp_link zmp_robot)
 
 # The console's icons, SVG so that they stay sharp at any scale (HiDPI); the application's own
 # icon is resources/icons/zmp-console.svg, the one the package installs.

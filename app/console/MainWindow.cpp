@@ -15,7 +15,9 @@
 #include "widgets/GaitSelector.h"
 #include "widgets/LinkStatusPanel.h"
 #include "widgets/LivePlots.h"
+#include "widgets/MetricsTable.h"
 #include "widgets/ParameterPanel.h"
+#include "widgets/PlotExport.h"
 #include "widgets/SettingsStore.h"
 #include "widgets/UserGuideDialog.h"
 #include "widgets/WalkControls.h"
@@ -56,6 +58,15 @@ MainWindow::MainWindow(ConsoleSession& session, QWidget* parent)
     statusBar()->addPermanentWidget(panels_.linkState);
 
     auto* file = menus_->file();
+    file->addAction(plots_->exporter()->action());
+    connect(plots_->exporter(), &widgets::PlotExport::exported, this, [this](const QString& path) {
+        statusBar()->showMessage(tr("Plots saved: %1").arg(path));
+    });
+    connect(plots_->exporter(), &widgets::PlotExport::failed, this,
+            [this](const QString&, const QString& why) {
+                panels_.events->addText(QStringLiteral("refused"), tr("export: %1").arg(why));
+                statusBar()->showMessage(tr("Refused: export: %1").arg(why));
+            });
     auto* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
     quit->setObjectName("actionQuit");
     quit->setShortcut(QKeySequence::Quit);
@@ -86,6 +97,18 @@ MainWindow::MainWindow(ConsoleSession& session, QWidget* parent)
     showRecordingState();
     fitToScreen();
     widgets::SettingsStore::restoreWindow(*this); // the operator's layout, when there is one
+    plots_->setChoices(widgets::SettingsStore::section(QStringLiteral("plots")));
+    // The last parameters come back pending, never applied by themselves; a set this version
+    // cannot read is left out (the defaults stay) and said.
+    if (const QString last = widgets::SettingsStore::section(QStringLiteral("parameters"))
+                                 .value(QStringLiteral("pending"))
+                                 .toString();
+        !last.isEmpty()) {
+        if (QString why; !panels_.parameters->fromJson(last, &why)) {
+            panels_.events->addText(QStringLiteral("settings"),
+                                    tr("the last parameters were not restored: %1").arg(why));
+        }
+    }
 }
 
 MainWindow::~MainWindow() = default;
@@ -137,6 +160,10 @@ void MainWindow::createDocks() {
     panels_.events = new widgets::EventLog(this);
     auto* eventDock = addDock(panels_.events, tr("Events"), Qt::BottomDockWidgetArea);
     splitDockWidget(linkDock, eventDock, Qt::Horizontal);
+    panels_.metrics = new widgets::MetricsTable(this);
+    panels_.metrics->setObjectName("metrics");
+    tabifyDockWidget(eventDock, addDock(panels_.metrics, tr("Metrics"), Qt::BottomDockWidgetArea));
+    eventDock->raise();
     // The plots keep most of the height; the docks scroll what does not fit.
     const int line = fontMetrics().lineSpacing();
     resizeDocks({linkDock, eventDock}, {9 * line, 9 * line}, Qt::Vertical);
@@ -176,6 +203,9 @@ void MainWindow::closeEvent(QCloseEvent* event) {
         return;
     }
     widgets::SettingsStore::saveWindow(*this);
+    widgets::SettingsStore::setSection(QStringLiteral("plots"), plots_->choices());
+    widgets::SettingsStore::setSection(QStringLiteral("parameters"),
+                                       {{QStringLiteral("pending"), panels_.parameters->toJson()}});
     event->accept();
 }
 

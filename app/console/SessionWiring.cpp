@@ -7,6 +7,7 @@
 #include "widgets/EventLog.h"
 #include "widgets/GaitSelector.h"
 #include "widgets/LinkStatusPanel.h"
+#include "widgets/MetricsTable.h"
 #include "widgets/ParameterPanel.h"
 #include "widgets/WalkControls.h"
 #include "widgets/WalkSummary.h"
@@ -81,6 +82,10 @@ void SessionWiring::connectWalk(ConsoleSession& session, const ConsolePanels& p)
                      &widgets::WalkSummary::showStarted);
     QObject::connect(session.loop(), &loop::BalanceLoop::stepFinished, p.walk,
                      &widgets::WalkSummary::showStepEnded);
+    QObject::connect(&session, &ConsoleSession::walkStarted, p.metrics,
+                     &widgets::MetricsTable::beginWalk);
+    QObject::connect(session.loop(), &loop::BalanceLoop::stepFinished, p.metrics,
+                     &widgets::MetricsTable::addStep);
     QObject::connect(
         &session, &ConsoleSession::walkFinished, p.walk, [p](const loop::WalkResult& r) {
             p.walk->showResult(r);

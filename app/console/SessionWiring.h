@@ -8,6 +8,7 @@ namespace zmp::widgets {
 class EventLog;
 class GaitSelector;
 class LinkStatusPanel;
+class MetricsTable;
 class ParameterPanel;
 class WalkControls;
 class WalkSummary;
@@ -26,6 +27,7 @@ struct ConsolePanels {
     widgets::ParameterPanel* parameters = nullptr;
     widgets::LinkStatusPanel* link = nullptr;
     widgets::EventLog* events = nullptr;
+    widgets::MetricsTable* metrics = nullptr;
     QLabel* linkState = nullptr;
     QStatusBar* status = nullptr;
 };

@@ -1,6 +1,9 @@
 # GUI tests: offscreen (QT_QPA_PLATFORM=offscreen), each in its own process.
 zmp_add_test(tst_main_window SOURCES console/tst_MainWindow.cpp LABEL gui LIBS zmp_console_app TIMEOUT 120)
 zmp_add_test(tst_live_plots SOURCES widgets/tst_LivePlots.cpp LABEL gui LIBS zmp_widgets)
+zmp_add_test(tst_plot_scales SOURCES widgets/tst_PlotScales.cpp LABEL gui LIBS zmp_widgets zmp_sim_transport
+  TIMEOUT 180)
+zmp_add_test(tst_metrics_table SOURCES widgets/tst_MetricsTable.cpp LABEL gui LIBS zmp_widgets)
 zmp_add_test(tst_parameter_panel SOURCES widgets/tst_ParameterPanel.cpp LABEL gui LIBS zmp_widgets)
 zmp_add_test(tst_reference_preview SOURCES widgets/tst_ReferencePreview.cpp LABEL gui LIBS zmp_widgets)
 zmp_add_test(tst_controller_panel SOURCES widgets/tst_ControllerPanel.cpp LABEL gui LIBS zmp_widgets)
