@@ -11,7 +11,9 @@ add_library(zmp_firmware STATIC
   include/zmp_robot.h
   src/zmp_robot.c
   include/zmp_mac.h
-  src/zmp_siphash.c)
+  src/zmp_siphash.c
+  include/zmp_auth.h
+  src/zmp_auth.c)
 target_include_directories(zmp_firmware PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")
 set_target_properties(zmp_firmware PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF
   POSITION_INDEPENDENT_CODE ON)
@@ -30,4 +32,11 @@ if(ZMP_BUILD_TESTS)
   endfunction()
   zmp_firmware_test(tst_firmware_wire tests/test_wire.c)
   zmp_firmware_test(tst_firmware_siphash tests/test_siphash.c)
+  zmp_firmware_test(tst_firmware_auth tests/test_auth.c)
+  # The MAC checked against an independent implementation: libsodium's crypto_shorthash is
+  # SipHash-2-4 with a 64-bit tag (Debian: libsodium-dev; tests only, never the product).
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
+  zmp_firmware_test(tst_firmware_siphash_libsodium tests/test_siphash_libsodium.c)
+  target_link_libraries(tst_firmware_siphash_libsodium PRIVATE PkgConfig::SODIUM)
 endif()

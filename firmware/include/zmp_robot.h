@@ -12,6 +12,7 @@
 #ifndef ZMP_ROBOT_H
 #define ZMP_ROBOT_H
 
+#include "zmp_auth.h"
 #include "zmp_wire.h"
 
 #ifdef __cplusplus
@@ -30,7 +31,9 @@ enum zmp_robot_event {
     ZMP_EVENT_HOLD_RELEASED = 4,
     ZMP_EVENT_COMMAND_TIMEOUT = 5, /* the watchdog engaged the hold; value: its timeout in ms */
     ZMP_EVENT_FELL = 6,            /* text: the board's fall cause, if it gives one */
-    ZMP_EVENT_CONSOLE_ERROR = 7    /* the console sent an ERROR; value: its code, text: its text */
+    ZMP_EVENT_CONSOLE_ERROR = 7,   /* the console sent an ERROR; value: its code, text: its text */
+    ZMP_EVENT_REFUSED_KEY = 9      /* value: 0 the console has no key (this robot needs one),
+                                      1 the console has one (this robot has none) */
 };
 
 /* The hardware, as the rules need it. `context` is passed back to every call. */
@@ -56,6 +59,9 @@ typedef struct zmp_board {
     /* Optional (NULL): what happened (text may be NULL; text_length bytes, no terminator). */
     void (*event)(void* context, enum zmp_robot_event event, uint32_t value, const char* text,
                   size_t text_length);
+    /* Required with a key: `length` unpredictable bytes (the session nonce, once per console
+     * HELLO accepted): a hardware generator, or a seeded one the board keeps across boots. */
+    void (*random)(void* context, uint8_t* bytes, size_t length);
 } zmp_board;
 
 typedef struct zmp_robot_config {
@@ -66,6 +72,8 @@ typedef struct zmp_robot_config {
     uint8_t reports_positions;   /* the board reports its servo positions */
     int16_t min_target[ZMP_JOINT_COUNT]; /* the joints' limits, 1e-4 rad */
     int16_t max_target[ZMP_JOINT_COUNT];
+    uint8_t keyed; /* authenticate the link with `key` (docs/protocol.md, "Authentication") */
+    uint8_t key[ZMP_MAC_KEY_SIZE];
 } zmp_robot_config;
 
 /* Counters wrap modulo 2^32. */
@@ -85,6 +93,7 @@ typedef struct zmp_robot {
     const zmp_board* board;
     zmp_encoder encoder;
     zmp_decoder decoder;
+    zmp_auth auth; /* the encoder's and the decoder's; its stats count the frames rejected */
     zmp_robot_stats stats;
     uint32_t last_console_ms;                  /* the last valid frame from the console */
     uint32_t error_ms[ZMP_ROBOT_ERROR_BUDGET]; /* the last reports' times, a ring */
@@ -98,7 +107,8 @@ typedef struct zmp_robot {
 
 /* `config` is copied; `board` must outlive the robot. Returns 0, or -1 when the configuration
  * cannot run (no period, a period not a whole number of steps or beyond 1 s, limits crossed,
- * a board call missing). Nothing is sent: call zmp_robot_announce() when the robot boots. */
+ * a board call missing, a key without a random source). The robot must not move afterwards
+ * (its encoder and decoder point into it). Nothing is sent: call zmp_robot_announce() when the robot boots. */
 int zmp_robot_init(zmp_robot* robot, const zmp_robot_config* config, const zmp_board* board);
 
 /* The robot's HELLO, unprompted (at boot, when a console opens the line). */

@@ -19,7 +19,7 @@
 extern "C" {
 #endif
 
-#define ZMP_WIRE_VERSION_MAJOR 1
+#define ZMP_WIRE_VERSION_MAJOR 2
 #define ZMP_WIRE_VERSION_MINOR 0
 
 #define ZMP_SENSOR_COUNT 8 /* left foot sensors 0..3, then right foot sensors 0..3 */
@@ -29,10 +29,14 @@ extern "C" {
 #define ZMP_HEADER_SIZE 3  /* type, sequence */
 #define ZMP_CRC_SIZE 4     /* CRC-32C, little-endian, after the payload */
 #define ZMP_MAX_PAYLOAD 39 /* sensor frame with servo positions; error report with 32 chars */
-#define ZMP_MAX_FRAME (ZMP_MAX_PAYLOAD + ZMP_CRC_SIZE)
+#define ZMP_TAG_SIZE 8     /* the tag of an authenticated frame (zmp_auth.h), before the CRC */
+#define ZMP_MAX_FRAME (ZMP_MAX_PAYLOAD + ZMP_TAG_SIZE + ZMP_CRC_SIZE)
+#define ZMP_NONCE_SIZE 8   /* a HELLO's session nonce */
 /* COBS adds one byte per started 254 bytes (frames are shorter), plus the delimiter, plus the
  * lead-in delimiter an encoder writes before its first frame. */
 #define ZMP_MAX_ENCODED (1 + ZMP_MAX_FRAME + 1 + 1)
+/* The payload of a HELLO of protocol version 1 (no nonces): read only to refuse it. */
+#define ZMP_HELLO_V1_LENGTH 17
 
 /* Angles on the wire: signed 16-bit in units of 1e-4 rad (range +-3.2767 rad). */
 #define ZMP_ANGLE_UNITS_PER_RAD 10000
@@ -88,6 +92,7 @@ enum zmp_error_code {
     ZMP_ERR_OUT_OF_RANGE = 6,     /* detail: the joint index */
     ZMP_ERR_SERVO_FAULT = 7,      /* detail: the joint index */
     ZMP_ERR_SENSOR_FAULT = 8,     /* detail: the sensor index */
+    ZMP_ERR_KEY_MISMATCH = 9,     /* detail: 0 the sender needs a key, 1 the sender has none */
     ZMP_ERR_OTHER = 255
 };
 
@@ -100,6 +105,8 @@ typedef struct zmp_hello {
     uint8_t capabilities; /* ZMP_CAP_* */
     uint32_t robot_id;    /* robot: its identity; console: the one it expects, 0 for any */
     uint32_t period_us;   /* robot: its sensor frame period; console: the one it asks, 0 default */
+    uint8_t nonce[ZMP_NONCE_SIZE];      /* the sender's session nonce (zeros: unkeyed) */
+    uint8_t peer_nonce[ZMP_NONCE_SIZE]; /* robot: the console nonce it answers */
 } zmp_hello;
 
 typedef struct zmp_heartbeat {
@@ -134,7 +141,8 @@ typedef struct zmp_error_report {
 
 typedef struct zmp_message {
     uint8_t type; /* enum zmp_message_type */
-    uint16_t seq; /* the sender's sequence number */
+    uint16_t seq;   /* the sender's sequence number */
+    uint8_t tagged; /* decoded: the frame carried a tag (verified, when the receiver is keyed) */
     union {
         zmp_hello hello;
         zmp_heartbeat heartbeat;
@@ -169,15 +177,24 @@ enum zmp_unpack_result zmp_unpack(const uint8_t* payload, size_t length, zmp_mes
 size_t zmp_encode(const zmp_message* msg, uint8_t* out, size_t capacity);
 
 /* An encoder numbers its frames and writes the lead-in delimiter before its first frame. */
+struct zmp_auth;
+
+/* An encoder numbers its frames and writes the lead-in delimiter before its first frame; with
+ * `auth` (NULL after init) keyed, it tags every frame and fills a HELLO's nonces. */
 typedef struct zmp_encoder {
     uint16_t next_seq;
     uint8_t started;
+    struct zmp_auth* auth;
 } zmp_encoder;
 
 void zmp_encoder_init(zmp_encoder* encoder, uint16_t first_seq);
 /* Stamps msg->seq with the next sequence number and encodes it; returns as zmp_encode. The
  * sequence advances only when a frame was written. */
 size_t zmp_encoder_write(zmp_encoder* encoder, zmp_message* msg, uint8_t* out, size_t capacity);
+/* The same without a tag, even when keyed: only for refusing a peer of another major version,
+ * which cannot read a tag. */
+size_t zmp_encoder_write_plain(zmp_encoder* encoder, zmp_message* msg, uint8_t* out,
+                               size_t capacity);
 
 /* ---- decoding, one byte at a time ---- */
 
@@ -201,7 +218,8 @@ enum zmp_decode_result {
     ZMP_DECODE_CRC_FAILURE = 2,   /* a frame was rejected */
     ZMP_DECODE_FRAMING_ERROR = 3, /* a frame was rejected */
     ZMP_DECODE_MALFORMED = 4,     /* a frame with a good CRC was rejected */
-    ZMP_DECODE_UNKNOWN_TYPE = 5   /* a frame of an unknown type was ignored */
+    ZMP_DECODE_UNKNOWN_TYPE = 5,  /* a frame of an unknown type was ignored */
+    ZMP_DECODE_REJECTED = 6       /* CRC-valid, not authentic: zmp_decoder.verdict says why */
 };
 
 typedef struct zmp_decoder {
@@ -212,13 +230,17 @@ typedef struct zmp_decoder {
     uint8_t flags;       /* internal state bits */
     uint32_t raw_length; /* encoded bytes of the current frame */
     uint16_t expected_seq;
+    uint8_t verdict;       /* enum zmp_auth_verdict of the last ZMP_DECODE_REJECTED */
+    struct zmp_auth* auth; /* NULL after init: no authentication (as an unkeyed side) */
     zmp_decoder_stats stats;
 } zmp_decoder;
 
 /* Starts hunting: bytes before the first 0x00 are discarded without counting an error. */
 void zmp_decoder_init(zmp_decoder* decoder);
 /* Feeds one byte; when it ends a frame, returns what became of it (and fills *msg on
- * ZMP_DECODE_MESSAGE). A HELLO re-bases the sequence without counting a gap. */
+ * ZMP_DECODE_MESSAGE). A HELLO re-bases the sequence without counting a gap. With `auth`, a
+ * frame is delivered only when zmp_auth_open() accepts it, and only delivered frames count in
+ * the sequence counters. */
 enum zmp_decode_result zmp_decoder_feed(zmp_decoder* decoder, uint8_t byte, zmp_message* msg);
 /* After the line was reopened: drop the partial frame (as discarded bytes, not as an error) and
  * hunt for the next delimiter. Counters and the sequence expectation are kept. */

@@ -2,6 +2,7 @@
  * so a frame is complete, checked and unpacked on its delimiter, with no second pass and no
  * buffer beyond one frame. Every 0x00 realigns the decoder: a corrupt frame costs itself, and
  * the next one only when the corruption destroyed the delimiter between them. */
+#include "zmp_auth.h"
 #include "zmp_bytes.h"
 #include "zmp_wire.h"
 
@@ -62,7 +63,11 @@ static void track_sequence(zmp_decoder* d, uint8_t type, uint16_t seq) {
 
 static enum zmp_decode_result end_frame(zmp_decoder* d, zmp_message* msg) {
     size_t payload;
+    uint8_t type;
+    const uint8_t* tag = NULL;
     enum zmp_unpack_result unpacked;
+    enum zmp_auth_verdict verdict = ZMP_AUTH_OK;
+    int keyed;
     if (d->raw_length == 0) {
         return ZMP_DECODE_PENDING; /* back-to-back delimiters: nothing lost */
     }
@@ -80,8 +85,25 @@ static enum zmp_decode_result end_frame(zmp_decoder* d, zmp_message* msg) {
     }
     d->flags &= (uint8_t)~BAD_EPISODE;
     ++d->stats.frames;
-    track_sequence(d, d->buffer[0], zmp_get_u16(d->buffer + 1));
+    /* A tagged frame: the tag follows the payload, the type byte carries the tag bit (covered
+     * by the tag, so it cannot be cleared on the way without failing it). */
+    type = d->buffer[0];
+    keyed = d->auth != NULL && d->auth->keyed != 0;
+    if (!keyed) {
+        /* Unkeyed, the counters see every CRC-valid frame; keyed, only authentic ones. */
+        track_sequence(d, (uint8_t)(type & ~ZMP_TYPE_TAGGED), zmp_get_u16(d->buffer + 1));
+    }
+    if ((type & ZMP_TYPE_TAGGED) != 0) {
+        if (payload < ZMP_HEADER_SIZE + ZMP_TAG_SIZE) {
+            ++d->stats.malformed;
+            return ZMP_DECODE_MALFORMED;
+        }
+        payload -= ZMP_TAG_SIZE;
+        tag = d->buffer + payload;
+        d->buffer[0] = (uint8_t)(type & ~ZMP_TYPE_TAGGED);
+    }
     unpacked = zmp_unpack(d->buffer, payload, msg);
+    d->buffer[0] = type;
     if (unpacked == ZMP_UNPACK_UNKNOWN_TYPE) {
         ++d->stats.unknown_types;
         return ZMP_DECODE_UNKNOWN_TYPE;
@@ -89,6 +111,19 @@ static enum zmp_decode_result end_frame(zmp_decoder* d, zmp_message* msg) {
     if (unpacked == ZMP_UNPACK_MALFORMED) {
         ++d->stats.malformed;
         return ZMP_DECODE_MALFORMED;
+    }
+    msg->tagged = tag != NULL;
+    if (d->auth != NULL) {
+        verdict = zmp_auth_open(d->auth, d->buffer, payload, tag, msg);
+    } else if (tag != NULL && msg->type != ZMP_MSG_HELLO) {
+        verdict = ZMP_AUTH_NO_KEY; /* no authenticator to count it: the result says why */
+    }
+    if (verdict != ZMP_AUTH_OK) {
+        d->verdict = (uint8_t)verdict;
+        return ZMP_DECODE_REJECTED;
+    }
+    if (keyed) {
+        track_sequence(d, msg->type, msg->seq);
     }
     return ZMP_DECODE_MESSAGE;
 }

@@ -1,6 +1,9 @@
 /* Frame encoding: payload, CRC-32C, COBS, delimiter (docs/protocol.md, "Framing"). */
+#include "zmp_auth.h"
 #include "zmp_bytes.h"
 #include "zmp_wire.h"
+
+#include <string.h>
 
 /* Consistent Overhead Byte Stuffing: removes every 0x00 from the frame so that 0x00 only ever
  * marks a frame's end, and the receiver regains alignment at the next 0x00 whatever it lost.
@@ -24,11 +27,10 @@ static size_t cobs_encode(const uint8_t* in, size_t length, uint8_t* out) {
     return o;
 }
 
-size_t zmp_encode(const zmp_message* msg, uint8_t* out, size_t capacity) {
-    uint8_t frame[ZMP_MAX_FRAME];
-    size_t length = zmp_pack(msg, frame);
+/* Payload (and tag) in `frame`, `length` bytes: CRC, COBS, delimiter. */
+static size_t finish(uint8_t* frame, size_t length, uint8_t* out, size_t capacity) {
     size_t encoded;
-    if (length == 0 || capacity < length + ZMP_CRC_SIZE + 2) {
+    if (capacity < length + ZMP_CRC_SIZE + 2) {
         return 0;
     }
     zmp_put_u32(frame + length, zmp_crc32c(frame, length));
@@ -37,12 +39,42 @@ size_t zmp_encode(const zmp_message* msg, uint8_t* out, size_t capacity) {
     return encoded + 1;
 }
 
+size_t zmp_encode(const zmp_message* msg, uint8_t* out, size_t capacity) {
+    uint8_t frame[ZMP_MAX_FRAME];
+    const size_t length = zmp_pack(msg, frame);
+    return length == 0 ? 0 : finish(frame, length, out, capacity);
+}
+
+/* A keyed encoder's frame: the type byte's tag bit, the tag after the payload (docs/protocol.md,
+ * "Authentication"). The counter advances only for a frame that fits `capacity`. */
+static size_t encode_tagged(zmp_auth* auth, const zmp_message* msg, uint8_t* out,
+                            size_t capacity) {
+    uint8_t frame[ZMP_MAX_FRAME];
+    const size_t length = zmp_pack(msg, frame);
+    if (length == 0 || capacity < length + ZMP_TAG_SIZE + ZMP_CRC_SIZE + 2) {
+        return 0;
+    }
+    frame[0] = (uint8_t)(frame[0] | ZMP_TYPE_TAGGED);
+    zmp_auth_seal(auth, frame, length, frame + length);
+    return finish(frame, length + ZMP_TAG_SIZE, out, capacity);
+}
+
+static void fill_nonces(const zmp_auth* auth, zmp_message* msg) {
+    const int console = auth->role == ZMP_ROLE_CONSOLE;
+    memcpy(msg->body.hello.nonce, console ? auth->current.console_nonce : auth->current.robot_nonce,
+           ZMP_NONCE_SIZE);
+    memcpy(msg->body.hello.peer_nonce,
+           console ? auth->current.robot_nonce : auth->current.console_nonce, ZMP_NONCE_SIZE);
+}
+
 void zmp_encoder_init(zmp_encoder* encoder, uint16_t first_seq) {
     encoder->next_seq = first_seq;
     encoder->started = 0;
+    encoder->auth = NULL;
 }
 
-size_t zmp_encoder_write(zmp_encoder* encoder, zmp_message* msg, uint8_t* out, size_t capacity) {
+static size_t write_frame(zmp_encoder* encoder, zmp_message* msg, uint8_t* out, size_t capacity,
+                          int tagged) {
     /* Before the first frame, a lone delimiter ends whatever the line carried before. */
     size_t lead = encoder->started ? 0u : 1u;
     size_t written;
@@ -50,7 +82,11 @@ size_t zmp_encoder_write(zmp_encoder* encoder, zmp_message* msg, uint8_t* out, s
         return 0;
     }
     msg->seq = encoder->next_seq;
-    written = zmp_encode(msg, out + lead, capacity - lead);
+    if (encoder->auth != NULL && msg->type == ZMP_MSG_HELLO) {
+        fill_nonces(encoder->auth, msg);
+    }
+    written = tagged ? encode_tagged(encoder->auth, msg, out + lead, capacity - lead)
+                     : zmp_encode(msg, out + lead, capacity - lead);
     if (written == 0) {
         return 0;
     }
@@ -60,4 +96,14 @@ size_t zmp_encoder_write(zmp_encoder* encoder, zmp_message* msg, uint8_t* out, s
     }
     encoder->next_seq = (uint16_t)(encoder->next_seq + 1u);
     return written + lead;
+}
+
+size_t zmp_encoder_write(zmp_encoder* encoder, zmp_message* msg, uint8_t* out, size_t capacity) {
+    return write_frame(encoder, msg, out, capacity,
+                       encoder->auth != NULL && encoder->auth->keyed != 0);
+}
+
+size_t zmp_encoder_write_plain(zmp_encoder* encoder, zmp_message* msg, uint8_t* out,
+                               size_t capacity) {
+    return write_frame(encoder, msg, out, capacity, 0);
 }

@@ -7,7 +7,7 @@
 #include <string.h>
 
 enum {
-    HELLO_LENGTH = ZMP_HEADER_SIZE + 14,
+    HELLO_LENGTH = ZMP_HEADER_SIZE + 14 + 2 * ZMP_NONCE_SIZE,
     HEARTBEAT_LENGTH = ZMP_HEADER_SIZE + 7,
     ERROR_MIN_LENGTH = ZMP_HEADER_SIZE + 4,
     SENSOR_LENGTH = ZMP_HEADER_SIZE + 6 + 2 * ZMP_SENSOR_COUNT,
@@ -57,6 +57,8 @@ size_t zmp_pack(const zmp_message* msg, uint8_t payload[ZMP_MAX_PAYLOAD]) {
         p[5] = h->capabilities;
         zmp_put_u32(p + 6, h->robot_id);
         zmp_put_u32(p + 10, h->period_us);
+        memcpy(p + 14, h->nonce, ZMP_NONCE_SIZE);
+        memcpy(p + 14 + ZMP_NONCE_SIZE, h->peer_nonce, ZMP_NONCE_SIZE);
         return HELLO_LENGTH;
     }
     case ZMP_MSG_HEARTBEAT: {
@@ -116,8 +118,17 @@ enum zmp_unpack_result zmp_unpack(const uint8_t* payload, size_t length, zmp_mes
     switch (msg->type) {
     case ZMP_MSG_HELLO: {
         zmp_hello* h = &msg->body.hello;
-        if (length != HELLO_LENGTH || !valid_role(p[2])) {
+        /* Version 1's HELLO is this one without the nonces: read (its version, to refuse it
+         * in words) only from a peer that says it speaks another major version. */
+        const int older = length == ZMP_HELLO_V1_LENGTH && p[0] != ZMP_WIRE_VERSION_MAJOR;
+        if ((length != HELLO_LENGTH && !older) || !valid_role(p[2])) {
             return ZMP_UNPACK_MALFORMED;
+        }
+        memset(h->nonce, 0, sizeof h->nonce);
+        memset(h->peer_nonce, 0, sizeof h->peer_nonce);
+        if (!older) {
+            memcpy(h->nonce, p + 14, ZMP_NONCE_SIZE);
+            memcpy(h->peer_nonce, p + 14 + ZMP_NONCE_SIZE, ZMP_NONCE_SIZE);
         }
         h->version_major = p[0];
         h->version_minor = p[1];

@@ -30,9 +30,12 @@ static void notify(const zmp_robot* r, enum zmp_robot_event event, uint32_t valu
     }
 }
 
-static void send(zmp_robot* r, zmp_message* msg) {
+/* `plain`: untagged even when keyed, only to refuse a console of another major version (it
+ * could not read a tag). */
+static void send_frame(zmp_robot* r, zmp_message* msg, int plain) {
     uint8_t out[ZMP_MAX_ENCODED];
-    const size_t n = zmp_encoder_write(&r->encoder, msg, out, sizeof out);
+    const size_t n = plain ? zmp_encoder_write_plain(&r->encoder, msg, out, sizeof out)
+                           : zmp_encoder_write(&r->encoder, msg, out, sizeof out);
     if (n == 0) {
         return; /* nothing this file builds is invalid; a board's bad reading is not sent */
     }
@@ -44,9 +47,14 @@ static void send(zmp_robot* r, zmp_message* msg) {
     r->board->uart_write(r->board->context, out, n);
 }
 
+static void send(zmp_robot* r, zmp_message* msg) {
+    send_frame(r, msg, 0);
+}
+
 /* At most ZMP_ROBOT_ERROR_BUDGET reports in any second: error_ms is a ring of the last ones'
  * times, and the oldest must be a second old (a sliding window, not a fixed one). */
-static void report(zmp_robot* r, uint8_t code, uint8_t detail, uint16_t ref_seq, const char* text) {
+static void report_frame(zmp_robot* r, uint8_t code, uint8_t detail, uint16_t ref_seq,
+                         const char* text, int plain) {
     zmp_message msg;
     const uint32_t now = now_ms(r);
     size_t length = strlen(text);
@@ -71,7 +79,11 @@ static void report(zmp_robot* r, uint8_t code, uint8_t detail, uint16_t ref_seq,
     }
     msg.body.error.text_len = (uint8_t)length;
     memcpy(msg.body.error.text, text, length);
-    send(r, &msg);
+    send_frame(r, &msg, plain);
+}
+
+static void report(zmp_robot* r, uint8_t code, uint8_t detail, uint16_t ref_seq, const char* text) {
+    report_frame(r, code, detail, ref_seq, text, 0);
 }
 
 static void engage_hold(zmp_robot* r, int by_watchdog) {
@@ -99,7 +111,7 @@ int zmp_robot_init(zmp_robot* r, const zmp_robot_config* config, const zmp_board
     if (config->period_step_us == 0u || !period_allowed(config, config->period_us) ||
         board == NULL || board->status == NULL || board->sample == NULL ||
         board->set_targets == NULL || board->hold_posture == NULL || board->uart_write == NULL ||
-        board->clock_ms == NULL) {
+        board->clock_ms == NULL || (config->keyed && board->random == NULL)) {
         return -1;
     }
     for (j = 0; j < ZMP_JOINT_COUNT; ++j) {
@@ -112,11 +124,14 @@ int zmp_robot_init(zmp_robot* r, const zmp_robot_config* config, const zmp_board
     r->board = board;
     zmp_encoder_init(&r->encoder, 0);
     zmp_decoder_init(&r->decoder);
+    zmp_auth_init(&r->auth, ZMP_ROLE_ROBOT, config->keyed ? config->key : NULL);
+    r->encoder.auth = &r->auth;
+    r->decoder.auth = &r->auth;
     r->last_console_ms = now_ms(r);
     return 0;
 }
 
-void zmp_robot_announce(zmp_robot* r) {
+static void hello_frame(zmp_robot* r, int plain) {
     zmp_message msg;
     memset(&msg, 0, sizeof msg);
     msg.type = ZMP_MSG_HELLO;
@@ -128,7 +143,11 @@ void zmp_robot_announce(zmp_robot* r) {
     msg.body.hello.capabilities = r->config.reports_positions ? ZMP_CAP_SERVO_POSITIONS : 0u;
     msg.body.hello.robot_id = r->config.robot_id;
     msg.body.hello.period_us = r->config.period_us;
-    send(r, &msg);
+    send_frame(r, &msg, plain);
+}
+
+void zmp_robot_announce(zmp_robot* r) {
+    hello_frame(r, 0);
 }
 
 static void on_hello(zmp_robot* r, const zmp_message* m) {
@@ -137,10 +156,11 @@ static void on_hello(zmp_robot* r, const zmp_message* m) {
         return; /* another robot's HELLO echoed back: not a console */
     }
     if (h->version_major != ZMP_WIRE_VERSION_MAJOR) {
+        /* Untagged: a console of another version reads the refusal whatever its key. */
         set_flag(r, STREAMING, 0);
-        zmp_robot_announce(r);
-        report(r, ZMP_ERR_VERSION_MISMATCH, ZMP_WIRE_VERSION_MAJOR, m->seq,
-               "robot speaks v" ZMP_STR(ZMP_WIRE_VERSION_MAJOR));
+        hello_frame(r, 1);
+        report_frame(r, ZMP_ERR_VERSION_MISMATCH, ZMP_WIRE_VERSION_MAJOR, m->seq,
+                     "robot speaks v" ZMP_STR(ZMP_WIRE_VERSION_MAJOR), 1);
         notify(r, ZMP_EVENT_REFUSED_VERSION, h->version_major, NULL, 0);
         return;
     }
@@ -153,6 +173,22 @@ static void on_hello(zmp_robot* r, const zmp_message* m) {
                        : "robot has " ZMP_STR(ZMP_JOINT_COUNT) " joints");
         notify(r, ZMP_EVENT_REFUSED_COUNTS, sensors ? 0u : 1u, NULL, 0);
         return;
+    }
+    if (m->tagged != r->auth.keyed) {
+        /* A keyed robot never obeys an unauthenticated console, and an unkeyed one cannot check
+         * a tag: neither streams; the refusal says which side lacks the key. */
+        const uint8_t console_keyed = m->tagged;
+        set_flag(r, STREAMING, 0);
+        zmp_robot_announce(r);
+        report(r, ZMP_ERR_KEY_MISMATCH, console_keyed, m->seq,
+               console_keyed ? "robot has no key" : "robot needs a key");
+        notify(r, ZMP_EVENT_REFUSED_KEY, console_keyed, NULL, 0);
+        return;
+    }
+    if (r->auth.keyed) {
+        uint8_t robot_nonce[ZMP_NONCE_SIZE];
+        r->board->random(r->board->context, robot_nonce, sizeof robot_nonce);
+        zmp_auth_adopt(&r->auth, h->nonce, robot_nonce, m->seq);
     }
     if (h->period_us != 0u && period_allowed(&r->config, h->period_us)) {
         r->config.period_us = h->period_us;
