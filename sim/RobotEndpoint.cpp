@@ -66,6 +66,10 @@ RobotEndpoint::RobotEndpoint(SimulatedRobot& robot, const EndpointConfig& config
     c.period_step_us = stepUs(robot);
     c.command_timeout_ms = static_cast<std::uint32_t>(std::llround(config.commandTimeoutS * 1e3));
     c.reports_positions = config.reportServoPositions ? 1 : 0;
+    if (config.key) {
+        c.keyed = 1;
+        std::copy(config.key->begin(), config.key->end(), c.key);
+    }
     for (std::size_t j = 0; j < robot::kJointCount; ++j) {
         const robot::JointLimits& limits = robot.description().joints[j].limits;
         c.min_target[j] = toWireUnits(limits.minRad);
@@ -114,6 +118,9 @@ zmp_board RobotEndpoint::boardOf(RobotEndpoint& endpoint) {
         RobotEndpoint& e = self(c);
         e.fallCause_ = describe(e.robot_.fallCause());
         return e.fallCause_.c_str();
+    };
+    b.random = [](void*, std::uint8_t* bytes, std::size_t length) {
+        link::fillRandom({bytes, length});
     };
     b.event = [](void* c, zmp_robot_event event, std::uint32_t value, const char* text,
                  std::size_t length) {
@@ -166,6 +173,10 @@ void RobotEndpoint::onEvent(zmp_robot_event event, std::uint32_t value, std::str
         return;
     case ZMP_EVENT_REFUSED_COUNTS:
         notify(K::ConsoleRefused, value == 0 ? "sensor count" : "joint count");
+        return;
+    case ZMP_EVENT_REFUSED_KEY:
+        notify(K::ConsoleRefused, value == 0 ? "the console has no key; this robot needs one"
+                                             : "the console has a key; this robot has none");
         return;
     case ZMP_EVENT_HOLD_ENGAGED:
         notify(K::HoldEngaged);

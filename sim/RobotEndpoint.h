@@ -10,6 +10,7 @@
 
 #include "sim/SimulatedRobot.h"
 
+#include "link/Authenticator.h"
 #include "link/Decoder.h"
 #include "link/Messages.h"
 
@@ -17,6 +18,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <span>
 #include <string>
 
@@ -28,6 +30,9 @@ struct EndpointConfig {
     bool reportServoPositions = true;
     /// The robot's watchdog: no valid frame from the console for this long engages the hold.
     double commandTimeoutS = 0.5;
+    /// The link's key (docs/protocol.md, "Authentication"): the robot tags every frame and
+    /// obeys only authentic ones, and refuses an unkeyed console. None: the bench's link.
+    std::optional<link::LinkKey> key;
 };
 
 /// What happened on the robot's side, for the operator (zmp-robot-sim prints these).
@@ -98,6 +103,8 @@ public:
     bool holdActive() const { return zmp_robot_holding(&state_) != 0; }
     EndpointStats stats() const;
     link::DecoderStats decoderStats() const { return link::toDecoderStats(state_.decoder.stats); }
+    /// Frames from the console that were not authentic, by reason (keyed robots).
+    link::AuthStats authStats() const { return link::toAuthStats(state_.auth.stats); }
     SimulatedRobot& robot() { return robot_; }
 
 private:

@@ -4,7 +4,8 @@ zmp_add_library(zmp_cli
   SOURCES
     CliOptions.cpp CliOptions.h
     StandardStreams.cpp StandardStreams.h
-  PUBLIC_LIBS Qt6::Core)
+    KeyOption.cpp KeyOption.h
+  PUBLIC_LIBS zmp_link_keys Qt6::Core)
 target_include_directories(zmp_cli PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 
 # What both executables wire the same way: where the robot is, the default SVR model, the

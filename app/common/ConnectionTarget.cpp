@@ -48,6 +48,7 @@ std::unique_ptr<link::Transport> makeTransport(const ConnectionTarget& target,
     case ConnectionTarget::Kind::Simulator: {
         sim::SimulatorConfig config;
         config.robot.seed = target.seed;
+        config.endpoint.key = target.key;
         auto transport = std::make_unique<sim::SimTransport>(
             robot, config,
             target.realTime ? sim::SimTransport::Pacing::RealTime

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "link/Authenticator.h"
 #include "link/Transport.h"
 #include "robot/RobotDescription.h"
 #include "sim/Disturbance.h"
@@ -8,6 +9,7 @@
 #include <QString>
 
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
@@ -25,6 +27,9 @@ struct ConnectionTarget {
     bool realTime = true;   ///< Simulator: paced like the robot; false: lock-step, fast
     std::uint64_t seed = 1; ///< Simulator: the same seed, the same run
     std::vector<sim::Disturbance> disturbances; ///< Simulator: scripted pushes, slopes, ...
+    /// --key: the link's key, the console's and (Simulator) the simulated robot's too. None:
+    /// the link is not authenticated.
+    std::optional<link::LinkKey> key;
 
     QString describe() const;
 };

@@ -1,6 +1,7 @@
 #include "ConsoleOptions.h"
 
 #include "CliOptions.h"
+#include "KeyOption.h"
 
 namespace zmp::app {
 
@@ -67,6 +68,7 @@ std::optional<ConsoleOptions> parseConsoleOptions(const QStringList& arguments) 
     const auto name = [](const QCommandLineOption& o) {
         return o.names().constLast();
     };
+    parser.addOption(cli::keyOption());
     parser.addExclusive({name(simulate), name(port), name(tcp)});
     parser.addExclusive({name(record), name(noRecord)});
     if (!parser.parse(arguments)) {
@@ -103,6 +105,7 @@ std::optional<ConsoleOptions> parseConsoleOptions(const QStringList& arguments) 
             throw cli::UsageError(std::string("--tcp: ") + e.what());
         }
     }
+    options.target.key = cli::keyFromOption(parser);
     return options;
 }
 

@@ -28,6 +28,7 @@ ConsoleSession::ConsoleSession(const robot::RobotDescription& robot, const Conso
     const robot::RobotDescription description = robot_;
     link::LinkSettings linkSettings;
     linkSettings.watchdogTimeout = std::chrono::milliseconds(options_.watchdogMs); // 0: periods
+    linkSettings.key = target.key;
     thread_->setTransport([target, description] { return makeTransport(target, description); },
                           linkSettings);
     loop::LoopSink* sink = sink_.get();

@@ -1,6 +1,7 @@
 #include "RobotSimOptions.h"
 
 #include "CliOptions.h"
+#include "KeyOption.h"
 
 #include "robot/DescriptionLoader.h"
 
@@ -27,7 +28,7 @@ constexpr OptionSpec kOptions[] = {
      "printed)."},
     {"bind", "ADDRESS",
      "The address the TCP port listens on (default 127.0.0.1; another address is warned "
-     "about: the protocol is not authenticated)."},
+     "about when the link is not authenticated: see --key)."},
     {"idle-client-ms", "MS",
      "TCP: a new console replaces one that has sent no valid frame for this long (default "
      "3000)."},
@@ -139,6 +140,7 @@ std::optional<RobotSimOptions> parseRobotSimOptions(const QStringList& arguments
         QStringLiteral("The simulated robot (MuJoCo) behind the wire protocol, on a "
                        "pseudo-terminal or a TCP port."));
     addOptions(p);
+    p.addOption(cli::keyOption());
     // Disturbances are events of the run, each at its own time; every other option once.
     p.allowRepeated({QStringLiteral("push"), QStringLiteral("slope"), QStringLiteral("noise"),
                      QStringLiteral("drop")});
@@ -173,6 +175,7 @@ std::optional<RobotSimOptions> parseRobotSimOptions(const QStringList& arguments
     e.reportServoPositions = !p.isSet(QStringLiteral("no-positions"));
     e.commandTimeoutS =
         p.number(QStringLiteral("command-timeout-ms"), e.commandTimeoutS * 1e3, 1, 60000) / 1e3;
+    e.key = cli::keyFromOption(p);
 
     sim::ServerConfig& s = o.server;
     s.pace = p.choice(QStringLiteral("mode"), QStringLiteral("realtime"),

@@ -4,6 +4,8 @@
 #include "RobotSimOptions.h"
 #include "StandardStreams.h"
 
+#include "link/KeyFile.h"
+
 #include "control/TextFile.h"
 #include "sim/MjcfWriter.h"
 #include "sim/MujocoModel.h"
@@ -61,21 +63,25 @@ void printSummary(const zmp::sim::Simulator& sim, const zmp::sim::SimServer& ser
     const auto& s = server.stats();
     const auto& e = sim.endpoint().stats();
     const auto d = sim.endpoint().decoderStats();
+    const auto a = sim.endpoint().authStats();
     std::fprintf(
         stderr,
         "zmp-robot-sim: %.3f s simulated in %.3f s (x%.1f), %llu periods (%llu started more "
         "than a period late, at worst by %.1f ms; slowest period %.1f ms to simulate; %llu "
         "lock-step stalls), %llu sensor "
         "frames, %llu commands applied, %llu ignored; from the console %u frames, %u "
-        "CRC failures, %u framing errors, %u sequence gaps; to the console %llu bytes "
-        "sent, %llu lost with no console there, %llu beyond the line's rate\n",
+        "CRC failures, %u framing errors, %u sequence gaps, not authentic: %u bad tags, %u "
+        "replayed, %u stale, %u of another session, %u untagged, %u tagged without a key; to "
+        "the console %llu bytes sent, %llu lost with no console there, %llu beyond the line's "
+        "rate\n",
         sim.timeS(), s.wallS, s.wallS > 0 ? sim.timeS() / s.wallS : 0.0,
         static_cast<unsigned long long>(s.periods), static_cast<unsigned long long>(s.overruns),
         s.latestStartS * 1e3, s.slowestPeriodS * 1e3, static_cast<unsigned long long>(s.stalls),
         static_cast<unsigned long long>(e.sensorFrames),
         static_cast<unsigned long long>(e.commandsApplied),
         static_cast<unsigned long long>(e.commandsIgnored), d.frames, d.crcFailures,
-        d.framingErrors, d.seqGaps, static_cast<unsigned long long>(e.bytesSent),
+        d.framingErrors, d.seqGaps, a.badMac, a.replayed, a.stale, a.otherSession, a.untagged,
+        a.noKey, static_cast<unsigned long long>(e.bytesSent),
         static_cast<unsigned long long>(port.bytesDropped()),
         static_cast<unsigned long long>(s.bytesOverflowed));
 }
@@ -89,10 +95,10 @@ int serve(const zmp::robotsim::RobotSimOptions& o) {
     std::unique_ptr<zmp::sim::BytePort> port;
     if (o.tcp) {
         auto tcp = std::make_unique<zmp::sim::TcpPort>(o.tcpPort, o.bindAddress, o.idleClientS);
-        if (!tcp->loopbackOnly()) {
+        if (!tcp->loopbackOnly() && !o.simulator.endpoint.key) {
             std::fprintf(stderr,
-                         "zmp-robot-sim: warning: listening on %s, beyond this machine: the wire "
-                         "protocol is not authenticated, anyone who reaches this port can drive "
+                         "zmp-robot-sim: warning: listening on %s, beyond this machine: the link "
+                         "is not authenticated (no --key), anyone who reaches this port can drive "
                          "the robot\n",
                          tcp->address().c_str());
         }
@@ -107,6 +113,13 @@ int serve(const zmp::robotsim::RobotSimOptions& o) {
         port = std::move(pty);
     }
     std::fflush(stdout);
+    if (o.simulator.endpoint.key) {
+        std::fprintf(stderr, "zmp-robot-sim: link authenticated (key %s): unkeyed consoles are "
+                             "refused\n",
+                     qPrintable(zmp::link::fingerprint(*o.simulator.endpoint.key)));
+    } else {
+        std::fprintf(stderr, "zmp-robot-sim: link not authenticated (no --key)\n");
+    }
     zmp::sim::SimServer server(sim, *port, o.server);
     // Above the console's loop (20): the simulated board, like a real one, keeps its period
     // whatever else the machine does. In fast mode it runs flat out: normal scheduling there.

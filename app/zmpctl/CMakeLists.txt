@@ -30,3 +30,7 @@ target_link_libraries(zmpctl PRIVATE zmp_balance zmp_app_common zmp_session)
 # svr: SVR controller models (core/control).
 target_sources(zmpctl PRIVATE SvrCommand.cpp SvrCommand.h SvrInfoCommand.cpp SvrPredictCommand.cpp SvrTrainCommand.cpp)
 target_link_libraries(zmpctl PRIVATE zmp_control)
+
+# key (issue 16): the link's keys
+target_sources(zmpctl PRIVATE KeyCommand.cpp)
+target_link_libraries(zmpctl PRIVATE zmp_link_keys)

@@ -13,6 +13,7 @@ int runFilter(const QStringList& arguments);
 int runCop(const QStringList& arguments);
 int runSession(const QStringList& arguments);
 int runSvr(const QStringList& arguments);
+int runKey(const QStringList& arguments);
 
 std::span<const Command> commands() {
     static const std::array table{
@@ -30,6 +31,7 @@ std::span<const Command> commands() {
         Command{"session", "A recorded session: info, export (CSV), metrics (eqs. 12-13).",
                 &runSession},
         Command{"svr", "SVR controller models: train, predict, info.", &runSvr},
+        Command{"key", "Link keys: new NAME (0600, in the config folder), list.", &runKey},
     };
     return table;
 }

@@ -4,6 +4,7 @@
 #include "Command.h"
 #include "ConnectionTarget.h"
 #include "DefaultSvr.h"
+#include "KeyOption.h"
 #include "TerminationSignals.h"
 #include "WalkOptions.h"
 
@@ -76,6 +77,7 @@ int runWalk(const QStringList& arguments) {
                       "designed gait.",
                       "file.csv"});
     parser.addOption({"json", "The summary as one JSON object."});
+    parser.addOption(keyOption());
     addParameterOptions(parser, *model);
     parser.allowRepeated({"push", "slope", "noise", "drop-link"}); // events, each at its time
     parser.addExclusive({"port", "tcp", "simulate"});
@@ -89,6 +91,7 @@ int runWalk(const QStringList& arguments) {
     const double connectTimeout_s = parser.number("connect-timeout", 10, 0.1, 3600);
     const int loopPriority = static_cast<int>(parser.integer("loop-priority", 20, 0, 99));
     link::LinkSettings linkSettings;
+    linkSettings.key = target.key;
     if (parser.isSet("watchdog-ms")) {
         linkSettings.watchdogTimeout = std::chrono::microseconds(
             std::llround(parser.number("watchdog-ms", 30, 1, 60000) * 1000));

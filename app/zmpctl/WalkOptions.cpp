@@ -2,6 +2,7 @@
 #include "WalkOptions.h"
 
 #include "Command.h"
+#include "KeyOption.h"
 
 #include "loop/BalanceParameters.h"
 
@@ -101,6 +102,7 @@ app::ConnectionTarget targetFrom(const CliParser& parser) {
     if (disturbed && t.kind != app::ConnectionTarget::Kind::Simulator) {
         throw UsageError("--push, --slope, --noise and --drop-link need --simulate");
     }
+    t.key = keyFromOption(parser); // the simulated robot, too, is keyed with it
     return t;
 }
 

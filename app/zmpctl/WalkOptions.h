@@ -15,7 +15,8 @@ void addParameterOptions(CliParser& parser, const loop::ParameterModel& model);
 /// The parameter set the options ask for (UsageError naming the option when refused).
 loop::ParameterSet parametersFrom(const CliParser& parser,
                                   std::shared_ptr<const loop::ParameterModel> model);
-/// Exactly one of --port, --tcp, --simulate, with the simulator's disturbances (UsageError).
+/// Exactly one of --port, --tcp, --simulate, with the simulator's disturbances and the link's
+/// --key (UsageError; IoFailure for a key file that cannot be read).
 app::ConnectionTarget targetFrom(const CliParser& parser);
 
 } // namespace zmp::cli

@@ -8,8 +8,16 @@ zmp_add_library(zmp_link_codec
     WireConversion.h WireConversion.cpp
     Encoder.h Encoder.cpp
     Decoder.h Decoder.cpp
+    Authenticator.h Authenticator.cpp
     PlausibilityWindow.h PlausibilityWindow.cpp
   PUBLIC_LIBS zmp_firmware)
+
+# zmp_link_keys: link keys on disk (zmpctl key, every program's --key); Qt Core alone, so the
+# simulator reads its key without the console's transports.
+zmp_add_library(zmp_link_keys
+  SOURCES
+    KeyFile.h KeyFile.cpp
+  PUBLIC_LIBS zmp_link_codec Qt6::Core)
 
 # zmp_link: transports (serial, TCP, in-process) and the Link on top of them (Qt Core, Network,
 # SerialPort; never Widgets).
@@ -28,4 +36,4 @@ zmp_add_library(zmp_link
     LinkStatisticsJson.h LinkStatisticsJson.cpp
     LinkSettings.h
     Link.h Link.cpp
-  PUBLIC_LIBS zmp_link_codec Qt6::Core Qt6::Network Qt6::SerialPort)
+  PUBLIC_LIBS zmp_link_codec zmp_link_keys Qt6::Core Qt6::Network Qt6::SerialPort)

@@ -2,6 +2,7 @@
 // Bytes to messages through the C99 codec, one byte at a time, with the codec's counters of
 // what was rejected and what went missing (docs/protocol.md, "Receiving").
 
+#include "link/Authenticator.h"
 #include "link/Messages.h"
 
 #include <zmp_wire.h>
@@ -50,6 +51,9 @@ public:
     /// After a reconnection: hunt for the next delimiter without counting the partial frame
     /// as an error. Counters and the sequence expectation are kept.
     void resynchronise();
+    /// Delivers only frames `auth` accepts (when keyed: authentic ones; it counts the others),
+    /// which must outlive the decoder.
+    void attach(Authenticator& auth) { state_.auth = auth.raw(); }
 
     [[nodiscard]] DecoderStats stats() const;
 

@@ -11,9 +11,19 @@ Encoder::Encoder(std::uint16_t firstSeq) {
 }
 
 EncodedFrame Encoder::encode(const Message& message) {
+    return encode(message, false);
+}
+
+EncodedFrame Encoder::encodePlain(const Message& message) {
+    return encode(message, true);
+}
+
+EncodedFrame Encoder::encode(const Message& message, bool plain) {
     zmp_message wireMessage = wire::toWire(message, state_.next_seq);
     EncodedFrame frame;
-    frame.size = zmp_encoder_write(&state_, &wireMessage, frame.data.data(), frame.data.size());
+    frame.size =
+        plain ? zmp_encoder_write_plain(&state_, &wireMessage, frame.data.data(), frame.data.size())
+              : zmp_encoder_write(&state_, &wireMessage, frame.data.data(), frame.data.size());
     if (frame.size == 0) {
         // toWire only builds valid enumerations, so this is a broken invariant, not bad input.
         throw std::logic_error("Encoder: the codec refused a message built by toWire");

@@ -25,7 +25,10 @@ Link::Link(std::unique_ptr<Transport> transport, LinkSettings settings, QObject*
     : QObject(parent)
     , transport_(std::move(transport))
     , settings_(settings)
+    , auth_(Role::Console, settings.key)
     , period_(settings.period) {
+    encoder_.attach(auth_);
+    decoder_.attach(auth_);
     // A child, so that moving the link to the loop's thread moves its transport too.
     transport_->setParent(this);
     connect(transport_.get(), &Transport::opened, this, &Link::onOpened);
@@ -74,6 +77,8 @@ std::chrono::microseconds Link::watchdogTimeout() const {
 LinkStatistics Link::statistics() const {
     LinkStatistics s = tracker_.snapshot(decoder_.stats(), monotonicNs());
     s.implausible = window_.stats();
+    s.authenticated = auth_.keyed();
+    s.unauthentic = auth_.stats();
     return s;
 }
 
@@ -84,8 +89,16 @@ std::optional<std::uint16_t> Link::send(const Message& message) {
         tracker_.sendFailed();
         return std::nullopt;
     }
-    const EncodedFrame frame = encoder_.encode(message);
-    if (!transport_->write(frame.bytes())) {
+    if (auth_.keyed() && !auth_.established() && !std::holds_alternative<Hello>(message)) {
+        // No session yet: the robot could not check the frame and would drop it.
+        tracker_.sendFailed();
+        return std::nullopt;
+    }
+    return write(encoder_.encode(message));
+}
+
+std::optional<std::uint16_t> Link::write(const EncodedFrame& frame) {
+    if (!transport_->isOpen() || !transport_->write(frame.bytes())) {
         tracker_.sendFailed();
         return std::nullopt;
     }
@@ -205,7 +218,7 @@ void Link::handle(const Frame& frame, qint64 arrivalNs) {
     }
     emit frameReceived(frame, arrivalNs);
     std::visit(Overloaded{
-                   [&](const Hello& h) { handleHello(h, frame.seq); },
+                   [&](const Hello& h) { handleHello(h, frame.seq, frame.tagged); },
                    [&](const SensorFrame& s) { handleSensorFrame(frame.seq, s, arrivalNs); },
                    [&](const Heartbeat& h) { handleHeartbeat(h, arrivalNs); },
                    [&](const ErrorReport& e) { emit errorReported(e); },
@@ -215,7 +228,22 @@ void Link::handle(const Frame& frame, qint64 arrivalNs) {
                frame.message);
 }
 
-void Link::handleHello(const Hello& hello, std::uint16_t seq) {
+QString Link::keyRefusal(bool robotTagged, ErrorReport& report) const {
+    if (robotTagged == auth_.keyed()) {
+        return {};
+    }
+    // A keyed console never obeys an unauthenticated robot; an unkeyed one cannot check a tag.
+    report.code = ErrorCode::KeyMismatch;
+    report.detail = robotTagged ? 1 : 0;
+    report.text = robotTagged ? "console has no key" : "console needs a key";
+    return robotTagged ? tr("the robot authenticates its link and this console has no key: "
+                            "give it the robot's key (--key FILE)")
+                       : tr("the robot's link is not authenticated (it has no key) and this "
+                            "console was given one: give the robot the same key, or connect "
+                            "without --key for the bench");
+}
+
+void Link::handleHello(const Hello& hello, std::uint16_t seq, bool tagged) {
     if (hello.role != Role::Robot) {
         return; // our own HELLO echoed by a loopback: not a robot
     }
@@ -227,7 +255,8 @@ void Link::handleHello(const Hello& hello, std::uint16_t seq) {
                       .arg(hello.versionMinor)
                       .arg(ZMP_WIRE_VERSION_MAJOR)
                       .arg(ZMP_WIRE_VERSION_MINOR);
-        report = {ErrorCode::VersionMismatch, ZMP_WIRE_VERSION_MAJOR, seq, "console speaks v1"};
+        report = {ErrorCode::VersionMismatch, ZMP_WIRE_VERSION_MAJOR, seq,
+                  "console speaks v" + std::to_string(ZMP_WIRE_VERSION_MAJOR)};
     } else if (hello.sensorCount != kSensorCount || hello.jointCount != kJointCount) {
         refusal = tr("the robot reports %1 sensors and %2 joints; expected %3 and %4")
                       .arg(hello.sensorCount)
@@ -243,13 +272,22 @@ void Link::handleHello(const Hello& hello, std::uint16_t seq) {
                       .arg(hello.robotId)
                       .arg(settings_.expectedRobotId);
         report = {ErrorCode::Other, 0, seq, "not the robot expected"};
+    } else {
+        refusal = keyRefusal(tagged, report);
     }
     if (!refusal.isEmpty()) {
         window_.clear();
-        send(report);
+        if (report.code == ErrorCode::VersionMismatch) {
+            write(encoder_.encodePlain(report)); // readable by a peer of any version
+        } else {
+            send(report);
+        }
         helloTimer_.stop(); // asking again will not change its answer
         emit robotRefused(refusal);
         return;
+    }
+    if (auth_.keyed()) {
+        auth_.adopt(auth_.consoleNonce(), hello.nonce, seq); // the session this HELLO answers
     }
     robot_ = hello;
     robotClock_.reset();
@@ -302,6 +340,9 @@ void Link::handleHeartbeat(const Heartbeat& heartbeat, qint64 arrivalNs) {
 }
 
 void Link::sendHello() {
+    if (auth_.keyed()) {
+        auth_.begin(freshNonce()); // each HELLO a new session: an old answer cannot pass
+    }
     Hello hello;
     hello.role = Role::Console;
     hello.robotId = settings_.expectedRobotId;
@@ -309,6 +350,9 @@ void Link::sendHello() {
 }
 
 void Link::sendHeartbeat() {
+    if (auth_.keyed() && !auth_.established()) {
+        return; // no session yet: the robot could not check it
+    }
     const qint64 now = monotonicNs();
     const auto seq =
         send(Heartbeat{static_cast<std::uint32_t>((now / 1000) & 0xFFFFFFFF), std::nullopt});

@@ -92,7 +92,9 @@ private:
     void onTransportState(Transport::State state, const QString& reason);
     void onBytes(const QByteArray& bytes, qint64 arrivalNs);
     void handle(const Frame& frame, qint64 arrivalNs);
-    void handleHello(const Hello& hello, std::uint16_t seq);
+    void handleHello(const Hello& hello, std::uint16_t seq, bool tagged);
+    std::optional<std::uint16_t> write(const EncodedFrame& frame);
+    [[nodiscard]] QString keyRefusal(bool robotTagged, ErrorReport& report) const;
     void handleSensorFrame(std::uint16_t seq, const SensorFrame& frame, qint64 arrivalNs);
     void handleHeartbeat(const Heartbeat& heartbeat, qint64 arrivalNs);
     void onWatchdog();
@@ -105,6 +107,7 @@ private:
 
     std::unique_ptr<Transport> transport_;
     LinkSettings settings_;
+    Authenticator auth_; ///< before the encoder and decoder, which point into it
     Encoder encoder_;
     Decoder decoder_;
     RobotClock robotClock_;

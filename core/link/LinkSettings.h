@@ -1,8 +1,11 @@
 #pragma once
 // The console side's timing (docs/protocol.md, "Timing").
 
+#include "link/Authenticator.h"
+
 #include <chrono>
 #include <cstdint>
+#include <optional>
 
 namespace zmp::link {
 
@@ -17,6 +20,9 @@ struct LinkSettings {
     std::chrono::milliseconds heartbeatInterval{250};
     /// The robot accepted: 0 for any.
     std::uint32_t expectedRobotId = 0;
+    /// The link's key: every frame tagged and checked (docs/protocol.md, "Authentication").
+    /// None: the bench's unauthenticated link, which a keyed robot refuses.
+    std::optional<LinkKey> key;
 };
 
 } // namespace zmp::link

@@ -2,6 +2,7 @@
 // Live link statistics (docs/reliability.md, "Statistics"): what the decoder counted, what was
 // sent, how old the last sensor frame is, the round trip and the arrival jitter.
 
+#include "link/Authenticator.h"
 #include "link/Decoder.h"
 #include "link/PlausibilityWindow.h"
 
@@ -15,6 +16,10 @@ struct LinkStatistics {
     DecoderStats received; ///< robot -> console: bytes, frames, CRC failures, gaps ...
     /// CRC-valid frames that could not be the robot's, by reason (the plausibility window).
     PlausibilityStats implausible;
+    /// The link is keyed: every frame tagged and checked. False: "not authenticated".
+    bool authenticated = false;
+    /// CRC-valid frames that were not authentic, by reason (replayed, bad tag ...).
+    AuthStats unauthentic;
     std::uint64_t framesSent = 0; ///< console -> robot
     std::uint64_t bytesSent = 0;
     std::uint64_t sendFailures = 0; ///< frames the transport refused (not open, device error)

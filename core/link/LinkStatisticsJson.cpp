@@ -13,7 +13,7 @@ QJsonValue seconds(const std::optional<double>& s) {
     return s ? QJsonValue(*s) : QJsonValue(QJsonValue::Null);
 }
 
-QString keyOf(Rejection reason) {
+template <class Reason> QString keyOf(Reason reason) {
     const std::string_view k = key(reason);
     return QString::fromLatin1(k.data(), static_cast<qsizetype>(k.size()));
 }
@@ -22,7 +22,7 @@ QString keyOf(Rejection reason) {
 
 QJsonObject toJson(const LinkStatistics& s) {
     const DecoderStats& r = s.received;
-    return QJsonObject{
+    QJsonObject json{
         {"frames_in", qint64(r.frames)},
         {"frames_out", qint64(s.framesSent)},
         {"bytes_in", qint64(r.bytes)},
@@ -50,7 +50,14 @@ QJsonObject toJson(const LinkStatistics& s) {
         {"smoothed_round_trip_s", seconds(s.smoothedRoundTripS)},
         {"arrival_jitter_s", s.arrivalJitterS},
         {"last_sensor_frame_age_s", seconds(s.lastSensorFrameAgeS)},
+        // Keyed (every frame tagged and checked) or the bench's "not authenticated" link.
+        {"authenticated", s.authenticated},
     };
+    // ... and CRC-valid but not authentic: one key per reason.
+    for (const AuthRejection reason : kAuthRejections) {
+        json.insert(keyOf(reason), qint64(s.unauthentic.count(reason)));
+    }
+    return json;
 }
 
 } // namespace zmp::link

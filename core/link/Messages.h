@@ -73,8 +73,12 @@ enum class ErrorCode : std::uint8_t {
     OutOfRange = ZMP_ERR_OUT_OF_RANGE,
     ServoFault = ZMP_ERR_SERVO_FAULT,
     SensorFault = ZMP_ERR_SENSOR_FAULT,
+    KeyMismatch = ZMP_ERR_KEY_MISMATCH, ///< detail 0: the sender needs a key, 1: it has none
     Other = ZMP_ERR_OTHER,
 };
+
+/// A HELLO's session nonce (docs/protocol.md, "Authentication").
+using Nonce = std::array<std::uint8_t, ZMP_NONCE_SIZE>;
 
 /// Handshake, both ways.
 struct Hello {
@@ -86,6 +90,10 @@ struct Hello {
     bool reportsServoPositions = false;
     std::uint32_t robotId = 0;  ///< robot: its identity; console: the one expected, 0 for any
     std::uint32_t periodUs = 0; ///< robot: its sensor frame period; console: asked, 0 default
+    /// The sender's session nonce and (robot) the console's it answers; a keyed encoder fills
+    /// them from its authenticator, whatever is here.
+    Nonce nonce{};
+    Nonce peerNonce{};
 };
 
 /// Liveness and round trip, both ways. A reply names the heartbeat it answers.
@@ -129,6 +137,9 @@ using Message = std::variant<Hello, Heartbeat, ErrorReport, SensorFrame, JointCo
 struct Frame {
     std::uint16_t seq = 0;
     Message message;
+    /// It carried a tag: verified when the receiver has a key (else only a HELLO gets this far,
+    /// for the HELLO rules to refuse a keyed peer in words).
+    bool tagged = false;
 };
 
 } // namespace zmp::link

@@ -84,6 +84,8 @@ zmp_message toWire(const Message& message, std::uint16_t seq) {
                            h.reportsServoPositions ? ZMP_CAP_SERVO_POSITIONS : 0;
                        m.body.hello.robot_id = h.robotId;
                        m.body.hello.period_us = h.periodUs;
+                       std::copy(h.nonce.begin(), h.nonce.end(), m.body.hello.nonce);
+                       std::copy(h.peerNonce.begin(), h.peerNonce.end(), m.body.hello.peer_nonce);
                    },
                    [&m](const Heartbeat& h) {
                        m.type = ZMP_MSG_HEARTBEAT;
@@ -130,17 +132,23 @@ zmp_message toWire(const Message& message, std::uint16_t seq) {
 Frame fromWire(const zmp_message& m) {
     Frame frame;
     frame.seq = m.seq;
+    frame.tagged = m.tagged != 0;
     switch (m.type) {
     case ZMP_MSG_HELLO: {
         const zmp_hello& h = m.body.hello;
-        frame.message = Hello{static_cast<Role>(h.role),
-                              h.version_major,
-                              h.version_minor,
-                              h.sensor_count,
-                              h.joint_count,
-                              (h.capabilities & ZMP_CAP_SERVO_POSITIONS) != 0,
-                              h.robot_id,
-                              h.period_us};
+        Hello hello{static_cast<Role>(h.role),
+                    h.version_major,
+                    h.version_minor,
+                    h.sensor_count,
+                    h.joint_count,
+                    (h.capabilities & ZMP_CAP_SERVO_POSITIONS) != 0,
+                    h.robot_id,
+                    h.period_us,
+                    {},
+                    {}};
+        std::copy(std::begin(h.nonce), std::end(h.nonce), hello.nonce.begin());
+        std::copy(std::begin(h.peer_nonce), std::end(h.peer_nonce), hello.peerNonce.begin());
+        frame.message = hello;
         break;
     }
     case ZMP_MSG_HEARTBEAT: {

@@ -72,6 +72,7 @@ void BalanceLoop::setTransport(std::unique_ptr<link::Transport> transport,
     });
     connect(link_.get(), &link::Link::robotRefused, this, [this](const QString& reason) {
         emitEvent(session::SessionEvent::Kind::Link, "robot refused: " + reason.toStdString());
+        emit robotRefused(reason);
     });
 }
 

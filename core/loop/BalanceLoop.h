@@ -110,6 +110,8 @@ signals:
     void walkEnded(zmp::loop::WalkOutcome outcome, const QString& reason);
     /// A command was refused (e.g. walk while not standing), with the reason.
     void refused(const QString& what, const QString& reason);
+    /// The robot's HELLO was refused (version, counts, identity, key): no walk on this link.
+    void robotRefused(const QString& reason);
     /// The gait in use changed (its description).
     void gaitChanged(const QString& description);
     /// A parameter set was applied (all of it in force).

@@ -22,6 +22,8 @@ const char* machineName(WalkOutcome outcome) {
         return "interrupted";
     case WalkOutcome::NoRobot:
         return "no_robot";
+    case WalkOutcome::Refused:
+        return "refused";
     }
     return "unknown";
 }
@@ -44,6 +46,8 @@ int exitCode(WalkOutcome outcome) {
         return 7;
     case WalkOutcome::EmergencyStop:
         return 8;
+    case WalkOutcome::Refused:
+        return 9;
     case WalkOutcome::Interrupted:
         return 130;
     }

@@ -15,10 +15,11 @@ enum class WalkOutcome {
     TimedOut,      ///< the run's own time limit passed
     Interrupted,   ///< the program was asked to end (SIGINT, SIGTERM)
     NoRobot,       ///< no robot answered within the connect timeout
+    Refused, ///< the robot and the console refused each other (version, counts, identity, key)
 };
 
 /// The stable machine name (the JSON summary's `ended`): walked, fell, link_lost, robot_held,
-/// stopped, emergency_stop, timed_out, interrupted, no_robot.
+/// stopped, emergency_stop, timed_out, interrupted, no_robot, refused.
 const char* machineName(WalkOutcome outcome);
 
 /// The exit status zmpctl walk and zmp-console --exit-after-walk give for it (docs/cli.md; never

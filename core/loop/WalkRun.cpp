@@ -33,6 +33,13 @@ WalkRun::WalkRun(LoopThread& thread, WalkRunSettings settings, std::function<voi
               QStringLiteral("the walk took longer than %1 s").arg(QString::number(s)));
     });
     BalanceLoop* loop = thread_.loop();
+    // Refused (another version, a key on one side only): waiting for the connect timeout would
+    // only hide why; the walk ends at once, in the refusal's words.
+    connect(loop, &BalanceLoop::robotRefused, this, [this](const QString& reason) {
+        if (started_ && !walking_) {
+            finish({WalkOutcome::Refused, "the robot was refused: " + reason.toStdString()});
+        }
+    });
     // The loop's signals arrive queued, in the order it emitted them: every stepFinished of the
     // walk comes before its walkEnded.
     connect(loop, &BalanceLoop::stepFinished, this,

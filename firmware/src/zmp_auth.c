@@ -9,7 +9,8 @@
 enum {
     ESTABLISHED = 0x01, /* current holds both nonces of an accepted HELLO */
     HAVE_PREVIOUS = 0x02,
-    TX_STARTED = 0x04 /* tx_last_seq is meaningful */
+    TX_STARTED = 0x04, /* tx_last_seq is meaningful */
+    USED = 0x08        /* a frame after the HELLO was accepted in the current session */
 };
 
 /* How far behind the last accepted counter a frame is still known to have been accepted. */
@@ -26,11 +27,14 @@ void zmp_auth_init(zmp_auth* a, uint8_t role, const uint8_t key[ZMP_MAC_KEY_SIZE
     }
 }
 
+/* The previous session is the last one that carried frames: HELLOs answered twice (a console
+ * repeating its HELLO before the answer came) do not push it out. */
 static void keep_previous(zmp_auth* a) {
-    if ((a->flags & ESTABLISHED) != 0) {
+    if ((a->flags & (ESTABLISHED | USED)) == (ESTABLISHED | USED)) {
         a->previous = a->current;
         a->flags |= HAVE_PREVIOUS;
     }
+    a->flags &= (uint8_t)~USED;
 }
 
 void zmp_auth_begin(zmp_auth* a, const uint8_t console_nonce[ZMP_NONCE_SIZE]) {
@@ -157,6 +161,7 @@ static enum zmp_auth_verdict check_counter(zmp_auth* a, uint32_t counter) {
         const uint32_t shift = counter - last;
         a->rx_seen = shift >= SEEN_WINDOW ? 1u : (a->rx_seen << shift) | 1u;
         a->current.rx_last = counter;
+        a->flags |= USED;
         return ZMP_AUTH_OK;
     }
     if (last - counter < SEEN_WINDOW && (a->rx_seen & (1u << (last - counter))) != 0) {

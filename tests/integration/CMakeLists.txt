@@ -52,3 +52,14 @@ zmp_add_test(tst_sim_tcp_slot SOURCES sim/tst_SimTcpSlot.cpp LABEL integration
 target_compile_definitions(tst_sim_tcp_slot PRIVATE
   ZMP_ROBOT_SIM_PATH="$<TARGET_FILE:zmp-robot-sim>")
 add_dependencies(tst_sim_tcp_slot zmp-robot-sim)
+
+# The authenticated link (issue 16): a keyed console, a keyed zmp-robot-sim, a tampering relay
+# between them; zmpctl walk --key; zmpctl key new / list.
+function(zmp_link_programs_test name source)
+  zmp_add_test(${name} SOURCES ${source} LABEL integration LIBS ${ARGN} TIMEOUT 240)
+  target_compile_definitions(${name} PRIVATE ZMPCTL_PATH="$<TARGET_FILE:zmpctl>"
+    ZMP_ROBOT_SIM_PATH="$<TARGET_FILE:zmp-robot-sim>")
+  add_dependencies(${name} zmpctl zmp-robot-sim)
+endfunction()
+zmp_link_programs_test(tst_auth_link link/tst_AuthLink.cpp zmp_link Qt6::Network)
+zmp_link_programs_test(tst_link_keys link/tst_LinkKeys.cpp zmp_link_keys)

@@ -22,6 +22,7 @@ private slots:
         QTest::newRow("link lost") << WalkOutcome::LinkLost << "link_lost" << 4;
         QTest::newRow("timed out") << WalkOutcome::TimedOut << "timed_out" << 4;
         QTest::newRow("no robot") << WalkOutcome::NoRobot << "no_robot" << 4;
+        QTest::newRow("refused") << WalkOutcome::Refused << "refused" << 9;
         QTest::newRow("robot held") << WalkOutcome::RobotHeld << "robot_held" << 6;
         QTest::newRow("stopped") << WalkOutcome::Stopped << "stopped" << 7;
         QTest::newRow("emergency stop") << WalkOutcome::EmergencyStop << "emergency_stop" << 8;
