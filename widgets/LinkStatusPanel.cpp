@@ -21,6 +21,8 @@ LinkStatusPanel::LinkStatusPanel(QWidget* parent)
     description_->setObjectName("linkDescription");
     description_->setWordWrap(true);
     form->addRow(description_);
+    addRow("auth", tr("Authentication"));
+    addRow("unauthentic", tr("Not authentic: tag / replayed / stale / other session"));
     addRow("framesIn", tr("Frames in / bytes"));
     addRow("framesOut", tr("Frames out / bytes"));
     addRow("crc", tr("CRC failures"));
@@ -56,6 +58,16 @@ void LinkStatusPanel::setStatistics(const link::LinkStatistics& s, quint64 guiDr
         QStringLiteral("%1 / %2").arg(s.received.frames).arg(s.received.bytes));
     values_["framesOut"]->setText(QStringLiteral("%1 / %2").arg(s.framesSent).arg(s.bytesSent));
     values_["crc"]->setText(QString::number(s.received.crcFailures));
+    // The bench's link without a key is said so, in the operator's colour for a warning.
+    values_["auth"]->setText(s.authenticated ? tr("authenticated (key)") : tr("not authenticated"));
+    values_["auth"]->setStyleSheet(s.authenticated ? QString()
+                                                   : QStringLiteral("color: #b06000"));
+    const link::AuthStats& a = s.unauthentic;
+    values_["unauthentic"]->setText(QStringLiteral("%1 / %2 / %3 / %4")
+                                        .arg(a.badMac + a.untagged + a.noKey)
+                                        .arg(a.replayed)
+                                        .arg(a.stale)
+                                        .arg(a.otherSession));
     values_["resyncs"]->setText(
         QStringLiteral("%1 / %2").arg(s.received.resyncs).arg(s.received.bytesDiscarded));
     values_["gaps"]->setText(QString::number(s.received.seqGaps));

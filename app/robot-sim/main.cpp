@@ -118,7 +118,7 @@ int serve(const zmp::robotsim::RobotSimOptions& o) {
                              "refused\n",
                      qPrintable(zmp::link::fingerprint(*o.simulator.endpoint.key)));
     } else {
-        std::fprintf(stderr, "zmp-robot-sim: link not authenticated (no --key)\n");
+        std::fprintf(stderr, "zmp-robot-sim: link unauthenticated (no --key)\n");
     }
     zmp::sim::SimServer server(sim, *port, o.server);
     // Above the console's loop (20): the simulated board, like a real one, keeps its period

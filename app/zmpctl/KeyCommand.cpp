@@ -22,18 +22,19 @@ int runNew(const QStringList& arguments) {
     CliParser parser(QStringLiteral("key new"),
                      QStringLiteral("Writes a new random 128-bit link key, NAME.key in the "
                                     "config folder, readable by its owner only (0600); never "
-                                    "over an existing key. Prints its path and fingerprint."));
+                                    "over an existing key. Prints its fingerprint and path."));
     parser.addPositional(QStringLiteral("NAME"), QStringLiteral("The key's name."));
     if (!parser.parse(arguments, 1)) {
         return Ok;
     }
-    if (parser.positional().size() != 1) {
+    if (parser.positional().size() != 2) { // the subcommand's own name, then NAME
         throw UsageError("give the key's name: zmpctl key new NAME");
     }
     try {
-        const QString path = link::writeNewKey(parser.positional().constFirst());
-        std::printf("%s %s\n", qPrintable(path),
-                    qPrintable(link::fingerprint(link::readKeyFile(path))));
+        const QString path = link::writeNewKey(parser.positional().at(1));
+        // The path last: it may hold spaces ("ZMP Console").
+        std::printf("%s %s\n", qPrintable(link::fingerprint(link::readKeyFile(path))),
+                    qPrintable(path));
     } catch (const link::KeyFileError& e) {
         rethrow(e);
     }

@@ -361,6 +361,23 @@ static void test_sequence_gaps(void) {
     }
 }
 
+static void test_version_1_hello_is_read_to_be_refused(void) {
+    /* docs/protocol.md of version 1: its console HELLO, 17 bytes of payload */
+    static const uint8_t v1_hello[] = {0x02, 0x01, 0x01, 0x02, 0x01, 0x04, 0x01, 0x08,
+                                       0x07, 0x01, 0x01, 0x01, 0x01, 0x01, 0x01, 0x01,
+                                       0x01, 0x05, 0x95, 0x14, 0x3A, 0x37, 0x00};
+    static const uint8_t v1_payload_as_v2[] = {0x01, 0x00, 0x00, 0x02, 0x00, 0x01, 0x08, 0x07, 0x00,
+                                               0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00};
+    zmp_decoder d;
+    zmp_message m;
+    synced(&d);
+    CHECK(feed(&d, v1_hello, sizeof v1_hello, &m) == 1);
+    CHECK(m.type == ZMP_MSG_HELLO && m.body.hello.version_major == 1);
+    CHECK(m.body.hello.role == ZMP_ROLE_CONSOLE && m.body.hello.nonce[0] == 0);
+    /* the short layout from a peer that claims this version is malformed */
+    CHECK(zmp_unpack(v1_payload_as_v2, sizeof v1_payload_as_v2, &m) == ZMP_UNPACK_MALFORMED);
+}
+
 static void test_unknown_and_malformed(void) {
     /* frames built by hand with a correct CRC: an unknown type, a short hold, a sensor frame
      * whose length disagrees with its positions bit */
@@ -417,6 +434,7 @@ int main(void) {
     test_hunting_at_start();
     test_sequence_gaps();
     test_unknown_and_malformed();
+    test_version_1_hello_is_read_to_be_refused();
     test_footprint();
     printf("%d checks, %d failures\n", checks, failures);
     return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;

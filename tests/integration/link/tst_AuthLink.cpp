@@ -343,7 +343,7 @@ private slots:
             RobotSimProcess sim(QStringLiteral(ZMP_ROBOT_SIM_PATH), simArguments({}));
             const quint16 port = tcpPortOf(sim);
             QVERIFY(port != 0);
-            QVERIFY(sim.waitForError(QStringLiteral("link not authenticated")));
+            QVERIFY(sim.waitForError(QStringLiteral("link unauthenticated")));
             auto console = consoleLink(port, kKey);
             QSignalSpy refused(console.get(), &link::Link::robotRefused);
             QSignalSpy established(console.get(), &link::Link::established);

@@ -40,9 +40,11 @@ private slots:
         const auto made = runProgram(QStringLiteral(ZMPCTL_PATH), {"key", "new", "bench-1"},
                                      withConfig(home));
         QCOMPARE(made.exitCode, 0);
-        const QStringList words = made.outText().trimmed().split(QLatin1Char(' '));
-        QCOMPARE(words.size(), 2);
-        const QString path = words[0];
+        const QString printed = made.outText().trimmed(); // FINGERPRINT PATH
+        const QStringList words{printed.section(QLatin1Char(' '), 0, 0),
+                                printed.section(QLatin1Char(' '), 1)};
+        QVERIFY(QRegularExpression(QStringLiteral("^[0-9a-f]{8}$")).match(words[0]).hasMatch());
+        const QString path = words[1];
         QVERIFY2(path.startsWith(home.path() + QLatin1Char('/')), qPrintable(path));
         QVERIFY(path.endsWith(QStringLiteral("/keys/bench-1.key")));
         QCOMPARE(modeOf(path), 0600u);
@@ -58,7 +60,7 @@ private slots:
         const auto second = runProgram(QStringLiteral(ZMPCTL_PATH), {"key", "new", "bench-2"},
                                        withConfig(home));
         QCOMPARE(second.exitCode, 0);
-        QFile g(second.outText().trimmed().split(QLatin1Char(' '))[0]);
+        QFile g(second.outText().trimmed().section(QLatin1Char(' '), 1));
         QVERIFY(g.open(QIODevice::ReadOnly));
         QVERIFY(g.readAll() != line.toLatin1());
 
@@ -76,7 +78,7 @@ private slots:
         QCOMPARE(list.exitCode, 0);
         const QStringList lines = list.outText().trimmed().split(QLatin1Char('\n'));
         QCOMPARE(lines.size(), 2);
-        QCOMPARE(lines[0], QStringLiteral("bench-1 %1 %2").arg(words[1], path));
+        QCOMPARE(lines[0], QStringLiteral("bench-1 %1 %2").arg(words[0], path));
         QVERIFY(lines[1].startsWith(QStringLiteral("bench-2 ")));
     }
 
@@ -97,7 +99,7 @@ private slots:
         const auto made = runProgram(QStringLiteral(ZMPCTL_PATH), {"key", "new", "k"},
                                      withConfig(home));
         QCOMPARE(made.exitCode, 0);
-        const QString path = made.outText().split(QLatin1Char(' '))[0];
+        const QString path = made.outText().trimmed().section(QLatin1Char(' '), 1);
         QVERIFY(::chmod(QFile::encodeName(path).constData(), 0644) == 0);
         const QString malformed = home.filePath(QStringLiteral("bad.key"));
         {

@@ -264,14 +264,14 @@ private slots:
         connect(robotEnd, &Transport::bytesReceived, this, [&](const QByteArray&, qint64) {
             Hello h;
             h.role = Role::Robot;
-            h.versionMajor = 2;
+            h.versionMajor = 1; // an older robot
             robotEnd->write(robotEncoder.encode(h).bytes());
         });
         robotEnd->open();
         QSignalSpy refused(&link, &Link::robotRefused);
         link.open();
         QVERIFY(refused.wait(2000));
-        QVERIFY2(refused.at(0).at(0).toString().contains("protocol 2.0"),
+        QVERIFY2(refused.at(0).at(0).toString().contains("protocol 1.0"),
                  qPrintable(refused.at(0).at(0).toString()));
         QCOMPARE(link.state(), Link::State::Handshaking);
     }

@@ -197,7 +197,7 @@ private slots:
         Bench b;
         b.say(Heartbeat{});
         Hello h = consoleHello();
-        h.versionMajor = 2;
+        h.versionMajor = ZMP_WIRE_VERSION_MAJOR + 1;
         b.say(h); // the console's second frame
         QVERIFY(!zmp_robot_streaming(&b.robot));
         QCOMPARE(b.all<Hello>().size(), std::size_t{1}); // the robot still says who it is

@@ -148,7 +148,7 @@ private slots:
 
     void anotherMajorVersionIsRefused() {
         Console c;
-        c.hello(2);
+        c.hello(ZMP_WIRE_VERSION_MAJOR + 1);
         for (int i = 0; i < 5; ++i) {
             c.sim.runPeriod();
         }
