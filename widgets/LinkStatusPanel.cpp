@@ -60,8 +60,7 @@ void LinkStatusPanel::setStatistics(const link::LinkStatistics& s, quint64 guiDr
     values_["crc"]->setText(QString::number(s.received.crcFailures));
     // The bench's link without a key is said so, in the operator's colour for a warning.
     values_["auth"]->setText(s.authenticated ? tr("authenticated (key)") : tr("not authenticated"));
-    values_["auth"]->setStyleSheet(s.authenticated ? QString()
-                                                   : QStringLiteral("color: #b06000"));
+    values_["auth"]->setStyleSheet(s.authenticated ? QString() : QStringLiteral("color: #b06000"));
     const link::AuthStats& a = s.unauthentic;
     values_["unauthentic"]->setText(QStringLiteral("%1 / %2 / %3 / %4")
                                         .arg(a.badMac + a.untagged + a.noKey)

@@ -114,8 +114,9 @@ int serve(const zmp::robotsim::RobotSimOptions& o) {
     }
     std::fflush(stdout);
     if (o.simulator.endpoint.key) {
-        std::fprintf(stderr, "zmp-robot-sim: link authenticated (key %s): unkeyed consoles are "
-                             "refused\n",
+        std::fprintf(stderr,
+                     "zmp-robot-sim: link authenticated (key %s): unkeyed consoles are "
+                     "refused\n",
                      qPrintable(zmp::link::fingerprint(*o.simulator.endpoint.key)));
     } else {
         std::fprintf(stderr, "zmp-robot-sim: link unauthenticated (no --key)\n");

@@ -78,9 +78,9 @@ int runKey(const QStringList& arguments) {
         return Ok;
     }
     std::fprintf(stderr, "Usage: zmpctl key new NAME | zmpctl key list\n");
-    throw UsageError(sub.isEmpty() ? std::string("missing the subcommand (new, list)")
-                                   : "unknown subcommand '" + printable(sub, 40).toStdString() +
-                                         "'");
+    throw UsageError(sub.isEmpty()
+                         ? std::string("missing the subcommand (new, list)")
+                         : "unknown subcommand '" + printable(sub, 40).toStdString() + "'");
 }
 
 } // namespace zmp::cli

@@ -99,8 +99,8 @@ QString writeNewKey(const QString& name) {
              e == EEXIST ? QStringLiteral("a key of this name exists: choose another name")
                          : QString::fromLocal8Bit(std::strerror(e)));
     }
-    const bool written = ::write(fd, line.constData(), std::size_t(line.size())) == line.size() &&
-                         ::fsync(fd) == 0;
+    const bool written =
+        ::write(fd, line.constData(), std::size_t(line.size())) == line.size() && ::fsync(fd) == 0;
     const int e = errno;
     ::close(fd);
     if (!written) {
@@ -113,7 +113,8 @@ QString writeNewKey(const QString& name) {
 QStringList listKeys() {
     QStringList names;
     const QDir folder(keyFolder());
-    for (const QString& file : folder.entryList({QStringLiteral("*.key")}, QDir::Files, QDir::Name)) {
+    for (const QString& file :
+         folder.entryList({QStringLiteral("*.key")}, QDir::Files, QDir::Name)) {
         names << file.chopped(4);
     }
     return names;

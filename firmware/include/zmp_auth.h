@@ -59,8 +59,8 @@ typedef struct zmp_auth_nonces {
 typedef struct zmp_auth {
     uint8_t key[ZMP_MAC_KEY_SIZE];
     uint8_t keyed;
-    uint8_t role;         /* this side: ZMP_ROLE_CONSOLE or ZMP_ROLE_ROBOT */
-    uint8_t flags;        /* internal state bits */
+    uint8_t role;  /* this side: ZMP_ROLE_CONSOLE or ZMP_ROLE_ROBOT */
+    uint8_t flags; /* internal state bits */
     zmp_auth_nonces current, previous;
     uint32_t rx_seen;     /* bit i: counter rx_last - i was accepted */
     uint16_t tx_high;     /* this side's counter: tx_high << 16 | the frame's sequence number */

@@ -108,7 +108,8 @@ typedef struct zmp_robot {
 /* `config` is copied; `board` must outlive the robot. Returns 0, or -1 when the configuration
  * cannot run (no period, a period not a whole number of steps or beyond 1 s, limits crossed,
  * a board call missing, a key without a random source). The robot must not move afterwards
- * (its encoder and decoder point into it). Nothing is sent: call zmp_robot_announce() when the robot boots. */
+ * (its encoder and decoder point into it). Nothing is sent: call zmp_robot_announce() when the
+ * robot boots. */
 int zmp_robot_init(zmp_robot* robot, const zmp_robot_config* config, const zmp_board* board);
 
 /* The robot's HELLO, unprompted (at boot, when a console opens the line). */

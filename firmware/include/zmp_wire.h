@@ -31,7 +31,7 @@ extern "C" {
 #define ZMP_MAX_PAYLOAD 39 /* sensor frame with servo positions; error report with 32 chars */
 #define ZMP_TAG_SIZE 8     /* the tag of an authenticated frame (zmp_auth.h), before the CRC */
 #define ZMP_MAX_FRAME (ZMP_MAX_PAYLOAD + ZMP_TAG_SIZE + ZMP_CRC_SIZE)
-#define ZMP_NONCE_SIZE 8   /* a HELLO's session nonce */
+#define ZMP_NONCE_SIZE 8 /* a HELLO's session nonce */
 /* COBS adds one byte per started 254 bytes (frames are shorter), plus the delimiter, plus the
  * lead-in delimiter an encoder writes before its first frame. */
 #define ZMP_MAX_ENCODED (1 + ZMP_MAX_FRAME + 1 + 1)
@@ -140,7 +140,7 @@ typedef struct zmp_error_report {
 } zmp_error_report;
 
 typedef struct zmp_message {
-    uint8_t type; /* enum zmp_message_type */
+    uint8_t type;   /* enum zmp_message_type */
     uint16_t seq;   /* the sender's sequence number */
     uint8_t tagged; /* decoded: the frame carried a tag (verified, when the receiver is keyed) */
     union {

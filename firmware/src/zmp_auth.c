@@ -122,8 +122,8 @@ static uint32_t extend(uint32_t last, uint16_t seq) {
 static int verifies(const zmp_auth* a, const zmp_auth_nonces* n, uint8_t direction,
                     const uint8_t* payload, size_t length, const uint8_t* tag, uint32_t* counter) {
     *counter = extend(n->rx_last, zmp_get_u16(payload + 1));
-    return tag_equal(mac(a, direction, n->console_nonce, n->robot_nonce,
-                         (uint16_t)(*counter >> 16), payload, length),
+    return tag_equal(mac(a, direction, n->console_nonce, n->robot_nonce, (uint16_t)(*counter >> 16),
+                         payload, length),
                      tag);
 }
 

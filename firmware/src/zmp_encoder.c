@@ -47,8 +47,7 @@ size_t zmp_encode(const zmp_message* msg, uint8_t* out, size_t capacity) {
 
 /* A keyed encoder's frame: the type byte's tag bit, the tag after the payload (docs/protocol.md,
  * "Authentication"). The counter advances only for a frame that fits `capacity`. */
-static size_t encode_tagged(zmp_auth* auth, const zmp_message* msg, uint8_t* out,
-                            size_t capacity) {
+static size_t encode_tagged(zmp_auth* auth, const zmp_message* msg, uint8_t* out, size_t capacity) {
     uint8_t frame[ZMP_MAX_FRAME];
     const size_t length = zmp_pack(msg, frame);
     if (length == 0 || capacity < length + ZMP_TAG_SIZE + ZMP_CRC_SIZE + 2) {

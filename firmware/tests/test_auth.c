@@ -5,21 +5,10 @@
 #include "zmp_auth.h"
 #include "zmp_wire.h"
 
+#include "zmp_check.h"
+
 #include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
-
-static int failures = 0;
-static int checks = 0;
-
-#define CHECK(cond)                                                                                \
-    do {                                                                                           \
-        ++checks;                                                                                  \
-        if (!(cond)) {                                                                             \
-            ++failures;                                                                            \
-            fprintf(stderr, "%s:%d: CHECK failed: %s\n", __FILE__, __LINE__, #cond);               \
-        }                                                                                          \
-    } while (0)
 
 static const uint8_t key[16] = {0x00, 0x01, 0x02, 0x03, 0x04, 0x05, 0x06, 0x07,
                                 0x08, 0x09, 0x0A, 0x0B, 0x0C, 0x0D, 0x0E, 0x0F};
@@ -240,8 +229,7 @@ static void test_replayed_and_stale_frames(void) {
     CHECK(feed(&robot, late, n_late, &got) == ZMP_DECODE_REJECTED);
     CHECK(robot.decoder.verdict == ZMP_AUTH_STALE && robot.auth.stats.stale == 1);
     /* the console's HELLO of this session again: replayed */
-    CHECK(feed(&robot, wire_console_hello, sizeof wire_console_hello, &got) ==
-          ZMP_DECODE_REJECTED);
+    CHECK(feed(&robot, wire_console_hello, sizeof wire_console_hello, &got) == ZMP_DECODE_REJECTED);
     CHECK(robot.decoder.verdict == ZMP_AUTH_REPLAYED && robot.auth.stats.replayed == 3);
     /* the robot's HELLO of this session again, at the console: replayed */
     CHECK(feed(&console, wire_robot_hello, sizeof wire_robot_hello, &got) == ZMP_DECODE_REJECTED);
@@ -303,8 +291,7 @@ static void test_other_session(void) {
     CHECK(feed(&robot, old, n_old, &got) == ZMP_DECODE_REJECTED);
     CHECK(robot.decoder.verdict == ZMP_AUTH_OTHER_SESSION && robot.auth.stats.other_session == 1);
     /* the first session's console HELLO: a replay of an old nonce */
-    CHECK(feed(&robot, wire_console_hello, sizeof wire_console_hello, &got) ==
-          ZMP_DECODE_REJECTED);
+    CHECK(feed(&robot, wire_console_hello, sizeof wire_console_hello, &got) == ZMP_DECODE_REJECTED);
     CHECK(robot.decoder.verdict == ZMP_AUTH_REPLAYED);
     m = command();
     n = write(&console, &m, out);
@@ -346,6 +333,5 @@ int main(void) {
     test_counter_wraps_past_16_bits();
     test_other_session();
     test_keyed_against_unkeyed();
-    printf("%d checks, %d failures\n", checks, failures);
-    return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+    return check_summary();
 }

@@ -4,21 +4,10 @@
  * flips never accepted as a different message). */
 #include "zmp_wire.h"
 
+#include "zmp_check.h"
+
 #include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
-
-static int failures = 0;
-static int checks = 0;
-
-#define CHECK(cond)                                                                                \
-    do {                                                                                           \
-        ++checks;                                                                                  \
-        if (!(cond)) {                                                                             \
-            ++failures;                                                                            \
-            fprintf(stderr, "%s:%d: CHECK failed: %s\n", __FILE__, __LINE__, #cond);               \
-        }                                                                                          \
-    } while (0)
 
 /* ---- worked examples, docs/protocol.md ---- */
 static const uint8_t wire_robot_hello[] = {
@@ -436,6 +425,5 @@ int main(void) {
     test_unknown_and_malformed();
     test_version_1_hello_is_read_to_be_refused();
     test_footprint();
-    printf("%d checks, %d failures\n", checks, failures);
-    return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+    return check_summary();
 }

@@ -116,9 +116,7 @@ void BM_DecodeCxx(benchmark::State& state) {
 }
 BENCHMARK(BM_DecodeCxx);
 
-// Encoding one joint command, as the console does every period.
-void BM_EncodeCommand(benchmark::State& state) {
-    Encoder e;
+void encodeCommands(benchmark::State& state, Encoder& e) {
     const JointCommand c{7, {0.1, -0.2, 0.3, -0.4, 0.5, -0.6, 0.7}};
     std::size_t bytes = 0;
     for (auto _ : state) {
@@ -129,6 +127,12 @@ void BM_EncodeCommand(benchmark::State& state) {
     state.SetItemsProcessed(state.iterations());
     benchmark::DoNotOptimize(bytes);
 }
+
+// Encoding one joint command, as the console does every period.
+void BM_EncodeCommand(benchmark::State& state) {
+    Encoder e;
+    encodeCommands(state, e);
+}
 BENCHMARK(BM_EncodeCommand);
 
 // The same, keyed: the tag computed and appended.
@@ -137,15 +141,7 @@ void BM_EncodeCommandKeyed(benchmark::State& state) {
     auth.adopt(Nonce{}, Nonce{}, 0);
     Encoder e;
     e.attach(auth);
-    const JointCommand c{7, {0.1, -0.2, 0.3, -0.4, 0.5, -0.6, 0.7}};
-    std::size_t bytes = 0;
-    for (auto _ : state) {
-        const EncodedFrame f = e.encode(c);
-        bytes += f.size;
-        benchmark::DoNotOptimize(f.data.data());
-    }
-    state.SetItemsProcessed(state.iterations());
-    benchmark::DoNotOptimize(bytes);
+    encodeCommands(state, e);
 }
 BENCHMARK(BM_EncodeCommandKeyed);
 

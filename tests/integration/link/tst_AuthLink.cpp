@@ -46,8 +46,8 @@ QString writeKey(const QTemporaryDir& dir, const QString& name, const link::Link
     const QString path = dir.filePath(name);
     QFile f(path);
     f.open(QIODevice::WriteOnly);
-    f.write("zmp-link-key-v1 " +
-            QByteArray(reinterpret_cast<const char*>(key.data()), 16).toHex() + "\n");
+    f.write("zmp-link-key-v1 " + QByteArray(reinterpret_cast<const char*>(key.data()), 16).toHex() +
+            "\n");
     f.close();
     f.setPermissions(QFileDevice::ReadOwner | QFileDevice::WriteOwner);
     return path;
@@ -276,7 +276,8 @@ private slots:
             return false;
         };
         const auto before = relay.consoleFrames.size();
-        QTRY_VERIFY_WITH_TIMEOUT(!held.isEmpty() && relay.consoleFrames.size() >= before + 5, 20000);
+        QTRY_VERIFY_WITH_TIMEOUT(!held.isEmpty() && relay.consoleFrames.size() >= before + 5,
+                                 20000);
         relay.holdConsoleFrame = {};
         relay.toRobot(held);
 
@@ -312,10 +313,10 @@ private slots:
 
         QCOMPARE(sim.stop(), 0);
         const QByteArray& err = sim.err;
-        QCOMPARE(robotCount(err, QStringLiteral("bad tags")), 2);  // injected, altered
-        QCOMPARE(robotCount(err, QStringLiteral("untagged")), 1);  // injected without a tag
-        QCOMPARE(robotCount(err, QStringLiteral("replayed")), 2);  // the same command twice
-        QCOMPARE(robotCount(err, QStringLiteral("stale")), 1);     // held back
+        QCOMPARE(robotCount(err, QStringLiteral("bad tags")), 2); // injected, altered
+        QCOMPARE(robotCount(err, QStringLiteral("untagged")), 1); // injected without a tag
+        QCOMPARE(robotCount(err, QStringLiteral("replayed")), 2); // the same command twice
+        QCOMPARE(robotCount(err, QStringLiteral("stale")), 1);    // held back
         QCOMPARE(robotCount(err, QStringLiteral("of another session")), 1);
         QVERIFY2(!err.contains("command timeout"), err.constData()); // it never held by itself
         QCOMPARE(console->statistics().received.crcFailures, std::uint32_t{0});
@@ -364,11 +365,11 @@ private slots:
         QVERIFY(!address.isEmpty());
         test::ProgramOptions options;
         options.timeout_ms = 170000;
-        const auto walk = test::runProgram(
-            QStringLiteral(ZMPCTL_PATH),
-            {"walk", "--tcp", address, "--key", keyFile, "--steps", "2", "--timeout", "150",
-             "--loop-priority", "0", "--json"},
-            options);
+        const auto walk =
+            test::runProgram(QStringLiteral(ZMPCTL_PATH),
+                             {"walk", "--tcp", address, "--key", keyFile, "--steps", "2",
+                              "--timeout", "150", "--loop-priority", "0", "--json"},
+                             options);
         QVERIFY2(walk.exitCode == 0, qPrintable(walk.err));
         const QJsonObject summary = QJsonDocument::fromJson(walk.out).object();
         QCOMPARE(summary.value(QStringLiteral("ended")).toString(), QStringLiteral("walked"));
@@ -385,12 +386,13 @@ private slots:
         QCOMPARE(unkeyed.exitCode, 9);
         const QJsonObject refused = QJsonDocument::fromJson(unkeyed.out).object();
         QCOMPARE(refused.value(QStringLiteral("ended")).toString(), QStringLiteral("refused"));
-        QCOMPARE(refused.value(QStringLiteral("link")).toObject().value(
-                     QStringLiteral("authenticated")),
-                 QJsonValue(false));
+        QCOMPARE(
+            refused.value(QStringLiteral("link")).toObject().value(QStringLiteral("authenticated")),
+            QJsonValue(false));
         QVERIFY2(unkeyed.err.contains(QStringLiteral("has no key")) ||
-                     refused.value(QStringLiteral("reason")).toString().contains(
-                         QStringLiteral("has no key")),
+                     refused.value(QStringLiteral("reason"))
+                         .toString()
+                         .contains(QStringLiteral("has no key")),
                  qPrintable(unkeyed.err + QString::fromUtf8(unkeyed.out)));
         QCOMPARE(sim.stop(), 0);
     }

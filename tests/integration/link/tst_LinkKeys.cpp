@@ -37,8 +37,8 @@ class TestLinkKeys : public QObject {
 private slots:
     void keyNewWritesAnOwnerOnlyKeyAndListShowsIt() {
         QTemporaryDir home;
-        const auto made = runProgram(QStringLiteral(ZMPCTL_PATH), {"key", "new", "bench-1"},
-                                     withConfig(home));
+        const auto made =
+            runProgram(QStringLiteral(ZMPCTL_PATH), {"key", "new", "bench-1"}, withConfig(home));
         QCOMPARE(made.exitCode, 0);
         const QString printed = made.outText().trimmed(); // FINGERPRINT PATH
         const QStringList words{printed.section(QLatin1Char(' '), 0, 0),
@@ -57,16 +57,16 @@ private slots:
                      .hasMatch(),
                  qPrintable(line));
         // Two keys are not the same key.
-        const auto second = runProgram(QStringLiteral(ZMPCTL_PATH), {"key", "new", "bench-2"},
-                                       withConfig(home));
+        const auto second =
+            runProgram(QStringLiteral(ZMPCTL_PATH), {"key", "new", "bench-2"}, withConfig(home));
         QCOMPARE(second.exitCode, 0);
         QFile g(second.outText().trimmed().section(QLatin1Char(' '), 1));
         QVERIFY(g.open(QIODevice::ReadOnly));
         QVERIFY(g.readAll() != line.toLatin1());
 
         // Never over an existing key (a robot may hold it): refused, the file as it was.
-        const auto again = runProgram(QStringLiteral(ZMPCTL_PATH), {"key", "new", "bench-1"},
-                                      withConfig(home));
+        const auto again =
+            runProgram(QStringLiteral(ZMPCTL_PATH), {"key", "new", "bench-1"}, withConfig(home));
         QCOMPARE(again.exitCode, 2);
         QVERIFY2(again.err.contains(QStringLiteral("exists")), qPrintable(again.err));
         QFile same(path);
@@ -96,8 +96,8 @@ private slots:
 
     void keysOthersCanReadOrMalformedOrMissingAreRefused() {
         QTemporaryDir home;
-        const auto made = runProgram(QStringLiteral(ZMPCTL_PATH), {"key", "new", "k"},
-                                     withConfig(home));
+        const auto made =
+            runProgram(QStringLiteral(ZMPCTL_PATH), {"key", "new", "k"}, withConfig(home));
         QCOMPARE(made.exitCode, 0);
         const QString path = made.outText().trimmed().section(QLatin1Char(' '), 1);
         QVERIFY(::chmod(QFile::encodeName(path).constData(), 0644) == 0);
@@ -132,7 +132,8 @@ private slots:
         const auto list =
             runProgram(QStringLiteral(ZMPCTL_PATH), {"key", "list"}, withConfig(home));
         QCOMPARE(list.exitCode, 0);
-        QVERIFY2(list.outText().startsWith(QStringLiteral("k refused (")), qPrintable(list.outText()));
+        QVERIFY2(list.outText().startsWith(QStringLiteral("k refused (")),
+                 qPrintable(list.outText()));
     }
 };
 
