@@ -3,9 +3,11 @@
 #include "control/SvrController.h"
 #include "gait/RecordedGait.h"
 #include "gait/WalkingGait.h"
+#include "link/LinkStatisticsJson.h"
 #include "link/MonotonicClock.h"
 #include "loop/BalanceParameters.h"
 
+#include <QJsonDocument>
 #include <QMetaType>
 
 #include <algorithm>
@@ -194,13 +196,23 @@ void BalanceLoop::endWalk(WalkOutcome outcome, const std::string& reason) {
     }
     emitEvent(session::SessionEvent::Kind::State,
               std::string("walk ended: ") + machineName(outcome) + " (" + reason + ")");
+    if (link_) {
+        // The recording keeps what the link rejected, by reason (authenticated or not).
+        emitEvent(session::SessionEvent::Kind::Link,
+                  "link at the walk's end: " +
+                      QJsonDocument(link::toJson(link_->statistics()))
+                          .toJson(QJsonDocument::Compact)
+                          .toStdString());
+    }
     emit walkEnded(outcome, QString::fromStdString(reason));
 }
 
 void BalanceLoop::onEstablished(const link::Hello& robot) {
     emitEvent(session::SessionEvent::Kind::Link,
               "robot " + std::to_string(robot.robotId) + " answered, protocol " +
-                  std::to_string(robot.versionMajor) + "." + std::to_string(robot.versionMinor));
+                  std::to_string(robot.versionMajor) + "." + std::to_string(robot.versionMinor) +
+                  (link_ && link_->statistics().authenticated ? ", authenticated"
+                                                              : ", not authenticated"));
     // The control period is the robot's (its HELLO): the filter and the controller are designed
     // for it before the first period runs.
     if (robot.periodUs > 0) {

@@ -48,10 +48,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     zmp_decoder_init(&decoder);
     zmp::link::Decoder face;
     std::size_t accepted = 0;
+    std::size_t rejected = 0; // tagged frames, which a decoder without a key does not deliver
     std::size_t faceAccepted = 0;
     for (std::size_t i = 0; i < size; ++i) {
         zmp_message m;
-        const bool got = zmp_decoder_feed(&decoder, data[i], &m) == ZMP_DECODE_MESSAGE;
+        const enum zmp_decode_result result = zmp_decoder_feed(&decoder, data[i], &m);
+        rejected += result == ZMP_DECODE_REJECTED ? 1 : 0;
+        const bool got = result == ZMP_DECODE_MESSAGE;
         const auto frame = face.push(data[i]);
         check(got == frame.has_value(), "the C++ face and the codec disagree");
         if (!got) {
@@ -89,7 +92,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     const zmp_decoder_stats& s = decoder.stats;
     check(s.bytes == size, "bytes miscounted");
-    check(accepted + s.malformed + s.unknown_types == s.frames, "frames miscounted");
+    check(accepted + rejected + s.malformed + s.unknown_types == s.frames, "frames miscounted");
     check(faceAccepted == accepted, "the C++ face lost frames");
     check(s.resyncs <= s.crc_failures + s.framing_errors, "more resyncs than rejections");
 
@@ -97,8 +100,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         zmp_message m;
         if (zmp_unpack(data, size, &m) == ZMP_UNPACK_OK) {
             std::uint8_t payload[ZMP_MAX_PAYLOAD];
-            check(packed(m, payload) == size && std::memcmp(payload, data, size) == 0,
-                  "a payload does not pack back to itself");
+            if (m.type == ZMP_MSG_HELLO && size == ZMP_HELLO_V1_LENGTH) {
+                // Version 1's shorter HELLO is read only to refuse it: never this version's.
+                check(m.body.hello.version_major != ZMP_WIRE_VERSION_MAJOR,
+                      "a short HELLO read as this version's");
+            } else {
+                check(packed(m, payload) == size && std::memcmp(payload, data, size) == 0,
+                      "a payload does not pack back to itself");
+            }
         }
     }
     return 0;
