@@ -365,12 +365,15 @@ private slots:
         QVERIFY(!address.isEmpty());
         test::ProgramOptions options;
         options.timeout_ms = 170000;
-        const auto walk =
-            test::runProgram(QStringLiteral(ZMPCTL_PATH),
-                             {"walk", "--tcp", address, "--key", keyFile, "--steps", "2",
-                              "--timeout", "150", "--loop-priority", "0", "--json"},
-                             options);
-        QVERIFY2(walk.exitCode == 0, qPrintable(walk.err));
+        const auto walk = test::runProgram(QStringLiteral(ZMPCTL_PATH),
+                                           // The link's watchdog wide: a loaded machine must not
+                                           // end the walk (3 periods, 30 ms, is tested elsewhere);
+                                           // the robot's own watchdog stays 500 ms.
+                                           {"walk", "--tcp", address, "--key", keyFile, "--steps",
+                                            "2", "--timeout", "150", "--loop-priority", "0",
+                                            "--watchdog-ms", "2000", "--json"},
+                                           options);
+        QVERIFY2(walk.exitCode == 0, qPrintable(walk.err + walk.outText()));
         const QJsonObject summary = QJsonDocument::fromJson(walk.out).object();
         QCOMPARE(summary.value(QStringLiteral("ended")).toString(), QStringLiteral("walked"));
         const QJsonObject l = summary.value(QStringLiteral("link")).toObject();
