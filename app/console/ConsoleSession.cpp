@@ -54,6 +54,7 @@ void ConsoleSession::installTransport() {
     const robot::RobotDescription description = robot_;
     link::LinkSettings linkSettings;
     linkSettings.watchdogTimeout = std::chrono::milliseconds(options_.watchdogMs); // 0: periods
+    linkSettings.key = target.key; // the same key for every target chosen in the window
     thread_->setTransport(
         [target, description, inbox = disturbances_] {
             return makeTransport(target, description, inbox);

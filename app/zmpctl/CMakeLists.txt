@@ -36,3 +36,7 @@ target_sources(zmpctl PRIVATE ExperimentCommand.cpp ExperimentTable1Command.cpp
   ExperimentTable2Command.cpp ExperimentSupport.cpp ExperimentSupport.h ExperimentWalk.cpp
   ExperimentWalk.h ExperimentPaper.h)
 target_link_libraries(zmpctl PRIVATE zmp_estimation zmp_session zmp_balance zmp_app_common)
+
+# key (issue 16): the link's keys
+target_sources(zmpctl PRIVATE KeyCommand.cpp)
+target_link_libraries(zmpctl PRIVATE zmp_link_keys)

@@ -14,6 +14,7 @@ int runCop(const QStringList& arguments);
 int runSession(const QStringList& arguments);
 int runSvr(const QStringList& arguments);
 int runExperiment(const QStringList& arguments);
+int runKey(const QStringList& arguments);
 
 std::span<const Command> commands() {
     static const std::array table{
@@ -33,6 +34,7 @@ std::span<const Command> commands() {
         Command{"svr", "SVR controller models: train, predict, info.", &runSvr},
         Command{"experiment", "The paper's experiments on the simulated robot: table1, table2.",
                 &runExperiment},
+        Command{"key", "Link keys: new NAME (0600, in the config folder), list.", &runKey},
     };
     return table;
 }

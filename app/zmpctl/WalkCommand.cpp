@@ -5,6 +5,7 @@
 #include "ConnectionTarget.h"
 #include "DefaultSvr.h"
 #include "GaitOption.h"
+#include "KeyOption.h"
 #include "TerminationSignals.h"
 #include "WalkOptions.h"
 
@@ -73,6 +74,7 @@ int runWalk(const QStringList& arguments) {
                       "ms"});
     addGaitOptions(parser);
     parser.addOption({"json", "The summary as one JSON object."});
+    parser.addOption(keyOption());
     addParameterOptions(parser, *model);
     parser.allowRepeated({"push", "slope", "noise", "drop-link"}); // events, each at its time
     parser.addExclusive({"port", "tcp", "simulate"});
@@ -86,6 +88,7 @@ int runWalk(const QStringList& arguments) {
     const double connectTimeout_s = parser.number("connect-timeout", 10, 0.1, 3600);
     const int loopPriority = static_cast<int>(parser.integer("loop-priority", 20, 0, 99));
     link::LinkSettings linkSettings;
+    linkSettings.key = target.key;
     if (parser.isSet("watchdog-ms")) {
         linkSettings.watchdogTimeout = std::chrono::microseconds(
             std::llround(parser.number("watchdog-ms", 30, 1, 60000) * 1000));

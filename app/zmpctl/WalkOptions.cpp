@@ -3,6 +3,7 @@
 
 #include "Command.h"
 #include "DefaultSvr.h"
+#include "KeyOption.h"
 
 #include "control/Errors.h"
 #include "control/SvrController.h"
@@ -107,6 +108,7 @@ app::ConnectionTarget targetFrom(const CliParser& parser) {
     if (disturbed && t.kind != app::ConnectionTarget::Kind::Simulator) {
         throw UsageError("--push, --slope, --noise and --drop-link need --simulate");
     }
+    t.key = keyFromOption(parser); // the simulated robot, too, is keyed with it
     return t;
 }
 

@@ -23,7 +23,8 @@ loop::ParameterSet parametersFrom(const CliParser& parser,
 /// without --model: UsageError when there is none or it is refused, IoFailure when it cannot be
 /// read.
 std::shared_ptr<control::SvrController> svrFrom(const CliParser& parser);
-/// Exactly one of --port, --tcp, --simulate, with the simulator's disturbances (UsageError).
+/// Exactly one of --port, --tcp, --simulate, with the simulator's disturbances and the link's
+/// --key (UsageError; IoFailure for a key file that cannot be read).
 app::ConnectionTarget targetFrom(const CliParser& parser);
 
 } // namespace zmp::cli

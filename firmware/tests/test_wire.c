@@ -4,26 +4,16 @@
  * flips never accepted as a different message). */
 #include "zmp_wire.h"
 
+#include "zmp_check.h"
+
 #include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
 
-static int failures = 0;
-static int checks = 0;
-
-#define CHECK(cond)                                                                                \
-    do {                                                                                           \
-        ++checks;                                                                                  \
-        if (!(cond)) {                                                                             \
-            ++failures;                                                                            \
-            fprintf(stderr, "%s:%d: CHECK failed: %s\n", __FILE__, __LINE__, #cond);               \
-        }                                                                                          \
-    } while (0)
-
 /* ---- worked examples, docs/protocol.md ---- */
-static const uint8_t wire_robot_hello[] = {0x02, 0x01, 0x01, 0x02, 0x01, 0x06, 0x02, 0x08,
-                                           0x07, 0x01, 0x2A, 0x01, 0x01, 0x03, 0x10, 0x27,
-                                           0x01, 0x05, 0xC0, 0x0B, 0x05, 0x31, 0x00};
+static const uint8_t wire_robot_hello[] = {
+    0x02, 0x01, 0x01, 0x02, 0x02, 0x06, 0x02, 0x08, 0x07, 0x01, 0x2A, 0x01, 0x01,
+    0x03, 0x10, 0x27, 0x01, 0x01, 0x01, 0x01, 0x01, 0x01, 0x01, 0x01, 0x01, 0x01,
+    0x01, 0x01, 0x01, 0x01, 0x01, 0x01, 0x01, 0x05, 0xE2, 0xA3, 0xD9, 0x3B, 0x00};
 static const uint8_t wire_sensor[] = {
     0x07, 0x10, 0x02, 0x01, 0x87, 0xD6, 0x12, 0x02, 0x10, 0x01, 0x04, 0x02, 0xF2, 0x01, 0x01,
     0x0A, 0xFF, 0x03, 0x2C, 0x01, 0x2D, 0x01, 0xFF, 0x0F, 0x07, 0x07, 0xE8, 0x03, 0x30, 0xF8,
@@ -44,7 +34,7 @@ static zmp_message robot_hello(void) {
     zmp_message m;
     memset(&m, 0, sizeof m);
     m.type = ZMP_MSG_HELLO;
-    m.body.hello.version_major = 1;
+    m.body.hello.version_major = 2;
     m.body.hello.version_minor = 0;
     m.body.hello.role = ZMP_ROLE_ROBOT;
     m.body.hello.sensor_count = 8;
@@ -360,6 +350,23 @@ static void test_sequence_gaps(void) {
     }
 }
 
+static void test_version_1_hello_is_read_to_be_refused(void) {
+    /* docs/protocol.md of version 1: its console HELLO, 17 bytes of payload */
+    static const uint8_t v1_hello[] = {0x02, 0x01, 0x01, 0x02, 0x01, 0x04, 0x01, 0x08,
+                                       0x07, 0x01, 0x01, 0x01, 0x01, 0x01, 0x01, 0x01,
+                                       0x01, 0x05, 0x95, 0x14, 0x3A, 0x37, 0x00};
+    static const uint8_t v1_payload_as_v2[] = {0x01, 0x00, 0x00, 0x02, 0x00, 0x01, 0x08, 0x07, 0x00,
+                                               0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00};
+    zmp_decoder d;
+    zmp_message m;
+    synced(&d);
+    CHECK(feed(&d, v1_hello, sizeof v1_hello, &m) == 1);
+    CHECK(m.type == ZMP_MSG_HELLO && m.body.hello.version_major == 1);
+    CHECK(m.body.hello.role == ZMP_ROLE_CONSOLE && m.body.hello.nonce[0] == 0);
+    /* the short layout from a peer that claims this version is malformed */
+    CHECK(zmp_unpack(v1_payload_as_v2, sizeof v1_payload_as_v2, &m) == ZMP_UNPACK_MALFORMED);
+}
+
 static void test_unknown_and_malformed(void) {
     /* frames built by hand with a correct CRC: an unknown type, a short hold, a sensor frame
      * whose length disagrees with its positions bit */
@@ -399,8 +406,8 @@ static void test_footprint(void) {
     printf("sizeof(zmp_decoder) = %u, sizeof(zmp_encoder) = %u, sizeof(zmp_message) = %u\n",
            (unsigned)sizeof(zmp_decoder), (unsigned)sizeof(zmp_encoder),
            (unsigned)sizeof(zmp_message));
-    CHECK(sizeof(zmp_decoder) <= 96);
-    CHECK(sizeof(zmp_encoder) <= 4);
+    CHECK(sizeof(zmp_decoder) <= 112);
+    CHECK(sizeof(zmp_encoder) <= 16);
     CHECK(sizeof(zmp_message) <= 48);
 }
 
@@ -416,7 +423,7 @@ int main(void) {
     test_hunting_at_start();
     test_sequence_gaps();
     test_unknown_and_malformed();
+    test_version_1_hello_is_read_to_be_refused();
     test_footprint();
-    printf("%d checks, %d failures\n", checks, failures);
-    return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+    return check_summary();
 }
