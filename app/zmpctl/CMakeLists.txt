@@ -23,6 +23,8 @@ target_sources(zmpctl PRIVATE SessionCommand.cpp SessionSubcommands.h SessionSub
   SessionInfoCommand.cpp SessionExportCommand.cpp SessionMetricsCommand.cpp SessionListCommand.cpp
   SessionNoteCommand.cpp)
 target_link_libraries(zmpctl PRIVATE zmp_session)
+# session estimate, hlaw --session (issue 14): eqs. 9-10 and the H law from recorded walks.
+target_sources(zmpctl PRIVATE SessionEstimateCommand.cpp SessionSwingInput.cpp SessionSwingInput.h)
 
 # walk (issue 8)
 target_sources(zmpctl PRIVATE WalkCommand.cpp WalkOptions.cpp WalkOptions.h)

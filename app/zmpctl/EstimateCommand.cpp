@@ -7,6 +7,7 @@
 
 #include "estimation/EstimationError.h"
 #include "estimation/SwingEstimate.h"
+#include "session/SupportPhaseText.h"
 
 #include <QFile>
 #include <QJsonDocument>
@@ -77,12 +78,15 @@ std::vector<estimation::SwingSample> readSwing(const QString& path) {
                 QStringLiteral("%1 cells where the header has %2").arg(row.size()).arg(c.count));
         }
         if (c.phase >= 0) {
-            const QString& phase = row.at(c.phase);
-            if (phase != QLatin1String("single") && phase != QLatin1String("double")) {
-                throw bad(QStringLiteral("phase '%1' is neither 'single' nor 'double'")
-                              .arg(printable(phase, kQuotedInputChars)));
+            const QString& cell = row.at(c.phase);
+            const auto phase = session::supportPhaseFromText(cell.toStdString());
+            if (!phase) {
+                throw bad(QStringLiteral("phase '%1' is none of 'single', 'double' (names, as "
+                                         "zmpctl reference writes) or 0, 1 (codes, as zmpctl "
+                                         "session export writes)")
+                              .arg(printable(cell, kQuotedInputChars)));
             }
-            if (phase == QLatin1String("double")) {
+            if (*phase == session::SupportPhase::Double) {
                 continue;
             }
         }
@@ -113,10 +117,12 @@ std::vector<estimation::SwingSample> readSwing(const QString& path) {
 } // namespace
 
 int runEstimate(const QStringList& arguments) {
-    CliParser parser(QStringLiteral("estimate"),
-                     QStringLiteral("alpha_e and H_e (eqs. 9-10) from the swing-phase ZMP of a "
-                                    "walk: a CSV with columns step, x_zmp_m (support foot frame) "
-                                    "and optionally phase (single/double; single rows count)."));
+    CliParser parser(
+        QStringLiteral("estimate"),
+        QStringLiteral("alpha_e and H_e (eqs. 9-10) from the swing-phase ZMP of a "
+                       "walk: a CSV with columns step, x_zmp_m (support foot frame) "
+                       "and optionally phase (single/double or 0/1, as zmpctl session export "
+                       "writes it; single rows count)."));
     parser.addOption({QStringLiteral("input"), QStringLiteral("The walk's CSV file (required)."),
                       QStringLiteral("file")});
     parser.addOption({QStringLiteral("xs"),

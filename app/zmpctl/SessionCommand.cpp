@@ -1,5 +1,5 @@
 // zmpctl session: the subcommands over recorded sessions, one file each (SessionSubcommands.h):
-// info, export, metrics (eqs. 12-13), list, note, mark.
+// info, export, metrics (eqs. 12-13), list, note, mark, estimate (eqs. 9-10).
 #include "CliOptions.h"
 #include "Command.h"
 #include "SessionSubcommands.h"
@@ -23,11 +23,14 @@ constexpr Sub kSubs[] = {
     {"list", "the sessions of a folder, from their summaries (list [DIR])", &runSessionList},
     {"note", "sets a closed session's note (note FILE TEXT)", &runSessionNote},
     {"mark", "adds a marker at a session time (mark FILE TIME TEXT)", &runSessionMark},
+    {"estimate", "alpha_e and H_e (eqs. 9-10) per session and over all (estimate FILE...)",
+     &runSessionEstimate},
 };
 
 void printSubs(std::FILE* out) {
-    std::fprintf(out, "Usage: zmpctl session <info|export|metrics|list|note|mark> ... [options]\n"
-                      "       zmpctl session <subcommand> --help\n\n");
+    std::fprintf(
+        out, "Usage: zmpctl session <info|export|metrics|list|note|mark|estimate> ... [options]\n"
+             "       zmpctl session <subcommand> --help\n\n");
     for (const Sub& sub : kSubs) {
         std::fprintf(out, "  %-8s %s\n", sub.name, sub.summary);
     }

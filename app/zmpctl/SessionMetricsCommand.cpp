@@ -11,38 +11,11 @@
 
 namespace zmp::cli {
 
-namespace {
-
-// X_S for eq. 12: --sensor-x, else the session's own sensor_x_m, else the paper's robot's.
-double sensorX(const CliParser& parser, const session::SessionReader& reader) {
-    const QString option = QStringLiteral("sensor-x");
-    if (parser.isSet(option)) {
-        return parser.number(option, session::kPaperSensorX_m, 1e-4, 10);
-    }
-    const auto& values = reader.metadata().values;
-    const auto it = values.find(session::metadata_key::kSensorX_m);
-    if (it == values.end()) {
-        return session::kPaperSensorX_m;
-    }
-    bool ok = false;
-    const double v = parseNumber(QString::fromStdString(it->second), &ok);
-    if (!ok || v <= 0) {
-        throw UsageError(reader.path() + ": metadata sensor_x_m '" + it->second +
-                         "' is not a positive length; give --sensor-x");
-    }
-    return v;
-}
-
-} // namespace
-
 int runSessionMetrics(const QStringList& arguments) {
     CliParser parser(QStringLiteral("session metrics"),
                      QStringLiteral("XN_RMS and NM_RMS (eqs. 12-13) of each step and the walk."));
     QList<QCommandLineOption> options = rangeOptions();
-    options.append({QStringLiteral("sensor-x"),
-                    QStringLiteral("X_S, the force sensors' x (m); default: the session's "
-                                   "sensor_x_m, else 0.047 (the paper's robot)."),
-                    QStringLiteral("M")});
+    options.append(sensorXOption());
     options.append({kJsonOption, QStringLiteral("One JSON object.")});
     if (!parseSub(parser, arguments, options)) {
         return Ok;

@@ -4,6 +4,7 @@
 #include "CliOptions.h"
 #include "Command.h"
 
+#include "session/PerformanceIndexes.h"
 #include "session/SessionReader.h"
 
 #include <QFile>
@@ -36,8 +37,12 @@ std::string localPath(const QString& path) {
 }
 
 session::SessionReader openSession(const CliParser& parser) {
+    return openSessionFile(parser.positional().at(1));
+}
+
+session::SessionReader openSessionFile(const QString& path) {
     try {
-        session::SessionReader reader(localPath(parser.positional().at(1)));
+        session::SessionReader reader(localPath(path));
         for (const std::string& warning : reader.warnings()) { // read, but not all of it
             std::fprintf(stderr, "zmpctl session: warning: %s\n", printable(warning).c_str());
         }
@@ -81,6 +86,27 @@ session::SampleRange rangeOf(const CliParser& parser) {
         throw UsageError("--from must not be after --to");
     }
     return session::SampleRange::time(from, to);
+}
+
+QCommandLineOption sensorXOption() {
+    return {QStringLiteral("sensor-x"),
+            QStringLiteral("X_S, the force sensors' x (m); default: the session's sensor_x_m, "
+                           "else 0.047 (the paper's robot)."),
+            QStringLiteral("M")};
+}
+
+double sensorX(const CliParser& parser, const session::SessionReader& reader) {
+    const QString option = QStringLiteral("sensor-x");
+    if (parser.isSet(option)) {
+        return parser.number(option, session::kPaperSensorX_m, 1e-4, 10);
+    }
+    if (const auto xs = session::recordedSensorX(reader.metadata())) {
+        return *xs;
+    }
+    const auto& values = reader.metadata().values;
+    throw UsageError(reader.path() + ": metadata sensor_x_m '" +
+                     printable(values.at(session::metadata_key::kSensorX_m)) +
+                     "' is not a positive length; give --sensor-x");
 }
 
 QString number(double v) {

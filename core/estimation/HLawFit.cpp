@@ -17,12 +17,30 @@ void requirePoint(const HPoint& point, std::size_t index) {
     if (auto problem = gait::checkRange(gait::limits::swingTime, point.swingTime)) {
         throw EstimationError(where + problem->message);
     }
-    if (auto problem = gait::checkRange(gait::limits::constantH, point.h)) {
-        throw EstimationError(where + problem->message);
+    if (const std::string problem = hPointProblem(point.h); !problem.empty()) {
+        throw EstimationError(where + problem);
     }
 }
 
 } // namespace
+
+std::string hPointProblem(double h) {
+    auto problem = gait::checkRange(gait::limits::constantH, h);
+    if (!problem) {
+        return {};
+    }
+    if (std::isfinite(h) && h > 1.0) {
+        // eq. 10: H_e = mean swing range / 2 of X_ZMP / X_S; more than 1 is more than the sole.
+        return problem->message +
+               ": the measured ZMP swung beyond the force sensors' reach +-X_S, so it left the "
+               "foot (the robot tipped over the sole's edge) or X_S is not this robot's; such a "
+               "walk measures no H";
+    }
+    if (std::isfinite(h)) {
+        return problem->message + ": H_e (eq. 10) is half a range, never negative";
+    }
+    return problem->message;
+}
 
 HLawFit fitHLaw(std::span<const HPoint> points) {
     if (points.size() < 2) {

@@ -3,6 +3,7 @@
 #include "gait/HLaw.h"
 
 #include <span>
+#include <string>
 
 namespace zmp::estimation {
 
@@ -23,11 +24,17 @@ struct HLawFit {
 /// wrong line).
 inline constexpr double kMinSwingTimeSpread_s = 1e-3;
 
+/// Why `h` is no point of an H law, or empty when it is one (finite, in [0, 1]). H_e (eq. 10)
+/// is half the mean swing range of the ZMP normalised by X_S; above 1 the measured ZMP went
+/// beyond the sensors' reach: it left the foot (the robot tipped over the sole's edge, the
+/// sensors read a fall) or X_S is not this robot's. Such a walk measures no H.
+std::string hPointProblem(double h);
+
 /// The least-squares line H = slope*T_s + intercept through `points` (eq. 11 is the line
 /// through Table 1's two points); points of one H give a slope of exactly 0. Throws
 /// EstimationError for fewer than two distinct swing times, swing times spanning less than
-/// kMinSwingTimeSpread_s, a non-finite value, T_s outside limits::swingTime or H outside
-/// [0, 1].
+/// kMinSwingTimeSpread_s, a non-finite value, T_s outside limits::swingTime or an H
+/// outside [0, 1] (hPointProblem's message).
 HLawFit fitHLaw(std::span<const HPoint> points);
 
 } // namespace zmp::estimation

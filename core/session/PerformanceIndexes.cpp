@@ -1,11 +1,24 @@
 #include "session/PerformanceIndexes.h"
 
+#include <charconv>
 #include <cmath>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
 
 namespace zmp::session {
+
+std::optional<double> recordedSensorX(const SessionMetadata& metadata) {
+    const auto it = metadata.values.find(metadata_key::kSensorX_m);
+    if (it == metadata.values.end()) {
+        return kPaperSensorX_m;
+    }
+    const std::string& text = it->second;
+    double v = 0;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v); // C locale
+    const bool whole = ec == std::errc() && end == text.data() + text.size();
+    return whole && v > 0 && std::isfinite(v) ? std::optional<double>(v) : std::nullopt;
+}
 
 bool isWalkingState(LoopState state) {
     return state == LoopState::Walking || state == LoopState::Stopping;

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "session/LoopSample.h"
+#include "session/SessionMetadata.h"
 
 #include <cstddef>
 #include <optional>
@@ -12,6 +13,11 @@ namespace zmp::session {
 /// X_S of the paper's robot: the x of its force sensors, the largest possible X_ZMP (eq. 12's
 /// normaliser). Another robot's comes from its description.
 inline constexpr double kPaperSensorX_m = 0.047;
+
+/// X_S of a recorded session: its metadata's sensor_x_m, else the paper's robot's; none when
+/// the metadata's is not a positive length (then nothing normalised by X_S is computed, never
+/// with another X_S). The one reading of that key (the summary, the metrics, the estimates).
+std::optional<double> recordedSensorX(const SessionMetadata& metadata);
 
 /// One finished step's performance indexes (eqs. 12-13 before the mean over steps).
 struct StepIndexes {

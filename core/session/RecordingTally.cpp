@@ -11,18 +11,6 @@ namespace zmp::session {
 
 namespace {
 
-// X_S for eq. 12: the metadata's, else the paper's robot's; none when the metadata's is not a
-// length (then XN_RMS is unknown, never computed with another X_S).
-std::optional<double> sensorX(const SessionMetadata& metadata) {
-    const auto it = metadata.values.find(metadata_key::kSensorX_m);
-    if (it == metadata.values.end()) {
-        return kPaperSensorX_m;
-    }
-    bool ok = false;
-    const double v = QString::fromStdString(it->second).toDouble(&ok); // C locale
-    return ok && v > 0 && std::isfinite(v) ? std::optional<double>(v) : std::nullopt;
-}
-
 std::string valueOr(const SessionMetadata& metadata, const char* key) {
     const auto it = metadata.values.find(key);
     return it == metadata.values.end() ? std::string() : it->second;
@@ -32,8 +20,8 @@ std::string valueOr(const SessionMetadata& metadata, const char* key) {
 
 RecordingTally::RecordingTally(const SessionMetadata& metadata)
     : metadata_(metadata)
-    , xsKnown_(sensorX(metadata).has_value())
-    , indexes_(sensorX(metadata).value_or(kPaperSensorX_m))
+    , xsKnown_(recordedSensorX(metadata).has_value())
+    , indexes_(recordedSensorX(metadata).value_or(kPaperSensorX_m))
     , parameters_(valueOr(metadata, "parameters")) {}
 
 void RecordingTally::add(const LoopSample& sample) {

@@ -52,3 +52,9 @@ zmp_add_test(tst_sim_tcp_slot SOURCES sim/tst_SimTcpSlot.cpp LABEL integration
 target_compile_definitions(tst_sim_tcp_slot PRIVATE
   ZMP_ROBOT_SIM_PATH="$<TARGET_FILE:zmp-robot-sim>")
 add_dependencies(tst_sim_tcp_slot zmp-robot-sim)
+
+# Sessions chained through zmpctl (issue 14): export -> estimate, session estimate, hlaw --session.
+zmp_add_test(tst_session_chain SOURCES zmpctl/tst_SessionChain.cpp LABEL integration
+  LIBS zmp_session TIMEOUT 300)
+target_compile_definitions(tst_session_chain PRIVATE ZMPCTL_PATH="$<TARGET_FILE:zmpctl>")
+add_dependencies(tst_session_chain zmpctl)
