@@ -16,9 +16,14 @@ zmp_add_library(zmp_session
     SessionWriter.cpp SessionWriter.h
     SessionReader.cpp SessionReader.h
     CsvExport.cpp CsvExport.h
+    SupportPhaseText.h
+    SessionSwing.cpp SessionSwing.h
+    ReplayCursor.cpp ReplayCursor.h
+    SessionTimeline.cpp SessionTimeline.h
+    ReplayPlayer.cpp ReplayPlayer.h
     RecordQueue.cpp RecordQueue.h
     RecorderStats.h
     RecorderWorker.cpp RecorderWorker.h
     Recorder.cpp Recorder.h
-  PUBLIC_LIBS Qt6::Core
+  PUBLIC_LIBS Qt6::Core zmp_estimation
   PRIVATE_LIBS SQLite::SQLite3 zmp_version)

@@ -2,6 +2,7 @@
 
 #include "session/SessionSchema.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -466,6 +467,114 @@ void SessionReader::forEachEvent(const std::function<void(const SessionEvent&)>&
     while (rows.step()) {
         f(readEvent(rows, path()));
     }
+}
+
+namespace {
+
+KeyedSample keyedSample(const SqliteStatement& rows, const std::string& path,
+                        std::span<const SampleColumn> columns) {
+    KeyedSample k;
+    k.key.seq = rows.integer(0);
+    k.sample = readSample(rows, path, columns);
+    k.key.arrival_ns = k.sample.arrival_ns;
+    return k;
+}
+
+std::int64_t limitOf(std::size_t limit) {
+    constexpr auto top = static_cast<std::size_t>(std::numeric_limits<std::int64_t>::max());
+    return static_cast<std::int64_t>(std::min(limit, top));
+}
+
+// Binds the page's size as ?3 and reads its rows.
+std::vector<KeyedSample> readPage(SqliteStatement& rows, const std::string& path, int schemaVersion,
+                                  std::size_t limit) {
+    rows.bind(3, limitOf(limit));
+    const auto columns = sampleColumns(schemaVersion);
+    std::vector<KeyedSample> page;
+    page.reserve(std::min<std::size_t>(limit, 4096));
+    while (rows.step()) {
+        page.push_back(keyedSample(rows, path, columns));
+    }
+    return page;
+}
+
+} // namespace
+
+std::vector<KeyedSample> SessionReader::samplesAfter(std::optional<SampleKey> after,
+                                                     std::size_t limit) {
+    // The range on the arrival index; the tie on equal arrival by seq, the index's own order.
+    const std::string sql =
+        "SELECT " + columnList(sessionTable("samples", schemaVersion_), true) + " FROM samples" +
+        (after ? " WHERE arrival_ns >= ?1 AND (arrival_ns > ?1 OR seq > ?2)" : "") +
+        " ORDER BY arrival_ns, seq LIMIT ?3";
+    SqliteStatement rows = db_.prepare(sql);
+    if (after) {
+        rows.bind(1, after->arrival_ns);
+        rows.bind(2, after->seq);
+    }
+    return readPage(rows, path(), schemaVersion_, limit);
+}
+
+std::vector<KeyedSample> SessionReader::samplesBefore(SampleKey before, std::size_t limit) {
+    SqliteStatement rows =
+        db_.prepare("SELECT " + columnList(sessionTable("samples", schemaVersion_), true) +
+                    " FROM samples WHERE arrival_ns <= ?1 AND (arrival_ns < ?1 OR seq < ?2)"
+                    " ORDER BY arrival_ns DESC, seq DESC LIMIT ?3");
+    rows.bind(1, before.arrival_ns);
+    rows.bind(2, before.seq);
+    std::vector<KeyedSample> page = readPage(rows, path(), schemaVersion_, limit);
+    std::reverse(page.begin(), page.end());
+    return page;
+}
+
+std::optional<KeyedSample> SessionReader::sampleAtOrBefore(std::int64_t arrival_ns) {
+    SqliteStatement rows = db_.prepare(
+        "SELECT " + columnList(sessionTable("samples", schemaVersion_), true) +
+        " FROM samples WHERE arrival_ns <= ?1 ORDER BY arrival_ns DESC, seq DESC LIMIT 1");
+    rows.bind(1, arrival_ns);
+    if (!rows.step()) {
+        return std::nullopt;
+    }
+    return keyedSample(rows, path(), sampleColumns(schemaVersion_));
+}
+
+std::optional<std::pair<SampleKey, SampleKey>> SessionReader::sampleSpan() {
+    const auto key = [this](const char* order) -> std::optional<SampleKey> {
+        SqliteStatement rows = db_.prepare(std::string("SELECT arrival_ns, seq FROM samples "
+                                                       "ORDER BY arrival_ns ") +
+                                           order + ", seq " + order + " LIMIT 1");
+        if (!rows.step()) {
+            return std::nullopt;
+        }
+        return SampleKey{rows.integer(0), rows.integer(1)};
+    };
+    const auto first = key("ASC");
+    const auto last = key("DESC");
+    if (!first || !last) {
+        return std::nullopt;
+    }
+    return std::pair{*first, *last};
+}
+
+std::vector<StepStart> SessionReader::stepStarts() {
+    // The walking states of PerformanceIndexes' isWalkingState.
+    SqliteStatement rows = db_.prepare(
+        "SELECT arrival_ns, step, seq FROM samples WHERE state IN (" +
+        std::to_string(static_cast<int>(LoopState::Walking)) + ", " +
+        std::to_string(static_cast<int>(LoopState::Stopping)) + ") ORDER BY arrival_ns, seq");
+    std::vector<StepStart> starts;
+    std::optional<std::int64_t> previous;
+    while (rows.step()) {
+        const std::int64_t step = rows.integer(1);
+        if (!previous || step != *previous) {
+            if (step < std::numeric_limits<int>::min() || step > std::numeric_limits<int>::max()) {
+                invalidRow(path(), "samples", rows.integer(2), "step", "is out of range");
+            }
+            starts.push_back({rows.integer(0), static_cast<int>(step)});
+        }
+        previous = step;
+    }
+    return starts;
 }
 
 std::vector<ParameterSetRecord> SessionReader::parameterSets() {

@@ -13,6 +13,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace zmp::session {
@@ -30,6 +31,26 @@ struct SampleRange {
     static SampleRange all() { return {}; }
     static SampleRange time(double from_s, double to_s);
     static SampleRange periods(std::uint64_t first, std::uint64_t last);
+};
+
+/// Where a sample is in time order: its arrival, then its recording order (ties of arrival
+/// time are possible). Replay's cursor pages through a session by this key.
+struct SampleKey {
+    std::int64_t arrival_ns = 0;
+    std::int64_t seq = 0;
+    bool operator==(const SampleKey&) const = default;
+};
+
+/// A sample and its key.
+struct KeyedSample {
+    SampleKey key;
+    LoopSample sample;
+};
+
+/// A step's beginning as the timeline marks it: the first walking sample of a step number.
+struct StepStart {
+    std::int64_t arrival_ns = 0;
+    int step = 0;
 };
 
 /// A session in numbers, for `zmpctl session info` and the GUI's replay header.
@@ -80,6 +101,21 @@ public:
     std::vector<LoopSample> samples(const SampleRange& range = SampleRange::all());
     /// The same, one at a time, without holding them all in memory.
     void forEachSample(const SampleRange& range, const std::function<void(const LoopSample&)>& f);
+
+    /// Time-ordered pages, for a cursor with bounded memory (each a query on the arrival-time
+    /// index, not a scan): at most `limit` samples after `after` (from the first one when
+    /// none), in time order.
+    std::vector<KeyedSample> samplesAfter(std::optional<SampleKey> after, std::size_t limit);
+    /// At most `limit` samples before `before`, in time order (the nearest last).
+    std::vector<KeyedSample> samplesBefore(SampleKey before, std::size_t limit);
+    /// The last sample that arrived at or before `arrival_ns`; none when it is before the first.
+    std::optional<KeyedSample> sampleAtOrBefore(std::int64_t arrival_ns);
+    /// The first and the last sample's keys; none in a session without samples.
+    std::optional<std::pair<SampleKey, SampleKey>> sampleSpan();
+    /// Where each step of a walk began: the walking samples (isWalkingState) whose step number
+    /// differs from the previous walking sample's, in time order. Reads the samples' step and
+    /// state columns only.
+    std::vector<StepStart> stepStarts();
 
     /// The parameter values in force each time they changed, in order (none in schema 1).
     std::vector<ParameterSetRecord> parameterSets();

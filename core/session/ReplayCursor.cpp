@@ -1,0 +1,165 @@
+#include "session/ReplayCursor.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+#include <limits>
+#include <stdexcept>
+
+namespace zmp::session {
+
+ReplayCursor::ReplayCursor(SessionReader& reader, std::size_t pageSamples)
+    : reader_(reader)
+    , pageSamples_(std::max<std::size_t>(pageSamples, 16))
+    , origin_ns_(reader.timeOrigin_ns())
+    , span_(reader.sampleSpan()) {
+    if (span_) {
+        start_s_ = sessionTime(span_->first.arrival_ns);
+        end_s_ = sessionTime(span_->second.arrival_ns);
+        page_ = reader_.samplesAfter(std::nullopt, pageSamples_);
+        index_ = 0;
+        position_s_ = start_s_;
+    }
+}
+
+double ReplayCursor::sessionTime(std::int64_t arrival_ns) const {
+    return static_cast<double>(arrival_ns - origin_ns_) / 1e9;
+}
+
+std::int64_t ReplayCursor::arrivalAt(double t_s) const {
+    // Never past the last sample: t_s is clamped to the session before this.
+    return origin_ns_ + static_cast<std::int64_t>(std::llround(t_s * 1e9));
+}
+
+const LoopSample* ReplayCursor::current() const {
+    if (index_ < 0 || page_.empty()) {
+        return nullptr;
+    }
+    return &page_[static_cast<std::size_t>(index_)].sample;
+}
+
+void ReplayCursor::loadAround(const KeyedSample& at) {
+    // A quarter of the page behind (stepping back, a short history), the rest ahead (playing).
+    std::vector<KeyedSample> page = reader_.samplesBefore(at.key, pageSamples_ / 4);
+    index_ = static_cast<std::ptrdiff_t>(page.size());
+    page.push_back(at);
+    std::vector<KeyedSample> ahead = reader_.samplesAfter(at.key, pageSamples_ - page.size());
+    page.insert(page.end(), std::make_move_iterator(ahead.begin()),
+                std::make_move_iterator(ahead.end()));
+    page_ = std::move(page);
+}
+
+void ReplayCursor::seek(double t_s) {
+    if (!span_ || !std::isfinite(t_s)) {
+        return;
+    }
+    position_s_ = std::clamp(t_s, start_s_, end_s_);
+    const std::int64_t ns = arrivalAt(position_s_);
+    // Within the page in hand: no query.
+    if (!page_.empty() && page_.front().key.arrival_ns <= ns && ns < page_.back().key.arrival_ns) {
+        const auto after = std::upper_bound(
+            page_.begin(), page_.end(), ns,
+            [](std::int64_t v, const KeyedSample& k) { return v < k.key.arrival_ns; });
+        index_ = (after - page_.begin()) - 1; // >= 0: page_.front() is at or before ns
+        return;
+    }
+    if (const auto at = reader_.sampleAtOrBefore(ns)) {
+        loadAround(*at);
+    } else { // before the first sample (cannot be after clamping, but a file may change)
+        page_ = reader_.samplesAfter(std::nullopt, pageSamples_);
+        index_ = -1;
+    }
+}
+
+bool ReplayCursor::ensureNext() {
+    if (static_cast<std::size_t>(index_ + 1) < page_.size()) {
+        return true;
+    }
+    if (page_.empty()) {
+        return false;
+    }
+    // The page is used up: the current sample and the next page after it.
+    KeyedSample last = page_.back();
+    std::vector<KeyedSample> next = reader_.samplesAfter(last.key, pageSamples_ - 1);
+    if (next.empty()) {
+        return false;
+    }
+    page_.clear();
+    page_.push_back(std::move(last));
+    page_.insert(page_.end(), std::make_move_iterator(next.begin()),
+                 std::make_move_iterator(next.end()));
+    index_ = 0;
+    return true;
+}
+
+bool ReplayCursor::ensurePrevious() {
+    if (index_ > 0) {
+        return true;
+    }
+    if (index_ < 0 || page_.empty()) {
+        return false;
+    }
+    std::vector<KeyedSample> before = reader_.samplesBefore(page_.front().key, pageSamples_ / 2);
+    if (before.empty()) {
+        return false;
+    }
+    // Keep what follows the current sample up to the page's size.
+    const std::size_t keep = std::min(page_.size(), pageSamples_ - before.size());
+    index_ = static_cast<std::ptrdiff_t>(before.size());
+    before.insert(before.end(), std::make_move_iterator(page_.begin()),
+                  std::make_move_iterator(page_.begin() + static_cast<std::ptrdiff_t>(keep)));
+    page_ = std::move(before);
+    return true;
+}
+
+void ReplayCursor::advanceTo(double t_s, const std::function<void(const LoopSample&)>& f) {
+    if (!span_ || !std::isfinite(t_s) || t_s < position_s_) {
+        return;
+    }
+    position_s_ = std::min(t_s, end_s_);
+    const std::int64_t ns = arrivalAt(position_s_);
+    while (ensureNext() && page_[static_cast<std::size_t>(index_ + 1)].key.arrival_ns <= ns) {
+        ++index_;
+        f(page_[static_cast<std::size_t>(index_)].sample);
+    }
+}
+
+bool ReplayCursor::stepForward() {
+    if (!span_ || !ensureNext()) {
+        return false;
+    }
+    ++index_;
+    position_s_ = sessionTime(page_[static_cast<std::size_t>(index_)].key.arrival_ns);
+    return true;
+}
+
+bool ReplayCursor::stepBack() {
+    if (!span_ || !ensurePrevious()) {
+        return false;
+    }
+    --index_;
+    position_s_ = sessionTime(page_[static_cast<std::size_t>(index_)].key.arrival_ns);
+    return true;
+}
+
+std::vector<LoopSample> ReplayCursor::history(double window_s, std::size_t limit) const {
+    std::vector<LoopSample> out;
+    const LoopSample* now = current();
+    if (!now || limit == 0) {
+        return out;
+    }
+    const std::int64_t from =
+        now->arrival_ns - static_cast<std::int64_t>(std::llround(std::max(window_s, 0.0) * 1e9));
+    const SampleKey key = page_[static_cast<std::size_t>(index_)].key;
+    std::vector<KeyedSample> before = reader_.samplesBefore(key, limit - 1);
+    out.reserve(before.size() + 1);
+    for (KeyedSample& k : before) {
+        if (k.key.arrival_ns >= from) {
+            out.push_back(std::move(k.sample));
+        }
+    }
+    out.push_back(*now);
+    return out;
+}
+
+} // namespace zmp::session
