@@ -12,4 +12,6 @@ zmp_add_library(zmp_widgets
     LivePlots.cpp LivePlots.h
     ParameterPanel.cpp ParameterPanel.h
     SampleHistory.cpp SampleHistory.h
-  PUBLIC_LIBS Qt6::Widgets Qwt::Qwt zmp_version zmp_loop zmp_balance zmp_link zmp_robot)
+    ReplayTimeline.cpp ReplayTimeline.h
+    ReplayBar.cpp ReplayBar.h
+  PUBLIC_LIBS Qt6::Widgets Qwt::Qwt zmp_version zmp_loop zmp_balance zmp_link zmp_robot zmp_session)

@@ -24,4 +24,12 @@ void EventLog::addText(const QString& kind, const QString& text) {
                         .arg(text));
 }
 
+void EventLog::addStepIndexes(int step, double xnRms, double nmRms_deg, qulonglong samples) {
+    addText(QStringLiteral("metrics"), tr("step %1: XN_RMS %2, NM_RMS %3° (%4 samples)")
+                                           .arg(step)
+                                           .arg(xnRms, 0, 'f', 3)
+                                           .arg(nmRms_deg, 0, 'f', 2)
+                                           .arg(samples));
+}
+
 } // namespace zmp::widgets

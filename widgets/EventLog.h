@@ -16,6 +16,8 @@ public:
 public slots:
     void addEvent(const zmp::session::SessionEvent& event);
     void addText(const QString& kind, const QString& text);
+    /// A finished step's indexes (eqs. 12-13), as the live loop and the replay report them.
+    void addStepIndexes(int step, double xnRms, double nmRms_deg, qulonglong samples);
 };
 
 } // namespace zmp::widgets

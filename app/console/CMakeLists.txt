@@ -5,6 +5,8 @@ zmp_add_library(zmp_console_app
     ConsoleSession.cpp ConsoleSession.h
     MainWindow.cpp MainWindow.h
     ScriptedWalk.cpp ScriptedWalk.h
+    ReplayWindow.cpp ReplayWindow.h
+    RecentSessions.cpp RecentSessions.h
   PUBLIC_LIBS zmp_widgets zmp_balance zmp_app_common zmp_cli zmp_session Qt6::Widgets zmp_version)
 target_include_directories(zmp_console_app PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 

@@ -60,8 +60,13 @@ std::optional<ConsoleOptions> parseConsoleOptions(const QStringList& arguments) 
         QStringLiteral("Link loss after this long without a valid sensor frame (default: 3 of "
                        "the robot's periods, 30 ms at 100 Hz)."),
         QStringLiteral("ms"));
+    const QCommandLineOption replay(
+        QStringLiteral("replay"),
+        QStringLiteral("Replay this recorded session (a window of its own, no robot connected: "
+                       "the robot's options do not go with it)."),
+        QStringLiteral("file.db"));
     for (const auto& o : {version, simulate, port, baud, tcp, robot, gaitFile, noConnect, noRecord,
-                          record, walk, exitAfterWalk, loopPriority, watchdog}) {
+                          record, walk, exitAfterWalk, loopPriority, watchdog, replay}) {
         parser.addOption(o);
     }
     const auto name = [](const QCommandLineOption& o) {
@@ -78,6 +83,15 @@ std::optional<ConsoleOptions> parseConsoleOptions(const QStringList& arguments) 
     if (parser.isSet(name(exitAfterWalk)) && !parser.isSet(name(walk))) {
         throw cli::UsageError("--exit-after-walk needs --walk N");
     }
+    if (parser.isSet(name(replay))) {
+        for (const auto& o : {simulate, port, baud, tcp, gaitFile, record, walk, exitAfterWalk}) {
+            if (parser.isSet(name(o))) {
+                throw cli::UsageError("--" + name(o).toStdString() +
+                                      " commands a robot; --replay plays a recording and "
+                                      "connects to none");
+            }
+        }
+    }
     if (parser.isSet(name(baud)) && !parser.isSet(name(port))) {
         throw cli::UsageError("--baud goes with --port");
     }
@@ -92,6 +106,7 @@ std::optional<ConsoleOptions> parseConsoleOptions(const QStringList& arguments) 
     options.record = !parser.isSet(name(noRecord));
     options.robotFile = parser.value(name(robot));
     options.gaitFile = parser.value(name(gaitFile));
+    options.replayPath = parser.value(name(replay));
     if (parser.isSet(name(port))) {
         options.target.kind = ConnectionTarget::Kind::Serial;
         options.target.port = parser.value(name(port));

@@ -23,6 +23,7 @@ struct ConsoleOptions {
     bool exitAfterWalk = false; ///< --exit-after-walk: quit when that walk ends, with a summary
     int loopPriority = 20;      ///< --loop-priority: SCHED_FIFO priority of the loop, 0: normal
     int watchdogMs = 0;         ///< --watchdog-ms: link loss after this silence (0: 3 periods)
+    QString replayPath;         ///< --replay: replay this session; no robot, no recording
 };
 
 /// Parses zmp-console's command line (the arguments after the program's name) with the

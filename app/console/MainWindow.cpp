@@ -1,6 +1,7 @@
 #include "MainWindow.h"
 
 #include "ConsoleSession.h"
+#include "RecentSessions.h"
 
 #include "core/Version.h"
 #include "loop/LoopStateMachine.h"
@@ -54,6 +55,13 @@ MainWindow::MainWindow(ConsoleSession& session, QWidget* parent)
 
 void MainWindow::createMenus() {
     auto* file = menuBar()->addMenu(tr("&File"));
+    // Replay (issue 14): a recording opens in a window of its own; this one stays live.
+    recent_ = new RecentSessions(this, session_.robot());
+    auto* openSession = file->addAction(tr("&Open session…"), recent_, &RecentSessions::openDialog);
+    openSession->setObjectName("actionOpenSession");
+    openSession->setShortcut(QKeySequence::Open);
+    file->addMenu(recent_->menu());
+    file->addSeparator();
     auto* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
     quit->setObjectName("actionQuit");
     quit->setShortcut(QKeySequence::Quit);
@@ -128,15 +136,7 @@ void MainWindow::connectSession() {
             &widgets::LinkStatusPanel::setStatistics);
     connect(loop, &loop::BalanceLoop::parametersApplied, parameters_,
             &widgets::ParameterPanel::setAppliedVersion);
-    connect(loop, &loop::BalanceLoop::stepFinished, this,
-            [this](int step, double xn, double nm, qulonglong samples) {
-                events_->addText(QStringLiteral("metrics"),
-                                 tr("step %1: XN_RMS %2, NM_RMS %3° (%4 samples)")
-                                     .arg(step)
-                                     .arg(xn, 0, 'f', 3)
-                                     .arg(nm, 0, 'f', 2)
-                                     .arg(samples));
-            });
+    connect(loop, &loop::BalanceLoop::stepFinished, events_, &widgets::EventLog::addStepIndexes);
     connectWalk();
     connectGait();
 }

@@ -17,6 +17,7 @@ class WalkSummary;
 namespace zmp::app {
 
 class ConsoleSession;
+class RecentSessions;
 
 /// The console's main window: the live plots in the middle, the walk controls and parameter
 /// editors on the right, the link's health and the event log below. It only wires the session's
@@ -47,6 +48,7 @@ private:
     widgets::LinkStatusPanel* link_ = nullptr;
     widgets::EventLog* events_ = nullptr;
     QLabel* linkState_ = nullptr;
+    RecentSessions* recent_ = nullptr;
 };
 
 } // namespace zmp::app

@@ -2,6 +2,7 @@
 #include "ConsoleOptions.h"
 #include "ConsoleSession.h"
 #include "MainWindow.h"
+#include "ReplayWindow.h"
 #include "ScriptedWalk.h"
 #include "StandardStreams.h"
 #include "TerminationSignals.h"
@@ -9,6 +10,7 @@
 #include "core/Version.h"
 #include "loop/BalanceParameters.h"
 #include "robot/DescriptionLoader.h"
+#include "session/SessionError.h"
 
 #include <QApplication>
 #include <QJsonDocument>
@@ -59,6 +61,19 @@ int main(int argc, char** argv) {
     } catch (const std::exception& e) {
         std::fprintf(stderr, "zmp-console: --robot: %s\n", e.what());
         return 2;
+    }
+    if (!options->replayPath.isEmpty()) {
+        // Replay: a recording in a window of its own; no link, no robot, nothing recorded.
+        std::unique_ptr<zmp::app::ReplayWindow> replay;
+        try {
+            replay = std::make_unique<zmp::app::ReplayWindow>(options->replayPath, robot);
+        } catch (const zmp::session::SessionError& e) {
+            std::fprintf(stderr, "zmp-console: --replay: %s\n", e.what());
+            return e.kind() == zmp::session::SessionError::Kind::Io ? zmp::cli::IoError
+                                                                    : zmp::cli::BadInput;
+        }
+        replay->show();
+        return QApplication::exec();
     }
     // The gait file, read and checked against the default step length before anything is
     // recorded or connects: malformed or unwalkable is a usage error, unreadable an I/O one.

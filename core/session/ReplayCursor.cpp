@@ -39,11 +39,13 @@ const LoopSample* ReplayCursor::current() const {
 }
 
 void ReplayCursor::loadAround(const KeyedSample& at) {
-    // A quarter of the page behind (stepping back, a short history), the rest ahead (playing).
-    std::vector<KeyedSample> page = reader_.samplesBefore(at.key, pageSamples_ / 4);
+    // A seek reads a short page (a quarter behind for stepping back, the rest ahead): reading
+    // the rows is what a seek costs, and playing on reads whole pages as it needs them.
+    const std::size_t size = std::min(pageSamples_, kSeekPageSamples);
+    std::vector<KeyedSample> page = reader_.samplesBefore(at.key, size / 4);
     index_ = static_cast<std::ptrdiff_t>(page.size());
     page.push_back(at);
-    std::vector<KeyedSample> ahead = reader_.samplesAfter(at.key, pageSamples_ - page.size());
+    std::vector<KeyedSample> ahead = reader_.samplesAfter(at.key, size - page.size());
     page.insert(page.end(), std::make_move_iterator(ahead.begin()),
                 std::make_move_iterator(ahead.end()));
     page_ = std::move(page);

@@ -17,6 +17,9 @@ namespace zmp::session {
 /// few indexed queries whatever the session's length. Not thread-safe (one owner).
 class ReplayCursor {
 public:
+    /// The page a seek reads (the rest is read as playing reaches it).
+    static constexpr std::size_t kSeekPageSamples = 256;
+
     /// Over `reader`'s samples (the reader must outlive the cursor), at its start.
     /// `pageSamples`: the most samples held (at least 16).
     explicit ReplayCursor(SessionReader& reader, std::size_t pageSamples = 4096);
