@@ -2,6 +2,7 @@
 zmp_add_benchmark(bench_reference SOURCES bench_reference.cpp LIBS zmp_gait Eigen3::Eigen)
 zmp_add_benchmark(bench_sensing SOURCES bench_sensing.cpp LIBS zmp_robot zmp_signal)
 zmp_add_benchmark(bench_recorder SOURCES bench_recorder.cpp LIBS zmp_session Qt6::Core)
+zmp_add_benchmark(bench_replay SOURCES bench_replay.cpp LIBS zmp_session Qt6::Core)
 zmp_add_benchmark(bench_sim SOURCES bench_sim.cpp LIBS zmp_sim)
 zmp_add_benchmark(bench_decoder SOURCES bench_decoder.cpp LIBS zmp_link_codec)
 if(TARGET bench_decoder)
