@@ -24,10 +24,12 @@ zmp_add_library(zmp_widgets
     PlotCursor.cpp PlotCursor.h
     PlotExport.cpp PlotExport.h
     SampleHistory.cpp SampleHistory.h
+    ReplayTimeline.cpp ReplayTimeline.h
+    ReplayBar.cpp ReplayBar.h
     SupportShading.cpp SupportShading.h
     SettingsStore.cpp SettingsStore.h
     UserGuideDialog.cpp UserGuideDialog.h
-  PUBLIC_LIBS Qt6::Widgets Qt6::Svg Qt6::SerialPort Qwt::Qwt zmp_version zmp_loop zmp_balance zmp_link zmp_robot)
+  PUBLIC_LIBS Qt6::Widgets Qt6::Svg Qt6::SerialPort Qwt::Qwt zmp_version zmp_loop zmp_balance zmp_link zmp_robot zmp_session)
 
 # The console's icons, SVG so that they stay sharp at any scale (HiDPI); the application's own
 # icon is resources/icons/zmp-console.svg, the one the package installs.

@@ -8,6 +8,8 @@ zmp_add_library(zmp_console_app
     LetGoGuard.cpp LetGoGuard.h
     MainWindow.cpp MainWindow.h
     ScriptedWalk.cpp ScriptedWalk.h
+    ReplayWindow.cpp ReplayWindow.h
+    RecentSessions.cpp RecentSessions.h
     SessionWiring.cpp SessionWiring.h
     UserGuideLocation.cpp UserGuideLocation.h
     WindowMenus.cpp WindowMenus.h

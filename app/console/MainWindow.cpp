@@ -3,6 +3,7 @@
 #include "ConnectionDocks.h"
 #include "ConsoleSession.h"
 #include "LetGoGuard.h"
+#include "RecentSessions.h"
 #include "SessionWiring.h"
 #include "UserGuideLocation.h"
 #include "WindowMenus.h"
@@ -58,6 +59,13 @@ MainWindow::MainWindow(ConsoleSession& session, QWidget* parent)
     statusBar()->addPermanentWidget(panels_.linkState);
 
     auto* file = menus_->file();
+    // Replay (issue 14): a recording opens in a window of its own; this one stays live.
+    recent_ = new RecentSessions(this, session_.robot());
+    auto* openSession = file->addAction(tr("&Open session…"), recent_, &RecentSessions::openDialog);
+    openSession->setObjectName("actionOpenSession");
+    openSession->setShortcut(QKeySequence::Open);
+    file->addMenu(recent_->menu());
+    file->addSeparator();
     file->addAction(plots_->exporter()->action());
     connect(plots_->exporter(), &widgets::PlotExport::exported, this, [this](const QString& path) {
         statusBar()->showMessage(tr("Plots saved: %1").arg(path));

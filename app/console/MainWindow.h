@@ -13,6 +13,7 @@ namespace zmp::app {
 class ConsoleSession;
 class LetGoGuard;
 class WindowMenus;
+class RecentSessions;
 
 /// The console's main window: the live plots in the middle, docks around them (the walk and
 /// its controls, the parameters, the link's health, the event log). It only wires the
@@ -54,6 +55,7 @@ private:
     LetGoGuard* letGo_ = nullptr;
     widgets::LivePlots* plots_ = nullptr;
     ConsolePanels panels_;
+    RecentSessions* recent_ = nullptr;
 };
 
 } // namespace zmp::app

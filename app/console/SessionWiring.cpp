@@ -64,15 +64,7 @@ void SessionWiring::connectLoop(ConsoleSession& session, const ConsolePanels& p)
     QObject::connect(loop, &loop::BalanceLoop::parametersApplied, p.parameters,
                      &widgets::ParameterPanel::setAppliedVersion);
     QObject::connect(loop, &loop::BalanceLoop::stepFinished, p.events,
-                     [p](int step, double xn, double nm, qulonglong samples) {
-                         p.events->addText(QStringLiteral("metrics"),
-                                           QObject::tr("step %1: XN_RMS %2, NM_RMS %3° (%4 "
-                                                       "samples)")
-                                               .arg(step)
-                                               .arg(xn, 0, 'f', 3)
-                                               .arg(nm, 0, 'f', 2)
-                                               .arg(samples));
-                     });
+                     &widgets::EventLog::addStepIndexes);
 }
 
 void SessionWiring::connectWalk(ConsoleSession& session, const ConsolePanels& p) {

@@ -1,5 +1,5 @@
 // zmpctl session: the subcommands over recorded sessions, one file each (SessionSubcommands.h):
-// info, export, metrics (eqs. 12-13), list, note, mark.
+// info, export, metrics (eqs. 12-13), list, note, mark, estimate (eqs. 9-10).
 #include "CliOptions.h"
 #include "Command.h"
 #include "SessionSubcommands.h"
@@ -15,6 +15,8 @@ int runSession(const QStringList& arguments) {
         {"list", "the sessions of a folder, from their summaries (list [DIR])", &runSessionList},
         {"note", "sets a closed session's note (note FILE TEXT)", &runSessionNote},
         {"mark", "adds a marker at a session time (mark FILE TIME TEXT)", &runSessionMark},
+        {"estimate", "alpha_e and H_e (eqs. 9-10) per session and over all (estimate FILE...)",
+         &runSessionEstimate},
     };
     return runSubcommand("session", kSubs, arguments);
 }

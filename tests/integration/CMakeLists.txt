@@ -69,3 +69,9 @@ function(zmp_link_programs_test name source)
 endfunction()
 zmp_link_programs_test(tst_auth_link link/tst_AuthLink.cpp zmp_link Qt6::Network)
 zmp_link_programs_test(tst_link_keys link/tst_LinkKeys.cpp zmp_link_keys)
+
+# Sessions chained through zmpctl (issue 14): export -> estimate, session estimate, hlaw --session.
+zmp_add_test(tst_session_chain SOURCES zmpctl/tst_SessionChain.cpp LABEL integration
+  LIBS zmp_session TIMEOUT 300)
+target_compile_definitions(tst_session_chain PRIVATE ZMPCTL_PATH="$<TARGET_FILE:zmpctl>")
+add_dependencies(tst_session_chain zmpctl)
