@@ -101,9 +101,16 @@ LivePlots::LivePlots(const SampleHistory& history, const Normalisation& normalis
 }
 
 QWidget* LivePlots::makeControls() {
+    // Two rows, so that the plots' column fits a small screen beside the docks (1280x720 with
+    // every dock open; one row was 890 px at least).
     auto* bar = new QWidget(this);
-    auto* row = new QHBoxLayout(bar);
-    row->setContentsMargins(4, 2, 4, 2);
+    auto* rows = new QVBoxLayout(bar);
+    rows->setContentsMargins(4, 2, 4, 2);
+    rows->setSpacing(2);
+    auto* row = new QHBoxLayout;
+    auto* second = new QHBoxLayout;
+    rows->addLayout(row);
+    rows->addLayout(second);
     pauseButton_ = new QPushButton(tr("Pause"), bar);
     pauseButton_->setObjectName("pauseButton");
     pauseButton_->setCheckable(true);
@@ -142,11 +149,12 @@ QWidget* LivePlots::makeControls() {
     row->addWidget(reset);
     row->addWidget(new QLabel(tr("Window:"), bar));
     row->addWidget(windowBox_);
-    row->addWidget(comBox_);
-    row->addWidget(normalisedBox_);
     row->addStretch(1);
-    row->addWidget(key);
     row->addWidget(stateLabel_);
+    second->addWidget(comBox_);
+    second->addWidget(normalisedBox_);
+    second->addStretch(1);
+    second->addWidget(key);
     return bar;
 }
 

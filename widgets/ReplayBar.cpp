@@ -26,7 +26,10 @@ ReplayBar::ReplayBar(session::ReplayPlayer& player, QWidget* parent)
     timeline_->setTimeline(player.timeline());
     play_ = new QPushButton(tr("Play"), this);
     play_->setObjectName("replayPlay");
-    play_->setShortcut(Qt::Key_Space);
+    // P, not Space: Space is the emergency stop everywhere in the console (EmergencyStopKeys),
+    // a replay window opened beside a live one included.
+    play_->setShortcut(Qt::Key_P);
+    play_->setToolTip(tr("Play or pause (P)"));
     back_ = new QPushButton(tr("◀ Period"), this);
     back_->setObjectName("replayStepBack");
     back_->setToolTip(tr("One control period back"));

@@ -53,18 +53,19 @@ ConnectionTarget targetFor(const Choice& choice, const ConnectionTarget& base) {
 }
 
 ConnectionDocks::ConnectionDocks(ConsoleSession& session, widgets::LinkStatusPanel& linkPanel,
-                                 MainWindow& window)
+                                 MainWindow& window, QDockWidget& beside)
     : QObject(&window)
     , session_(session)
     , linkPanel_(linkPanel) {
     panel_ = new widgets::ConnectionPanel;
     panel_->setChoice(choiceFor(session.target())); // the command line's choice
-    connectionDock_ = window.addDock(panel_, tr("Connection"), Qt::LeftDockWidgetArea);
+    connectionDock_ = window.addDock(panel_, tr("Connection"), Qt::BottomDockWidgetArea);
     disturbances_ = new widgets::DisturbancePanel;
-    disturbanceDock_ =
-        window.addDock(disturbances_, tr("Disturbances (simulated robot)"), Qt::LeftDockWidgetArea);
+    disturbanceDock_ = window.addDock(disturbances_, tr("Disturbances (simulated robot)"),
+                                      Qt::BottomDockWidgetArea);
+    window.tabifyDockWidget(&beside, connectionDock_);
     window.tabifyDockWidget(connectionDock_, disturbanceDock_);
-    connectionDock_->raise();
+    connectionDock_->raise(); // what the operator does first
 
     // Both ask first while the robot is commanded (LetGoGuard), as the Robot menu's do.
     LetGoGuard& guard = window.letGo();

@@ -27,12 +27,12 @@ ConnectionTarget targetFor(const widgets::ConnectionChoice& choice, const Connec
 /// The connection panel and the disturbance panel as docks, wired to the session: connecting
 /// from the window, the state with its reason, the link panel's latency and the robot's own
 /// state, disturbances for the built-in simulated robot: two docks of the window (its addDock),
-/// tabbed on the left.
+/// tabbed with `beside` (the link's dock: a third column would not fit a 1280-pixel screen).
 class ConnectionDocks : public QObject {
     Q_OBJECT
 public:
     ConnectionDocks(ConsoleSession& session, widgets::LinkStatusPanel& linkPanel,
-                    MainWindow& window);
+                    MainWindow& window, QDockWidget& beside);
 
     QDockWidget* connectionDock() const { return connectionDock_; }
     QDockWidget* disturbanceDock() const { return disturbanceDock_; }

@@ -163,11 +163,11 @@ void MainWindow::createDocks() {
     panels_.link = new widgets::LinkStatusPanel(this);
     panels_.link->setDescription(session_.target().describe());
     auto* linkDock = addDock(panels_.link, tr("Link"), Qt::BottomDockWidgetArea);
-    new ConnectionDocks(session_, *panels_.link, *this); // issue 13: connect, disturb
 
     panels_.events = new widgets::EventLog(this);
     auto* eventDock = addDock(panels_.events, tr("Events"), Qt::BottomDockWidgetArea);
     splitDockWidget(linkDock, eventDock, Qt::Horizontal);
+    new ConnectionDocks(session_, *panels_.link, *this, *linkDock); // issue 13: connect, disturb
     panels_.metrics = new widgets::MetricsTable(this);
     panels_.metrics->setObjectName("metrics");
     tabifyDockWidget(eventDock, addDock(panels_.metrics, tr("Metrics"), Qt::BottomDockWidgetArea));

@@ -109,7 +109,7 @@ void ReplayWindow::rebuild(double t_s) {
     // A jump: what shows is what the live view would show at t: the plots' window up to t,
     // every event up to t; the step in progress is not measured (its start is behind).
     history_.clear();
-    for (const session::LoopSample& s : player_->history(history_.window(), kHistoryLimit)) {
+    for (const session::LoopSample& s : player_->history(plots_->timeWindow(), kHistoryLimit)) {
         history_.append(s);
     }
     events_->clear();

@@ -127,7 +127,14 @@ private slots:
         QTest::mouseClick(
             panelOf(window).findChild<QPushButton*>(QStringLiteral("disconnectTargetButton")),
             Qt::LeftButton);
-        QTRY_VERIFY(panelOf(window).stateText().startsWith(QStringLiteral("Disconnected")));
+        // The robot stands: the panel's Disconnect asks first, as the Robot menu's does, and
+        // holds the robot before the link closes.
+        QPushButton* confirm = nullptr;
+        QTRY_VERIFY((confirm = window.findChild<QPushButton*>(QStringLiteral("letGoConfirm"))));
+        QVERIFY(!panelOf(window).stateText().startsWith(QStringLiteral("Disconnected")));
+        QTest::mouseClick(confirm, Qt::LeftButton);
+        QTRY_VERIFY_WITH_TIMEOUT(
+            panelOf(window).stateText().startsWith(QStringLiteral("Disconnected")), 10000);
         QTRY_COMPARE(link.value(QStringLiteral("latency")), QStringLiteral("–"));
         QCOMPARE(link.value(QStringLiteral("robot")), QStringLiteral("–"));
         QCOMPARE(link.value(QStringLiteral("framesIn")), QStringLiteral("–"));

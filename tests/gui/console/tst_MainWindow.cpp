@@ -37,6 +37,19 @@ using test::button;
 using test::simulated;
 using test::stateText;
 
+// What each part of the window needs at least, for the message when it does not fit.
+QString minimumSizes(QMainWindow& w) {
+    QString out = QStringLiteral(" central %1x%2")
+                      .arg(w.centralWidget()->minimumSizeHint().width())
+                      .arg(w.centralWidget()->minimumSizeHint().height());
+    for (auto* d : w.findChildren<QDockWidget*>())
+        out += QStringLiteral(" %1:%2x%3")
+                   .arg(d->objectName())
+                   .arg(d->minimumSizeHint().width())
+                   .arg(d->minimumSizeHint().height());
+    return out;
+}
+
 class TestMainWindow : public QObject {
     Q_OBJECT
 private slots:
@@ -155,7 +168,15 @@ private slots:
         const QSize minimum = window.minimumSizeHint().expandedTo(window.minimumSize());
         QVERIFY2(minimum.width() <= 1280 && minimum.height() <= 720,
                  qPrintable(QStringLiteral("%1x%2").arg(minimum.width()).arg(minimum.height())));
-        QVERIFY(window.screen()->availableGeometry().contains(window.geometry()));
+        QVERIFY2(window.screen()->availableGeometry().contains(window.geometry()),
+                 qPrintable(QStringLiteral("window %1x%2%3%4 on a screen of %5x%6")
+                                .arg(window.width())
+                                .arg(window.height())
+                                .arg(window.x(), 0, 10)
+                                .arg(window.y(), 0, 10)
+                                .arg(window.screen()->availableGeometry().width())
+                                .arg(window.screen()->availableGeometry().height()) +
+                            minimumSizes(window)));
         const auto* panels = window.findChild<QMenu*>(QStringLiteral("panelsMenu"));
         QVERIFY(panels);
         const auto docks = window.findChildren<QDockWidget*>();

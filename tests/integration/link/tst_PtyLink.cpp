@@ -439,7 +439,9 @@ private slots:
         QVERIFY(test::runUntil([&] { return attach(); }, 5000));
         robot.startStreaming(std::chrono::milliseconds(10));
         QVERIFY(established.wait(zmp::test::kPatienceMs));
-        QVERIFY(test::runUntil([&] { return link.statistics().reconnections == 1; }, 5000));
+        QVERIFY2(test::runUntil([&] { return link.statistics().reconnections == 1; },
+                                zmp::test::kPatienceMs),
+                 qPrintable(QString::number(link.statistics().reconnections)));
         robot.stopStreaming();
         link.close();
         socat.kill();
