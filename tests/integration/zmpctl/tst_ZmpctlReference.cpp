@@ -135,7 +135,8 @@ private slots:
             << "10 million";
         QTest::newRow("negative terms")
             << QStringList{"reference", "--kind", "kurt", "--terms", "-3"} << "--terms";
-        QTest::newRow("one point") << QStringList{"hlaw", "--point", "1.8,0.48"} << "two points at least";
+        QTest::newRow("one point")
+            << QStringList{"hlaw", "--point", "1.8,0.48"} << "two points at least";
         QTest::newRow("malformed") << QStringList{"hlaw", "--point", "1.8", "--point", "2.4,0.4"}
                                    << "--point '1.8': expected T_s,H";
         QTest::newRow("same T_s") << QStringList{"hlaw", "--point", "1.8,0.48", "--point",
