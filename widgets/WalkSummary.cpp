@@ -50,8 +50,14 @@ void WalkSummary::showResult(const loop::WalkResult& result) {
     const QJsonObject summary = result.toJson();
     const QString ended = QString::fromLatin1(loop::machineName(result.ended().outcome));
     setProperty("outcome", ended);
-    setText(tr("Walk ended %1: %2, XN_RMS %3, NM_RMS %4°\n%5")
-                .arg(ended, stepsText(result.stepsDone(), summary.value("steps_wanted").toInt()),
+    // "Walk: walked 4 of 4 steps", "Walk: fell, 2 of 4 steps": the outcome's machine name
+    // first, as the summary's `ended` says it.
+    setText(tr("Walk: %1, %2; XN_RMS %3, NM_RMS %4°\n%5")
+                .arg(ended,
+                     stepsText(result.stepsDone(), summary.value("steps_wanted").toInt()) +
+                         (result.stepCutShort() >= 0
+                              ? tr(" (step %1 cut short)").arg(result.stepCutShort())
+                              : QString()),
                      index(summary.value("xn_rms"), 3), index(summary.value("nm_rms"), 2),
                      QString::fromStdString(result.ended().reason)));
 }

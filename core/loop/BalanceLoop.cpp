@@ -279,6 +279,7 @@ void BalanceLoop::endWalk(WalkOutcome outcome, const std::string& reason) {
     // The step in progress ends with the walk: its indexes come before walkEnded, so that
     // whoever waits for the end has every step (eqs. 12-13).
     if (const auto last = metrics_.finish()) {
+        emit stepCutShort(last->step); // not walked to its end: measured, not counted
         emit stepFinished(last->step, last->xnRms, last->nmRms_deg, last->samples);
     }
     emitEvent(session::SessionEvent::Kind::State,

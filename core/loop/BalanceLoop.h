@@ -122,6 +122,10 @@ public slots:
     bool abandonWalk(zmp::loop::WalkOutcome outcome, const QString& reason);
 
 signals:
+    /// The step in progress when the walk ended (a fall, an emergency stop, a loss): the
+    /// stepFinished() that follows at once measures part of a step (WalkResult does not count
+    /// it as walked).
+    void stepCutShort(int step);
     void stateChanged(zmp::session::LoopState from, zmp::session::LoopState to,
                       const QString& reason);
     void eventOccurred(const zmp::session::SessionEvent& event);

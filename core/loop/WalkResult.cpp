@@ -37,7 +37,12 @@ void WalkResult::addStep(int step, double xnRms, double nmRmsDeg, qulonglong sam
     perStep_.append(QJsonObject{{"step", step},
                                 {"xn_rms", number(xnRms)},
                                 {"nm_rms", number(nmRmsDeg)},
-                                {"samples", qint64(samples)}});
+                                {"samples", qint64(samples)},
+                                {"complete", !nextCutShort_}});
+    if (nextCutShort_) {
+        cutShort_ = step;
+        nextCutShort_ = false;
+    }
 }
 
 double WalkResult::latencyPercentile(double p) const {
@@ -48,6 +53,7 @@ QJsonObject WalkResult::toJson(const QJsonObject& extra) const {
     QJsonObject summary{
         {"steps_done", stepsDone()},
         {"steps_wanted", stepsWanted_},
+        {"step_cut_short", cutShort_ ? QJsonValue(*cutShort_) : QJsonValue()},
         {"ended", QString::fromLatin1(machineName(end_.outcome))},
         {"reason", QString::fromStdString(end_.reason)},
         {"xn_rms", number(mean(xn_))},
@@ -82,6 +88,11 @@ QString WalkResult::toText() const {
                     .arg(o["xn_rms"].toDouble(std::nan("")), 0, 'f', 4)
                     .arg(o["nm_rms"].toDouble(std::nan("")), 0, 'f', 3)
                     .arg(o["samples"].toInteger());
+    }
+    if (cutShort_) {
+        text += QStringLiteral("             step %1 was cut short by the walk's end: measured, "
+                               "not counted\n")
+                    .arg(*cutShort_);
     }
     text += QStringLiteral("link         %1 frames in, %2 out, %3 CRC errors, %4 sequence gaps, "
                            "%5 implausible frames dropped\n")

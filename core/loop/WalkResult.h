@@ -8,6 +8,7 @@
 #include <QJsonObject>
 #include <QString>
 
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -26,13 +27,19 @@ public:
     void addSample(const session::LoopSample& sample);
     /// BalanceLoop::stepFinished.
     void addStep(int step, double xnRms, double nmRmsDeg, qulonglong samples);
+    /// BalanceLoop::stepCutShort: the next addStep() is of a step the walk's end cut short.
+    void markNextStepCutShort() { nextCutShort_ = true; }
     /// How the walk ended (BalanceLoop::walkEnded), or why it never walked.
     void setEnded(WalkEnd end) { end_ = std::move(end); }
     void setLinkStatistics(const link::LinkStatistics& statistics) { link_ = statistics; }
     void setRingDrops(quint64 drops) { ringDrops_ = drops; }
 
     const WalkEnd& ended() const { return end_; }
-    int stepsDone() const { return static_cast<int>(xn_.size()); }
+    /// The steps walked to their end (a step cut short by the walk's end is measured, eqs.
+    /// 12-13, but not counted: an emergency stop in step 4 of 4 walked 3 of 4).
+    int stepsDone() const { return static_cast<int>(xn_.size()) - (cutShort_ ? 1 : 0); }
+    /// The step the walk's end cut short, or -1.
+    int stepCutShort() const { return cutShort_.value_or(-1); }
     /// The exit status of the outcome (loop::exitCode).
     int status() const { return exitCode(end_.outcome); }
     /// The latency percentile p in [0, 1] in seconds (NaN without samples).
@@ -53,6 +60,8 @@ private:
     std::vector<double> latencies_;
     link::LinkStatistics link_;
     quint64 ringDrops_ = 0;
+    bool nextCutShort_ = false;
+    std::optional<int> cutShort_;
 };
 
 } // namespace zmp::loop

@@ -42,6 +42,8 @@ WalkRun::WalkRun(LoopThread& thread, WalkRunSettings settings, std::function<voi
     });
     // The loop's signals arrive queued, in the order it emitted them: every stepFinished of the
     // walk comes before its walkEnded.
+    connect(loop, &BalanceLoop::stepCutShort, this,
+            [this](int) { result_.markNextStepCutShort(); });
     connect(loop, &BalanceLoop::stepFinished, this,
             [this](int step, double xn, double nm, qulonglong samples) {
                 if (walking_ && !finished_)

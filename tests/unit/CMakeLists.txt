@@ -1,7 +1,7 @@
 # Unit tests: one suite per core folder, no processes, no devices.
 zmp_add_test(tst_sample_ring SOURCES loop/tst_SampleRing.cpp LABEL unit LIBS zmp_loop)
 zmp_add_test(tst_loop_state_machine SOURCES loop/tst_LoopStateMachine.cpp LABEL unit LIBS zmp_loop)
-zmp_add_test(tst_walk_outcome SOURCES loop/tst_WalkOutcome.cpp LABEL unit LIBS zmp_loop)
+zmp_add_test(tst_walk_outcome SOURCES loop/tst_WalkOutcome.cpp LABEL unit LIBS zmp_loop zmp_balance)
 zmp_add_test(tst_parameters SOURCES loop/tst_Parameters.cpp LABEL unit LIBS zmp_loop)
 zmp_add_test(tst_parameter_preset SOURCES loop/tst_ParameterPreset.cpp LABEL unit LIBS zmp_loop)
 zmp_add_test(tst_pending_parameters SOURCES loop/tst_PendingParameters.cpp LABEL unit LIBS zmp_balance)

@@ -121,7 +121,10 @@ private slots:
         QVERIFY(walk.waitForStarted());
         QVERIFY2(robot.waitForError(QStringLiteral("console hello")), robot.err.constData());
         // Recording for a while: the console commands (standing, or walking) when it stalls.
-        QVERIFY(recordingGrew(db, 128 * 1024, walk));
+        QVERIFY2(
+            recordingGrew(db, 128 * 1024, walk),
+            (robot.err + "\nzmpctl: " + walk.readAllStandardOutput() + walk.readAllStandardError())
+                .constData());
         // The console stalls (stopped) until the robot's watchdog has engaged its hold.
         ::kill(static_cast<pid_t>(walk.processId()), SIGSTOP);
         const bool held = robot.waitForError(QStringLiteral("command timeout"));

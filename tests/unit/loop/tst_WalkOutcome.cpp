@@ -2,6 +2,10 @@
 // exit status, against the table of docs/cli.md written out here; all names and the codes of
 // the outcomes that had none before are distinct.
 #include "loop/WalkOutcome.h"
+#include "loop/WalkResult.h"
+
+#include <QJsonArray>
+#include <QJsonObject>
 
 #include <QtTest>
 
@@ -42,6 +46,34 @@ private slots:
                        WalkOutcome::Interrupted}) {
             QVERIFY2(codes.insert(zmp::loop::exitCode(o)).second, zmp::loop::machineName(o));
         }
+    }
+
+    // The fault: an emergency stop in step 4 of 4 read "4 of 4 steps" (the step in progress is
+    // measured at the walk's end, eqs. 12-13, and was counted as walked).
+    void aStepCutShortIsMeasuredButNotCountedAsWalked() {
+        zmp::loop::WalkResult r(4);
+        r.addStep(0, 0.2, 1.0, 200);
+        r.addStep(1, 0.4, 2.0, 200);
+        r.addStep(2, 0.6, 3.0, 200);
+        r.markNextStepCutShort();
+        r.addStep(3, 0.8, 4.0, 20);
+        r.setEnded({WalkOutcome::EmergencyStop, "emergency stop by the operator"});
+        QCOMPARE(r.stepsDone(), 3);
+        QCOMPARE(r.stepCutShort(), 3);
+        const QJsonObject json = r.toJson();
+        QCOMPARE(json["steps_done"].toInt(), 3);
+        QCOMPARE(json["step_cut_short"].toInt(), 3);
+        QCOMPARE(json["per_step"].toArray().size(), 4);
+        QCOMPARE(json["per_step"].toArray().at(2).toObject()["complete"].toBool(), true);
+        QCOMPARE(json["per_step"].toArray().at(3).toObject()["complete"].toBool(), false);
+        QCOMPARE(json["xn_rms"].toDouble(), (0.2 + 0.4 + 0.6 + 0.8) / 4); // every step measured
+        QVERIFY(r.toText().contains(QStringLiteral("step 3 was cut short")));
+
+        zmp::loop::WalkResult whole(2); // every step to its end: nothing cut short
+        whole.addStep(0, 0.1, 1.0, 200);
+        whole.addStep(1, 0.1, 1.0, 200);
+        QCOMPARE(whole.stepsDone(), 2);
+        QVERIFY(whole.toJson()["step_cut_short"].isNull());
     }
 };
 
