@@ -44,6 +44,17 @@ class TestScreenshots : public QObject {
         QVERIFY2(image.save(folder_ + QLatin1Char('/') + name), qPrintable(folder_ + name));
     }
 
+    void saveFloating(QDockWidget* dock, QSize size, const QString& name) {
+        QVERIFY2(dock, qPrintable(name));
+        dock->setFloating(true);
+        dock->resize(size);
+        dock->show();
+        dock->raise();
+        QVERIFY(QTest::qWaitForWindowExposed(dock));
+        save(dock, name);
+        dock->setFloating(false);
+    }
+
 private slots:
     void initTestCase() {
         QStandardPaths::setTestModeEnabled(true);
@@ -68,8 +79,12 @@ private slots:
              QStringLiteral("walk-panel.png"));
         save(c.window.findChild<QDockWidget*>(QStringLiteral("parameterPanelDock")),
              QStringLiteral("parameters-panel.png"));
-        save(c.window.findChild<QDockWidget*>(QStringLiteral("linkStatusPanelDock")),
-             QStringLiteral("link-panel.png"));
+        // The link and connection panels share a tab at the bottom: each is shown floating,
+        // at a size that holds it whole.
+        saveFloating(c.window.findChild<QDockWidget*>(QStringLiteral("linkStatusPanelDock")),
+                     QSize(560, 380), QStringLiteral("link-panel.png"));
+        saveFloating(c.window.findChild<QDockWidget*>(QStringLiteral("connectionPanelDock")),
+                     QSize(460, 360), QStringLiteral("connection-panel.png"));
         save(c.window.findChild<QDockWidget*>(QStringLiteral("eventLogDock")),
              QStringLiteral("events-panel.png"));
 
