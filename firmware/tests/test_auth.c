@@ -14,6 +14,9 @@ static const uint8_t key[16] = {0x00, 0x01, 0x02, 0x03, 0x04, 0x05, 0x06, 0x07,
                                 0x08, 0x09, 0x0A, 0x0B, 0x0C, 0x0D, 0x0E, 0x0F};
 static const uint8_t console_nonce[8] = {0x01, 0x02, 0x03, 0x04, 0x05, 0x06, 0x07, 0x08};
 static const uint8_t robot_nonce[8] = {0xA1, 0xA2, 0xA3, 0xA4, 0xA5, 0xA6, 0xA7, 0xA8};
+/* Another key, for a stranger's frames (16 bytes: a key is read whole). */
+static const uint8_t other_key[16] = {0xF0, 0xE1, 0xD2, 0xC3, 0xB4, 0xA5, 0x96, 0x87,
+                                      0x78, 0x69, 0x5A, 0x4B, 0x3C, 0x2D, 0x1E, 0x0F};
 
 /* ---- worked examples, docs/protocol.md ("Authentication"), lead-in not included ---- */
 static const uint8_t wire_console_hello[] = {
@@ -190,7 +193,7 @@ static void test_altered_and_injected_frames_fail_the_tag(void) {
     CHECK(robot.auth.stats.bad_mac + robot.decoder.stats.malformed >= 8 * length - 8);
     CHECK(robot.auth.stats.bad_mac > 8 * (length - ZMP_HEADER_SIZE));
     /* Injected: a well-formed frame under another key. */
-    side_init(&stranger, ZMP_ROLE_CONSOLE, console_nonce /* not the key */, 50);
+    side_init(&stranger, ZMP_ROLE_CONSOLE, other_key, 50);
     stranger.auth.current = console.auth.current;
     zmp_auth_adopt(&stranger.auth, console_nonce, robot_nonce, 0);
     m = command();
