@@ -17,6 +17,10 @@ WindowMenus::WindowMenus(QMainWindow& window)
     file_ = bar->addMenu(tr("&File"));
     robot_ = bar->addMenu(tr("&Robot"));
     robot_->setObjectName("robotMenu");
+    sessions_ = bar->addMenu(tr("&Sessions"));
+    sessions_->setObjectName("sessionsMenu");
+    experiments_ = bar->addMenu(tr("E&xperiments"));
+    experiments_->setObjectName("experimentsMenu");
     view_ = bar->addMenu(tr("&View"));
     view_->setObjectName("viewMenu");
     panels_ = view_->addMenu(tr("&Panels"));
