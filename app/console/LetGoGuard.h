@@ -39,8 +39,10 @@ public:
     QMessageBox* question() const { return question_; }
 
     /// How long after the operator's go-ahead the window closes even if the loop never said
-    /// it disconnected (the loop's own bound is shorter: BalanceLoop::kHoldBeforeClose_ms).
-    static constexpr int kCloseBackstop_ms = 5000;
+    /// it disconnected: only for a loop that is stuck, since the loop's own bounds end the wait
+    /// (BalanceLoop::kHoldBeforeClose_periods of the robot's frames, or kHoldSilence_ms without
+    /// one). Well above them, so that a slow machine's frames are waited for.
+    static constexpr int kCloseBackstop_ms = 15000;
 
 private:
     bool commanding() const;

@@ -72,8 +72,8 @@ BalanceLoop::BalanceLoop(const robot::RobotDescription& description,
     holdBeforeCloseTimer_.setSingleShot(true);
     connect(&holdBeforeCloseTimer_, &QTimer::timeout, this, [this] {
         if (closeAfterHold_) {
-            finishClose("the robot did not report its hold within " +
-                        std::to_string(kHoldBeforeClose_ms) + " ms; the link closes anyway");
+            finishClose("no frame from the robot for " + std::to_string(kHoldSilence_ms) +
+                        " ms while waiting for its hold; the link closes anyway");
         }
     });
 }
@@ -227,7 +227,8 @@ void BalanceLoop::disconnectLink() {
     awaitingRelease_ = false;
     link_->engageHold();
     closeAfterHold_ = true;
-    holdBeforeCloseTimer_.start(kHoldBeforeClose_ms);
+    holdWaitFrames_ = 0;
+    holdBeforeCloseTimer_.start(kHoldSilence_ms);
 }
 
 void BalanceLoop::finishClose(const std::string& how) {
@@ -613,9 +614,17 @@ void BalanceLoop::onSensorFrame(const link::ReceivedSensorFrame& frame) {
     if (ended) {
         endWalk(ended->outcome, ended->reason);
     }
-    if (closeAfterHold_ && frame.frame.has(link::StatusBit::HoldActive)) {
+    if (closeAfterHold_) {
         // After this frame's sample is out: the recording and the plots show the hold.
-        finishClose("the robot reports its hold: the link closes");
+        if (frame.frame.has(link::StatusBit::HoldActive)) {
+            finishClose("the robot reports its hold: the link closes");
+        } else if (++holdWaitFrames_ >= kHoldBeforeClose_periods) {
+            finishClose("the robot did not report its hold in " +
+                        std::to_string(kHoldBeforeClose_periods) +
+                        " of its periods; the link closes anyway");
+        } else {
+            holdBeforeCloseTimer_.start(kHoldSilence_ms);
+        }
     }
 }
 

@@ -95,14 +95,21 @@ public:
     void requestEmergencyStop();
 
     /// How long disconnectLink() waits for the robot to report its hold before it closes the
-    /// link anyway (saying so).
-    static constexpr int kHoldBeforeClose_ms = 2000;
+    /// link anyway (saying so): this many of the robot's sensor frames (2 s of its time at
+    /// 100 Hz), counted in the robot's periods rather than the console's clock so that a slow
+    /// console (a loaded machine, a sanitizer build, a lock-step simulator) waits as many
+    /// frames as a fast one ...
+    static constexpr int kHoldBeforeClose_periods = 200;
+    /// ... or, when the frames stop coming, this long after the last one (the link's own loss
+    /// detection usually ends it sooner).
+    static constexpr int kHoldSilence_ms = 2000;
 
 public slots:
     void connectLink();
     /// The operator's disconnect. While the loop commands the robot (standing, walking,
     /// stopping) the robot is put on hold first and the link closes once a sensor frame reports
-    /// HOLD_ACTIVE (or after kHoldBeforeClose_ms, the lack of it recorded): the robot is left
+    /// HOLD_ACTIVE (or after kHoldBeforeClose_periods frames without it, or kHoldSilence_ms without
+    /// any frame: the lack of it recorded): the robot is left
     /// holding, never walking, and never left to its command watchdog. Otherwise it closes now.
     void disconnectLink();
     /// Closes the link now (the program ends: LoopThread's destructor). A hold is still sent
@@ -195,8 +202,9 @@ private:
     std::optional<WalkEnd> abandoned_; ///< abandonWalk(): ends once the robot holds
     std::atomic<bool> emergencyRequested_{false}; ///< requestEmergencyStop(), any thread
     bool closeAfterHold_ = false; ///< disconnectLink(): closes when the robot reports its hold
-    QTimer holdBeforeCloseTimer_;
-    WalkEnd holdCause_; ///< why the loop holds, as a walk's end
+    QTimer holdBeforeCloseTimer_; ///< kHoldSilence_ms since the last frame
+    int holdWaitFrames_ = 0;      ///< frames seen since the hold was sent, without HOLD_ACTIVE
+    WalkEnd holdCause_;           ///< why the loop holds, as a walk's end
     session::PerformanceAccumulator metrics_;
     QTimer statisticsTimer_;
     double lastRobotTime_ = 0;
