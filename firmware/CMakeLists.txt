@@ -40,3 +40,27 @@ if(ZMP_BUILD_TESTS)
   zmp_firmware_test(tst_firmware_siphash_libsodium tests/test_siphash_libsodium.c)
   target_link_libraries(tst_firmware_siphash_libsodium PRIVATE PkgConfig::SODIUM)
 endif()
+
+# The firmware on the AVR board (firmware/boards/avr, docs/avr.md): a build of its own with
+# avr-gcc, driven from here. Without avr-gcc it is left out, and so are zmp-avr-board's tests
+# (scripts/setup installs gcc-avr, so our machines build and test it).
+find_program(ZMP_AVR_GCC avr-gcc)
+if(ZMP_AVR_GCC)
+  include(ExternalProject)
+  set(ZMP_AVR_BINARY_DIR "${CMAKE_CURRENT_BINARY_DIR}/boards/avr")
+  set(ZMP_AVR_FIRMWARE "${ZMP_AVR_BINARY_DIR}/zmp-avr-firmware.elf" CACHE INTERNAL "")
+  ExternalProject_Add(zmp_avr_firmware
+    SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/boards/avr"
+    BINARY_DIR "${ZMP_AVR_BINARY_DIR}"
+    CMAKE_ARGS
+      -DCMAKE_TOOLCHAIN_FILE=${CMAKE_CURRENT_SOURCE_DIR}/boards/avr/avr-gcc.cmake
+      -DZMP_ROBOT_DESCRIPTION=${PROJECT_SOURCE_DIR}/resources/robot/paper-robot.json
+      -DCMAKE_BUILD_TYPE=MinSizeRel
+    BUILD_ALWAYS ON
+    INSTALL_COMMAND ""
+    BUILD_BYPRODUCTS "${ZMP_AVR_FIRMWARE}")
+  install(FILES "${ZMP_AVR_FIRMWARE}" DESTINATION share/zmp-console/avr)
+else()
+  message(STATUS "avr-gcc not found (Debian: gcc-avr avr-libc binutils-avr): the AVR firmware, "
+    "zmp-avr-board and their tests are not built")
+endif()

@@ -29,3 +29,4 @@ zmp_add_library(zmp_sim
 zmp_add_library(zmp_sim_transport
   SOURCES SimTransport.cpp SimTransport.h
   PUBLIC_LIBS zmp_sim zmp_link Qt6::Core)
+add_subdirectory(avr)

@@ -75,3 +75,13 @@ zmp_add_test(tst_session_chain SOURCES zmpctl/tst_SessionChain.cpp LABEL integra
   LIBS zmp_session TIMEOUT 300)
 target_compile_definitions(tst_session_chain PRIVATE ZMPCTL_PATH="$<TARGET_FILE:zmpctl>")
 add_dependencies(tst_session_chain zmpctl)
+
+# The firmware on its AVR in simavr with the MuJoCo twin (docs/avr.md): built when avr-gcc and
+# libsimavr are there (scripts/setup installs both).
+if(TARGET zmp-avr-board)
+  zmp_add_test(tst_avr_board SOURCES avr/tst_AvrBoard.cpp LABEL integration
+    LIBS zmp_link_codec zmp_robot Qt6::SerialPort TIMEOUT 600)
+  target_compile_definitions(tst_avr_board PRIVATE ZMPCTL_PATH="$<TARGET_FILE:zmpctl>"
+    ZMP_AVR_BOARD_PATH="$<TARGET_FILE:zmp-avr-board>" ZMP_AVR_FIRMWARE_PATH="${ZMP_AVR_FIRMWARE}")
+  add_dependencies(tst_avr_board zmpctl zmp-avr-board)
+endif()
