@@ -48,8 +48,9 @@ std::optional<AvrBoardOptions> parseAvrBoardOptions(const QStringList& arguments
                                 "program, or in ../share/zmp-console/avr)."),
                  QStringLiteral("FILE")});
     p.addOption(cli::keyOption());
-    p.addOption({QStringLiteral("link"), QStringLiteral("Make a symlink of this name to the "
-                                                        "pseudo-terminal."),
+    p.addOption({QStringLiteral("link"),
+                 QStringLiteral("Make a symlink of this name to the "
+                                "pseudo-terminal."),
                  QStringLiteral("PATH")});
     p.addOption({QStringLiteral("stall-ms"),
                  QStringLiteral("Silence from the console after which the AVR runs on in real "

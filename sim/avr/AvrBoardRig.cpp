@@ -25,8 +25,8 @@ AvrBoardRig::AvrBoardRig(AvrMcu& mcu, SimulatedRobot& robot, BytePort& port,
     , port_(port)
     , config_(config)
     , pulses_(robot.description(), mcu.frequencyHz(), robot.servoTargets()) {
-    stats_.cyclesPerPeriod = static_cast<std::uint64_t>(mcu.frequencyHz()) * ZMP_AVR_TICK_US /
-                             1000000u;
+    stats_.cyclesPerPeriod =
+        static_cast<std::uint64_t>(mcu.frequencyHz()) * ZMP_AVR_TICK_US / 1000000u;
     mcu_.onTransmit([this](std::uint8_t byte) { toConsole_.push_back(byte); });
     for (std::size_t j = 0; j < robot::kJointCount; ++j) {
         mcu_.onEdge(ZMP_AVR_SERVO_PORT, static_cast<int>(j),

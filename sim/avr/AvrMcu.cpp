@@ -2,15 +2,17 @@
 
 #include "zmp_avr_board.h"
 
-#include <sim_avr.h>
-#include <sim_elf.h>
-#include <sim_io.h>
-#include <sim_irq.h>
-#include <avr_adc.h>
-#include <avr_eeprom.h>
-#include <avr_ioport.h>
-#include <avr_uart.h>
+#include <simavr/avr_adc.h>
+#include <simavr/avr_eeprom.h>
+#include <simavr/avr_ioport.h>
+#include <simavr/avr_uart.h>
+#include <simavr/sim_avr.h>
+#include <simavr/sim_elf.h>
+#include <simavr/sim_io.h>
+#include <simavr/sim_irq.h>
 
+#include <cstdarg>
+#include <cstdio>
 #include <string>
 
 namespace zmp::sim::avr {
@@ -29,6 +31,15 @@ avr_irq_t* pinIrq(avr_t* avr, char port, int pin) {
     return irq;
 }
 
+// simavr's messages: its warnings and errors on standard error (standard output is the
+// program's own, "pty PATH" first); its notes on what it loaded and traces are left out.
+void logToStandardError(avr_t*, const int level, const char* format, va_list arguments) {
+    if (level <= LOG_WARNING) {
+        std::fputs("zmp-avr-board: simavr: ", stderr);
+        std::vfprintf(stderr, format, arguments);
+    }
+}
+
 // The CPU's sleep: simavr would wait in real time for the cycles skipped; the harness keeps its
 // own pace (sim/avr/AvrBoardRig), so the skip costs nothing here.
 void noRealTimeSleep(avr_t*, avr_cycle_count_t) {}
@@ -36,6 +47,7 @@ void noRealTimeSleep(avr_t*, avr_cycle_count_t) {}
 } // namespace
 
 AvrMcu::AvrMcu(const std::filesystem::path& elf, std::span<const std::uint8_t> eeprom) {
+    avr_global_logger_set(&logToStandardError);
     elf_firmware_t firmware{};
     if (elf_read_firmware(elf.c_str(), &firmware) != 0) {
         throw AvrError("cannot load the firmware " + elf.string() + " (not an AVR ELF file?)");
@@ -52,10 +64,17 @@ AvrMcu::AvrMcu(const std::filesystem::path& elf, std::span<const std::uint8_t> e
     if (!eeprom.empty()) {
         avr_eeprom_desc_t image{const_cast<std::uint8_t*>(eeprom.data()), 0,
                                 static_cast<std::uint32_t>(eeprom.size())};
-        if (avr_ioctl(avr_, AVR_IOCTL_EEPROM_SET, &image) != 0) {
+        // simavr 1.6 answers -1 when it took the image, -2 when it did not.
+        if (avr_ioctl(avr_, AVR_IOCTL_EEPROM_SET, &image) == -2) {
             throw AvrError("the EEPROM image does not fit the " ZMP_AVR_MCU "'s EEPROM");
         }
     }
+    // The UART's bytes are the link's, not text for simavr's console, and polling its status
+    // must not make simavr wait in real time.
+    std::uint32_t flags = 0;
+    avr_ioctl(avr_, AVR_IOCTL_UART_GET_FLAGS('0'), &flags);
+    flags &= ~static_cast<std::uint32_t>(AVR_UART_FLAG_STDIO | AVR_UART_FLAG_POLL_SLEEP);
+    avr_ioctl(avr_, AVR_IOCTL_UART_SET_FLAGS('0'), &flags);
     // 8N1: ten bit times per byte at the baud rate UBRR gives with U2X (zmp_avr_board.h).
     cyclesPerByte_ = 10ull * 8ull * (ZMP_AVR_UBRR + 1ull);
 

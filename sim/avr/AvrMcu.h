@@ -84,9 +84,9 @@ private:
     bool stopRequested_ = false;
     OnByte onTransmit_;
     std::deque<std::uint8_t> rxQueue_;
-    bool rxFull_ = false;   ///< the AVR's receive buffer said XOFF
-    bool inFifo_ = false;   ///< bytes are in the UART's receive buffer (until its XON)
-    bool feeding_ = false;  ///< the byte feeder's timer runs
+    bool rxFull_ = false;  ///< the AVR's receive buffer said XOFF
+    bool inFifo_ = false;  ///< bytes are in the UART's receive buffer (until its XON)
+    bool feeding_ = false; ///< the byte feeder's timer runs
     Cycle cyclesPerByte_ = 0;
     std::vector<std::unique_ptr<Edge>> edges_;
     std::vector<std::unique_ptr<Timer>> timers_;

@@ -2,7 +2,7 @@
 # firmware's ELF (AvrMcu), the servo pulses read as targets (ServoPulses), the EEPROM as
 # programmed (EepromImage) and the lock-step run loop (AvrBoardRig). Plain C++20 and POSIX
 # against libsimavr (Debian: simavr, libsimavr-dev), no Qt.
-find_path(SIMAVR_INCLUDE_DIR sim_avr.h PATH_SUFFIXES simavr)
+find_path(SIMAVR_INCLUDE_DIR simavr/sim_avr.h)
 find_library(SIMAVR_LIBRARY simavr)
 if(NOT SIMAVR_INCLUDE_DIR OR NOT SIMAVR_LIBRARY)
   message(STATUS "libsimavr not found (Debian: simavr libsimavr-dev): zmp-avr-board and its "
@@ -16,7 +16,8 @@ zmp_add_library(zmp_sim_avr
     EepromImage.cpp EepromImage.h
     AvrBoardRig.cpp AvrBoardRig.h
   PUBLIC_LIBS zmp_sim)
-# simavr's headers are C and not warning-clean under -Wpedantic: a system include.
+# simavr's headers (included as <simavr/...>, beside the board's own) are C and not
+# warning-clean under -Wpedantic: a system include.
 target_include_directories(zmp_sim_avr SYSTEM PRIVATE "${SIMAVR_INCLUDE_DIR}")
 target_include_directories(zmp_sim_avr PUBLIC "${PROJECT_SOURCE_DIR}/firmware/boards/avr")
 target_link_libraries(zmp_sim_avr PRIVATE "${SIMAVR_LIBRARY}")

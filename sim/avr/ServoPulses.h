@@ -17,7 +17,8 @@ namespace zmp::sim::avr {
 class ServoPulses {
 public:
     /// `start`: the targets until a servo's first pulse (the twin's own).
-    ServoPulses(const robot::RobotDescription& robot, std::uint32_t cpuHz, const JointVector& start);
+    ServoPulses(const robot::RobotDescription& robot, std::uint32_t cpuHz,
+                const JointVector& start);
 
     /// An edge of servo `joint`'s pin at `cycle`. Returns the targets when the pulse that ended
     /// was the frame's last servo's (the frame is complete).

@@ -16,8 +16,8 @@ inline QString writeKeyFile(const QTemporaryDir& dir, const QString& name,
     const QString path = dir.filePath(name);
     QFile f(path);
     f.open(QIODevice::WriteOnly);
-    f.write("zmp-link-key-v1 " +
-            QByteArray(reinterpret_cast<const char*>(key.data()), 16).toHex() + "\n");
+    f.write("zmp-link-key-v1 " + QByteArray(reinterpret_cast<const char*>(key.data()), 16).toHex() +
+            "\n");
     f.close();
     f.setPermissions(QFileDevice::ReadOwner | QFileDevice::WriteOwner);
     return path;

@@ -47,9 +47,9 @@ QStringList boardArguments(const QString& keyFile = {}) {
 test::ProgramRun walk(const QString& pty, const QStringList& extra) {
     test::ProgramOptions options;
     options.timeout_ms = test::kPatienceMs;
-    QStringList a{"walk",   "--port",          pty, "--steps",       "2",
-                  "--timeout", "100", "--loop-priority", "0",   "--watchdog-ms", "5000",
-                  "--connect-timeout", "20", "--json"};
+    QStringList a{"walk", "--port",          pty, "--steps",       "2",    "--timeout",
+                  "100",  "--loop-priority", "0", "--watchdog-ms", "5000", "--connect-timeout",
+                  "20",   "--json"};
     a << extra;
     return test::runProgram(QStringLiteral(ZMPCTL_PATH), a, options);
 }
