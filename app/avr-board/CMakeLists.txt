@@ -10,8 +10,11 @@ add_executable(zmp-avr-board
 target_include_directories(zmp-avr-board PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(zmp-avr-board PRIVATE zmp_cli zmp_sim_avr zmp_robot zmp_version Qt6::Core)
 zmp_warnings(zmp-avr-board)
-add_dependencies(zmp-avr-board zmp_avr_firmware)
-add_custom_command(TARGET zmp-avr-board POST_BUILD
+# Copied at every build (the firmware's own build decides whether it changed).
+add_custom_target(zmp_avr_firmware_beside_board ALL
   COMMAND ${CMAKE_COMMAND} -E copy_if_different "${ZMP_AVR_FIRMWARE}"
-    "$<TARGET_FILE_DIR:zmp-avr-board>/zmp-avr-firmware.elf")
+    "${CMAKE_CURRENT_BINARY_DIR}/zmp-avr-firmware.elf"
+  DEPENDS zmp_avr_firmware
+  COMMENT "zmp-avr-firmware.elf beside zmp-avr-board")
+add_dependencies(zmp-avr-board zmp_avr_firmware_beside_board)
 install(TARGETS zmp-avr-board RUNTIME DESTINATION bin)

@@ -50,9 +50,25 @@ static void board_hold(void* context) {
     (void)context;
 }
 
+/* The protocol's lead-in (docs/protocol.md, "Framing": a 0x00 before the first frame after the
+ * line opens) again after a silence: the board cannot see a console open the line, and a
+ * console that opened it meanwhile hunts for a delimiter, so without it the frame that ends
+ * the silence (the answer to its HELLO) would be lost to the hunt. Receivers ignore the empty
+ * frame this makes. */
+#define LEAD_IN_AFTER_SILENCE_MS 100u
+
 static void board_write(void* context, const uint8_t* bytes, size_t length) {
+    static uint32_t last_ms;
+    static uint8_t wrote;
+    const uint32_t now = zmp_avr_clock_ms();
     (void)context;
+    if (wrote && (uint32_t)(now - last_ms) >= LEAD_IN_AFTER_SILENCE_MS) {
+        const uint8_t delimiter = 0;
+        zmp_avr_uart_write(&delimiter, 1);
+    }
     zmp_avr_uart_write(bytes, length);
+    wrote = 1;
+    last_ms = now;
 }
 
 static uint32_t board_clock(void* context) {

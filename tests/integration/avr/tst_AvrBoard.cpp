@@ -72,11 +72,11 @@ public:
         port.waitForBytesWritten(1000);
     }
 
-    std::optional<link::Frame> next() {
+    std::optional<link::Frame> next(int timeoutMs = test::kPatienceMs) {
         QElapsedTimer timer;
         timer.start();
-        while (pending.empty() && timer.elapsed() < test::kPatienceMs) {
-            if (port.bytesAvailable() == 0 && !port.waitForReadyRead(100)) {
+        while (pending.empty() && timer.elapsed() < timeoutMs) {
+            if (port.bytesAvailable() == 0 && !port.waitForReadyRead(50)) {
                 continue;
             }
             const QByteArray bytes = port.readAll();
@@ -119,17 +119,27 @@ private slots:
         QVERIFY2(!pty.isEmpty(), board.err.constData());
         Console console(pty);
         QVERIFY(console.opened);
+        // As a console does (docs/protocol.md, "Handshake"): HELLO, again every 500 ms until
+        // the robot's HELLO comes.
         link::Hello hello;
         hello.role = link::Role::Console;
-        console.send(hello);
         std::optional<link::Hello> answer;
-        while (!answer) {
-            const auto f = console.next();
-            QVERIFY2(f.has_value(), board.err.constData());
-            if (const auto* h = std::get_if<link::Hello>(&f->message)) {
-                answer = *h;
+        QElapsedTimer patience;
+        patience.start();
+        while (!answer && patience.elapsed() < test::kPatienceMs) {
+            console.send(hello);
+            QElapsedTimer retry;
+            retry.start();
+            while (!answer && retry.elapsed() < 500) {
+                const auto f = console.next(100);
+                if (f) {
+                    if (const auto* h = std::get_if<link::Hello>(&f->message)) {
+                        answer = *h;
+                    }
+                }
             }
         }
+        QVERIFY2(answer.has_value(), board.err.constData());
         QCOMPARE(answer->role, link::Role::Robot);
         QCOMPARE(answer->robotId, std::uint32_t{0x5A4D5041}); // "ZMPA"
         QCOMPARE(answer->periodUs, std::uint32_t{10000});
