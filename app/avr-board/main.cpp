@@ -5,6 +5,7 @@
 #include "AvrBoardOptions.h"
 #include "CliOptions.h"
 #include "StandardStreams.h"
+#include "StopSignals.h"
 
 #include "link/KeyFile.h"
 
@@ -25,34 +26,19 @@
 
 namespace {
 
-std::atomic<bool> stopRequested{false};
-
-void onSignal(int) {
-    stopRequested.store(true);
-}
-
-void installSignalHandlers() {
-    struct sigaction action {};
-    action.sa_handler = &onSignal;
-    sigemptyset(&action.sa_mask);
-    action.sa_flags = 0; // no SA_RESTART: the wait returns at once
-    sigaction(SIGINT, &action, nullptr);
-    sigaction(SIGTERM, &action, nullptr);
-    std::signal(SIGPIPE, SIG_IGN);
-}
-
 void printSummary(const zmp::sim::avr::RigStats& s) {
     const double periods = s.periods > 0 ? static_cast<double>(s.periods) : 1.0;
     std::fprintf(
         stderr,
         "zmp-avr-board: %.3f s of AVR time in %.3f s (x%.2f), %llu periods of %llu cycles; "
-        "protocol work %.0f cycles per period on average, %llu in the busiest period; %llu "
+        "protocol work %.0f cycles per period on average, %llu in the busiest period (at %.2f s); "
+        "%llu "
         "waits for the console, %llu stalls; %llu servo frames (%llu pulses refused); %llu "
         "bytes to the console, %llu from it\n",
         s.avrS, s.wallS, s.wallS > 0 ? s.avrS / s.wallS : 0.0,
         static_cast<unsigned long long>(s.periods),
         static_cast<unsigned long long>(s.cyclesPerPeriod), s.busyCycles / periods,
-        static_cast<unsigned long long>(s.busiestPeriodCycles),
+        static_cast<unsigned long long>(s.busiestPeriodCycles), s.busiestPeriodAtS,
         static_cast<unsigned long long>(s.answersAwaited),
         static_cast<unsigned long long>(s.stalls), static_cast<unsigned long long>(s.servoFrames),
         static_cast<unsigned long long>(s.pulsesRefused),
@@ -60,7 +46,7 @@ void printSummary(const zmp::sim::avr::RigStats& s) {
         static_cast<unsigned long long>(s.bytesFromConsole));
 }
 
-int serve(const zmp::avrboard::AvrBoardOptions& o) {
+int serve(const zmp::avrboard::AvrBoardOptions& o, const std::atomic<bool>& stop) {
     const auto eeprom = zmp::sim::avr::eepromImage(o.key);
     zmp::sim::avr::AvrMcu mcu(o.firmware, eeprom);
     zmp::sim::SimulatedRobot twin(zmp::robot::paperRobot(), o.twin);
@@ -82,7 +68,7 @@ int serve(const zmp::avrboard::AvrBoardOptions& o) {
     }
     zmp::sim::avr::AvrBoardRig rig(mcu, twin, port, o.rig);
     try {
-        rig.run(stopRequested);
+        rig.run(stop);
     } catch (const zmp::sim::avr::AvrError& e) {
         printSummary(rig.stats());
         std::fprintf(stderr, "zmp-avr-board: %s\n", e.what());
@@ -114,8 +100,7 @@ int run(int argc, char** argv) {
         if (!options) {
             return zmp::cli::Ok; // --help
         }
-        installSignalHandlers();
-        return serve(*options);
+        return serve(*options, zmp::cli::stopOnTerminationSignals());
     } catch (const zmp::cli::UsageError& e) {
         return fail(e, "", zmp::cli::BadInput);
     } catch (const zmp::cli::IoFailure& e) {

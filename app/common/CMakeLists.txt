@@ -5,6 +5,7 @@ zmp_add_library(zmp_cli
     CliOptions.cpp CliOptions.h
     StandardStreams.cpp StandardStreams.h
     KeyOption.cpp KeyOption.h
+    StopSignals.cpp StopSignals.h
   PUBLIC_LIBS zmp_link_keys Qt6::Core
   PRIVATE_LIBS zmp_control) # control::printable, the one escaping rule
 target_include_directories(zmp_cli PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")

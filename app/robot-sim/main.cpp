@@ -3,6 +3,7 @@
 #include "CliOptions.h"
 #include "RobotSimOptions.h"
 #include "StandardStreams.h"
+#include "StopSignals.h"
 
 #include "link/KeyFile.h"
 
@@ -27,22 +28,6 @@
 #include <memory>
 
 namespace {
-
-std::atomic<bool> stopRequested{false};
-
-void onSignal(int) {
-    stopRequested.store(true);
-}
-
-void installSignalHandlers() {
-    struct sigaction action {};
-    action.sa_handler = &onSignal;
-    sigemptyset(&action.sa_mask);
-    action.sa_flags = 0; // no SA_RESTART: the wait returns at once
-    sigaction(SIGINT, &action, nullptr);
-    sigaction(SIGTERM, &action, nullptr);
-    std::signal(SIGPIPE, SIG_IGN);
-}
 
 int writeMjcf(const zmp::robotsim::RobotSimOptions& o) {
     // Never onto the robot description it was made from; whole or not at all.
@@ -86,7 +71,7 @@ void printSummary(const zmp::sim::Simulator& sim, const zmp::sim::SimServer& ser
         static_cast<unsigned long long>(s.bytesOverflowed));
 }
 
-int serve(const zmp::robotsim::RobotSimOptions& o) {
+int serve(const zmp::robotsim::RobotSimOptions& o, const std::atomic<bool>& stop) {
     zmp::sim::Simulator sim(o.robot, o.simulator);
     for (const auto& d : o.disturbances) {
         sim.schedule(d);
@@ -128,7 +113,7 @@ int serve(const zmp::robotsim::RobotSimOptions& o) {
         o.server.pace == zmp::sim::Pace::RealTime ? o.priority : 0, "the simulation");
     std::fprintf(stderr, "zmp-robot-sim: %s\n", scheduling.description.c_str());
     sim.endpoint().announce(); // the robot boots: an unprompted HELLO
-    server.run(stopRequested);
+    server.run(stop);
     printSummary(sim, server, *port);
     return zmp::cli::Ok;
 }
@@ -158,8 +143,7 @@ int run(int argc, char** argv) {
         if (!options->writeMjcf.empty()) {
             return writeMjcf(*options);
         }
-        installSignalHandlers();
-        return serve(*options);
+        return serve(*options, zmp::cli::stopOnTerminationSignals());
     } catch (const zmp::cli::UsageError& e) {
         return fail(e, "", zmp::cli::BadInput);
     } catch (const zmp::cli::IoFailure& e) {

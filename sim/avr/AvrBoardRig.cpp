@@ -84,7 +84,11 @@ void AvrBoardRig::onBusyPin(bool level, AvrMcu::Cycle cycle) {
         busyInPeriod_ = 0;
     }
     busyInPeriod_ += busy;
-    stats_.busiestPeriodCycles = std::max(stats_.busiestPeriodCycles, busyInPeriod_);
+    if (busyInPeriod_ > stats_.busiestPeriodCycles) {
+        stats_.busiestPeriodCycles = busyInPeriod_;
+        stats_.busiestPeriodAtS =
+            static_cast<double>(period * stats_.cyclesPerPeriod) / mcu_.frequencyHz();
+    }
 }
 
 void AvrBoardRig::flush() {

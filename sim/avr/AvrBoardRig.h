@@ -42,6 +42,7 @@ struct RigStats {
     /// period with its sampling and its frame), in all and in the busiest period.
     std::uint64_t busyCycles = 0;
     std::uint64_t busiestPeriodCycles = 0;
+    double busiestPeriodAtS = 0; ///< the AVR's time at that period's start
     std::uint64_t cyclesPerPeriod = 0;
     double avrS = 0;
     double wallS = 0;

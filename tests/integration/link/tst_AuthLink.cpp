@@ -8,6 +8,7 @@
 // commands goes on, the robot never holding. A keyed robot refuses an unkeyed console and the
 // other way round, in words; zmpctl walk --key walks 2 steps against zmp-robot-sim --key.
 // Oracle for the frames: COBS and the frame layout written here from the specification.
+#include "tst_KeyFile.h"
 #include "tst_ProgramRun.h"
 #include "tst_RobotSimProcess.h"
 
@@ -40,18 +41,6 @@ using Bytes = QByteArray;
 const link::LinkKey kKey{0x10, 0x21, 0x32, 0x43, 0x54, 0x65, 0x76, 0x87,
                          0x98, 0xA9, 0xBA, 0xCB, 0xDC, 0xED, 0xFE, 0x0F};
 const link::LinkKey kOtherKey{1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 2};
-
-/// A key file as zmpctl key new writes it, mode 0600.
-QString writeKey(const QTemporaryDir& dir, const QString& name, const link::LinkKey& key) {
-    const QString path = dir.filePath(name);
-    QFile f(path);
-    f.open(QIODevice::WriteOnly);
-    f.write("zmp-link-key-v1 " + QByteArray(reinterpret_cast<const char*>(key.data()), 16).toHex() +
-            "\n");
-    f.close();
-    f.setPermissions(QFileDevice::ReadOwner | QFileDevice::WriteOwner);
-    return path;
-}
 
 // COBS, as docs/protocol.md states it (frames are shorter than 254 bytes).
 Bytes cobsDecode(const Bytes& in) {
@@ -221,7 +210,7 @@ class TestAuthLink : public QObject {
 private slots:
     void injectedAlteredReplayedStaleAndOtherSessionFramesAreRejectedByReason() {
         QTemporaryDir dir;
-        const QString keyFile = writeKey(dir, QStringLiteral("robot.key"), kKey);
+        const QString keyFile = test::writeKeyFile(dir, QStringLiteral("robot.key"), kKey);
         RobotSimProcess sim(QStringLiteral(ZMP_ROBOT_SIM_PATH), simArguments(keyFile));
         const quint16 robotPort = tcpPortOf(sim);
         QVERIFY2(robotPort != 0, sim.err.constData());
@@ -324,7 +313,7 @@ private slots:
 
     void aKeyedRobotRefusesAnUnkeyedConsoleAndTheOtherWayRound() {
         QTemporaryDir dir;
-        const QString keyFile = writeKey(dir, QStringLiteral("robot.key"), kKey);
+        const QString keyFile = test::writeKeyFile(dir, QStringLiteral("robot.key"), kKey);
         {
             RobotSimProcess sim(QStringLiteral(ZMP_ROBOT_SIM_PATH), simArguments(keyFile));
             const quint16 port = tcpPortOf(sim);
@@ -359,7 +348,7 @@ private slots:
 
     void aKeyedWalkEndToEnd() {
         QTemporaryDir dir;
-        const QString keyFile = writeKey(dir, QStringLiteral("robot.key"), kKey);
+        const QString keyFile = test::writeKeyFile(dir, QStringLiteral("robot.key"), kKey);
         RobotSimProcess sim(QStringLiteral(ZMP_ROBOT_SIM_PATH), simArguments(keyFile));
         const QString address = sim.line(QStringLiteral("tcp"));
         QVERIFY(!address.isEmpty());
