@@ -173,14 +173,22 @@ private slots:
         QVERIFY2(!board.err.contains(" 0 servo frames"), board.err.constData());
     }
 
+    void zmpctlWalksTheTwinThroughTheAvrFirmware_data() {
+        QTest::addColumn<QString>("gait");
+        QTest::newRow("designed") << QStringLiteral("designed");
+        QTest::newRow("human") << QStringLiteral("human");
+    }
+
     void zmpctlWalksTheTwinThroughTheAvrFirmware() {
+        QFETCH(QString, gait);
         test::RobotSimProcess board(QStringLiteral(ZMP_AVR_BOARD_PATH), boardArguments());
         const QString pty = board.line(QStringLiteral("pty"));
         QVERIFY2(!pty.isEmpty(), board.err.constData());
-        const auto run = walk(pty, {});
+        const auto run = walk(pty, {"--gait", gait});
         const QJsonObject s = summaryOf(run);
         QVERIFY2(run.exitCode == 0, qPrintable(run.err + run.outText() + board.err));
         QCOMPARE(s.value("ended").toString(), QStringLiteral("walked"));
+        QCOMPARE(s.value("gait_kind").toString(), gait);
         QCOMPARE(s.value("steps_done").toInt(), 2);
         QCOMPARE(s.value("steps_wanted").toInt(), 2);
         QCOMPARE(s.value("link").toObject().value("authenticated").toBool(true), false);
