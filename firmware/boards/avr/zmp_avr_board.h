@@ -30,7 +30,8 @@
 #define ZMP_AVR_PULSE_MAX_US 2000
 
 /* PB7 (the Mega's LED): high while the robot waits for the console's answer to its last SENSOR
- * frame with that frame wholly handed to the UART (lock-step, docs/avr.md). */
+ * frame, that frame wholly handed to the UART and every byte received dealt with; the receive
+ * interrupt lowers it (lock-step, docs/avr.md). */
 #define ZMP_AVR_WAIT_PORT 'B'
 #define ZMP_AVR_WAIT_PIN 7
 /* PB6: high while the firmware works on the protocol (a period, or received bytes), for cycle
