@@ -164,7 +164,9 @@ static enum zmp_auth_verdict check_counter(zmp_auth* a, uint32_t counter) {
         a->flags |= USED;
         return ZMP_AUTH_OK;
     }
-    if (last - counter < SEEN_WINDOW && (a->rx_seen & (1u << (last - counter))) != 0) {
+    /* (uint32_t)1u: an AVR's unsigned int has 16 bits, and a replay 16 to 31 frames old read
+     * as stale there. */
+    if (last - counter < SEEN_WINDOW && (a->rx_seen & ((uint32_t)1u << (last - counter))) != 0) {
         return count(a, ZMP_AUTH_REPLAYED);
     }
     return count(a, ZMP_AUTH_STALE);
