@@ -16,6 +16,7 @@ zmp_add_library(zmp_widgets
     WalkControls.cpp WalkControls.h
     WalkSummary.cpp WalkSummary.h
     LivePlots.cpp LivePlots.h
+    LivePlotsCurve.cpp LivePlotsCurve.h
     ControllerPanel.cpp ControllerPanel.h
     MetricsTable.cpp MetricsTable.h
     ParameterField.cpp ParameterField.h

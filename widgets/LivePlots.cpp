@@ -1,6 +1,7 @@
 #include "widgets/LivePlots.h"
 
 #include "widgets/ChannelSeries.h"
+#include "widgets/LivePlotsCurve.h"
 #include "widgets/PlotCursor.h"
 #include "widgets/PlotExport.h"
 #include "widgets/SupportShading.h"
@@ -184,7 +185,7 @@ void LivePlots::makePlot(const PlotChannels& channels, bool numberSteps) {
     p.channels = channels;
     const auto& styles = curveStyles()[std::min(index, curveStyles().size() - 1)];
     for (std::size_t i = 0; i < channels.channels.size(); ++i) {
-        auto* curve = new QwtPlotCurve(channels.channels[i].name);
+        auto* curve = new LivePlotsCurve(channels.channels[i].name);
         const CurveStyle& style = styles[std::min(i, styles.size() - 1)];
         curve->setPen(style.colour, 1.5, style.style);
         curve->setRenderHint(QwtPlotItem::RenderAntialiased, false);

@@ -28,6 +28,7 @@ void SampleHistory::append(const session::LoopSample& sample) {
     const double t = sample.robotTime_s + offset_s_;
     samples_.push_back(sample);
     times_.push_back(t);
+    ++appended_;
     trackPhase(sample, t);
     trim();
     ++revision_;

@@ -43,9 +43,14 @@ public:
     const session::LoopSample& at(std::size_t i) const { return samples_[i]; }
     /// Sample i's place on the plots' time axis, in seconds (its robot time, continued).
     double time(std::size_t i) const { return times_[i]; }
+    /// Every sample's time(), oldest first (for a reader going through many in order).
+    const std::deque<double>& times() const { return times_; }
     bool empty() const { return samples_.empty(); }
     /// Incremented by every change: plots replot only when it moved.
     std::uint64_t revision() const { return revision_; }
+    /// The number of sample 0 among every sample ever appended (clear() included): what a
+    /// reader caching per-sample values (ChannelSeries) follows the trimming with.
+    std::uint64_t firstNumber() const { return appended_ - samples_.size(); }
     /// Newest and oldest sample's time(), 0 when empty.
     double latestTime() const { return times_.empty() ? 0.0 : times_.back(); }
     double earliestTime() const { return times_.empty() ? 0.0 : times_.front(); }
@@ -72,6 +77,7 @@ private:
     double offset_s_ = 0;    ///< time() - robot time of the current run
     bool phaseOpen_ = false; ///< the last sample was walking: a span continues
     std::uint64_t revision_ = 0;
+    std::uint64_t appended_ = 0; ///< samples ever appended
 };
 
 } // namespace zmp::widgets

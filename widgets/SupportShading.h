@@ -3,7 +3,11 @@
 #include "widgets/SampleHistory.h"
 
 #include <QColor>
+#include <QRectF>
 #include <qwt_plot_item.h>
+
+#include <utility>
+#include <vector>
 
 namespace zmp::widgets {
 
@@ -26,6 +30,10 @@ public:
 private:
     const SampleHistory& history_;
     bool numberSteps_;
+    // What one draw() lays down, kept between draws so that a replot allocates nothing.
+    mutable std::vector<QRectF> single_;
+    mutable std::vector<QRectF> double_;
+    mutable std::vector<std::pair<double, int>> numbers_; ///< x in pixels, the step
 };
 
 } // namespace zmp::widgets

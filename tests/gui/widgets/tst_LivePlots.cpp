@@ -4,6 +4,7 @@
 // cursor's reading, the time window, the operator's choices, the shading, and the export.
 #include "widgets/ChannelSeries.h"
 #include "widgets/LivePlots.h"
+#include "widgets/LivePlotsCurve.h"
 #include "widgets/PlotCursor.h"
 #include "widgets/PlotExport.h"
 
@@ -28,6 +29,8 @@
 #include <qwt_text.h>
 
 #include <cmath>
+#include <functional>
+#include <map>
 
 using namespace zmp::widgets;
 using zmp::session::LoopState;
@@ -76,6 +79,20 @@ QColor patch(const QImage& image, int x, int y) {
         }
     }
     return {r / n, g / n, b / n};
+}
+
+/// 60 s at 100 Hz of sampleAt() with uniform noise of `amplitude_m` on X_ZMP (a fixed
+/// sequence from `seed`), each sample then changed by `change` when there is one.
+void fillNoisy(SampleHistory& history, std::uint32_t seed, double amplitude_m,
+               const std::function<void(int, zmp::session::LoopSample&)>& change = {}) {
+    for (int i = 0; i <= 6000; ++i) {
+        zmp::session::LoopSample s = sampleAt(i * 0.01);
+        seed = seed * 1664525u + 1013904223u;
+        s.xZmp_m += amplitude_m * (static_cast<double>(seed >> 8) / double(1u << 24) - 0.5);
+        if (change)
+            change(i, s);
+        history.append(s);
+    }
 }
 
 struct ShownPlots {
@@ -423,6 +440,132 @@ private slots:
         QVERIFY(!plots.exporter()->write(dir.filePath(QStringLiteral("no/such/dir/p.png")),
                                          QSize(10, 10), &error));
         QVERIFY(!error.isEmpty());
+    }
+
+    void weededCurveKeepsEveryPixelColumnsLowestAndHighest() {
+        // 60 s at 100 Hz (6 samples a column on a 950-pixel canvas), noisy, with spikes, a
+        // step and a stretch slower than the columns: the drawn segments must reach, on each
+        // pixel column, exactly the lowest and the highest sample that falls on it. The oracle
+        // maps the history's own samples (not the series) and rounds them itself.
+        SampleHistory history;
+        fillNoisy(history, 12345, 0.004, [](int i, zmp::session::LoopSample& s) {
+            if (i % 997 == 0)
+                s.xZmp_m += 0.03; // a one-sample spike
+            if (i > 3000)
+                s.xZmp_m += 0.01; // a step
+            if (i > 4000 && i < 4400)
+                s.xZmp_m = 0.001 * (i - 4000) / 40.0; // a slow ramp: exact lines to merge
+        });
+        const Channel channel = zmpChannels(zmp::robot::paperRobot().normalisation)[0];
+        ChannelSeries series(history, channel, false);
+        series.setTimeWindow(3.0, 57.0);
+        QwtScaleMap x;
+        x.setScaleInterval(3.0, 57.0);
+        x.setPaintInterval(0, 949);
+        QwtScaleMap y;
+        y.setScaleInterval(-70.0, 70.0);
+        y.setPaintInterval(399, 0);
+        std::vector<QLineF> segments;
+        LivePlotsCurve::weed(series, x, y, 0, series.size() - 1, segments);
+
+        using Extent = std::pair<long, long>;
+        const auto widen = [](std::map<long, Extent>& m, long column, long value) {
+            auto [it, fresh] = m.try_emplace(column, value, value);
+            if (!fresh) {
+                it->second.first = std::min(it->second.first, value);
+                it->second.second = std::max(it->second.second, value);
+            }
+        };
+        std::map<long, Extent> raw;
+        const auto [begin, end] = history.range(3.0, 57.0);
+        for (std::size_t i = begin; i < end; ++i) {
+            const double mm = 1000.0 * history.at(i).xZmp_m;
+            widen(raw, std::lround(x.transform(history.time(i))), std::lround(y.transform(mm)));
+        }
+        std::map<long, Extent> drawn;
+        for (const QLineF& l : segments) {
+            const long x1 = std::lround(l.x1()), x2 = std::lround(l.x2());
+            if (x1 == x2) {
+                widen(drawn, x1, std::lround(l.y1()));
+                widen(drawn, x1, std::lround(l.y2()));
+                continue;
+            }
+            // A segment across columns passes each at the y of its line (merged runs).
+            for (long c = std::min(x1, x2); c <= std::max(x1, x2); ++c) {
+                const double yc = l.y1() + (l.y2() - l.y1()) * double(c - x1) / double(x2 - x1);
+                QVERIFY2(std::abs(yc - std::round(yc)) < 1e-9, "a segment between pixels");
+                widen(drawn, c, std::lround(yc));
+            }
+        }
+        QCOMPARE(drawn.size(), raw.size());
+        for (const auto& [column, extent] : raw) {
+            QVERIFY2(drawn.count(column), qPrintable(QString::number(column)));
+            QCOMPARE(drawn.at(column), extent);
+        }
+        // What it is for: at most two segments a column, not the window's 5,400 samples.
+        QVERIFY2(segments.size() <= 2 * raw.size(), qPrintable(QString::number(segments.size())));
+        QVERIFY(series.size() > 5400);
+    }
+
+    void weededCurveIsDrawnAsEverySampleWouldBe() {
+        // The plots as the operator sees them: a canvas drawn by the live plots' curve and the
+        // same samples drawn by Qwt's own curve with no filtering, same pen: the same pixels
+        // to within one (a segment's square end where a polyline bevels its joins), and as many.
+        SampleHistory history;
+        fillNoisy(history, 99, 0.003);
+        const Channel channel = zmpChannels(zmp::robot::paperRobot().normalisation)[0];
+        const auto draw = [&](QwtPlotCurve* curve) {
+            QwtPlot plot;
+            plot.setAutoReplot(false);
+            plot.setCanvasBackground(Qt::white);
+            plot.setAxisScale(QwtPlot::xBottom, 0.0, 60.0);
+            plot.setAxisScale(QwtPlot::yLeft, -60.0, 60.0);
+            curve->setPen(QColor(0, 90, 200), 1.5);
+            curve->setRenderHint(QwtPlotItem::RenderAntialiased, false);
+            auto* series = new ChannelSeries(history, channel, false);
+            series->setTimeWindow(0.0, 60.0);
+            curve->setData(series);
+            curve->attach(&plot);
+            plot.resize(1000, 400);
+            plot.replot();
+            return plot.canvas()->grab().toImage();
+        };
+        auto* every = new QwtPlotCurve;
+        every->setPaintAttribute(QwtPlotCurve::FilterPoints, false);
+        every->setPaintAttribute(QwtPlotCurve::ClipPolygons, false);
+        const QImage expected = draw(every);
+        const QImage weeded = draw(new LivePlotsCurve);
+        QCOMPARE(weeded.size(), expected.size());
+        const QRgb pen = qRgb(0, 90, 200);
+        const auto inkedAt = [pen](const QImage& image, int px, int py) {
+            return px >= 0 && py >= 0 && px < image.width() && py < image.height() &&
+                   image.pixel(px, py) == pen;
+        };
+        // Each inked pixel of either has an inked pixel of the other within one pixel.
+        const auto near = [&](const QImage& a, const QImage& b) {
+            int inked = 0, far = 0;
+            for (int py = 0; py < a.height(); ++py) {
+                for (int px = 0; px < a.width(); ++px) {
+                    if (!inkedAt(a, px, py))
+                        continue;
+                    ++inked;
+                    bool found = false;
+                    for (int dy = -1; dy <= 1 && !found; ++dy)
+                        for (int dx = -1; dx <= 1 && !found; ++dx)
+                            found = inkedAt(b, px + dx, py + dy);
+                    far += found ? 0 : 1;
+                }
+            }
+            return std::pair{inked, far};
+        };
+        const auto [inkedEvery, farFromWeeded] = near(expected, weeded);
+        const auto [inkedWeeded, farFromEvery] = near(weeded, expected);
+        QVERIFY2(inkedEvery > 5000, qPrintable(QString::number(inkedEvery)));
+        QCOMPARE(farFromWeeded, 0);
+        QCOMPARE(farFromEvery, 0);
+        // As much ink: the same line width (a thinner or bolder pen would be far off this).
+        QVERIFY2(std::abs(inkedWeeded - inkedEvery) * 10 < inkedEvery,
+                 qPrintable(QStringLiteral("%1 against %2").arg(inkedWeeded).arg(inkedEvery)));
     }
 };
 
