@@ -1,8 +1,10 @@
 #include "widgets/ConnectionPanel.h"
 
+#include "link/KeyFile.h"
 #include "link/MonotonicClock.h"
 
 #include <QComboBox>
+#include <QFileDialog>
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QIntValidator>
@@ -82,6 +84,32 @@ ConnectionPanel::ConnectionPanel(QWidget* parent, PortLister ports, int refreshM
     tcpRow->addWidget(tcpPort_);
     form_->addRow(tr("TCP"), tcpRow);
 
+    keyFile_ = new QLineEdit(this);
+    keyFile_->setObjectName("keyFile");
+    keyFile_->setPlaceholderText(tr("none: not authenticated"));
+    keyFile_->setToolTip(tr("The link's key file (zmpctl key new NAME writes one, readable by "
+                            "you only); the robot must have the same. Empty: the link is not "
+                            "authenticated, and a keyed robot refuses it."));
+    auto* browse = new QPushButton(tr("Choose…"), this);
+    browse->setObjectName("chooseKeyFile");
+    // Not modal: the emergency stop's keys and the rest of the window stay live while it is up.
+    keyDialog_ = new QFileDialog(this, tr("The link's key file"), link::keyFolder(),
+                                 tr("Key files (*.key);;All files (*)"));
+    keyDialog_->setObjectName("keyFileDialog");
+    keyDialog_->setFileMode(QFileDialog::ExistingFile);
+    connect(browse, &QPushButton::clicked, keyDialog_, [this] {
+        keyDialog_->show();
+        keyDialog_->raise();
+    });
+    connect(keyDialog_, &QFileDialog::fileSelected, keyFile_, [this](const QString& path) {
+        keyFile_->setText(path);
+        choiceError_->hide();
+    });
+    auto* keyRow = new QHBoxLayout;
+    keyRow->addWidget(keyFile_, 1);
+    keyRow->addWidget(browse);
+    form_->addRow(tr("Key file"), keyRow);
+
     choiceError_ = new QLabel(this);
     choiceError_->setObjectName("choiceError");
     choiceError_->setWordWrap(true);
@@ -112,7 +140,7 @@ ConnectionPanel::ConnectionPanel(QWidget* parent, PortLister ports, int refreshM
     connect(port_, &QComboBox::currentTextChanged, this, &ConnectionPanel::showPortDetails);
     connect(connect_, &QPushButton::clicked, this, &ConnectionPanel::requestConnect);
     connect(disconnect_, &QPushButton::clicked, this, &ConnectionPanel::disconnectRequested);
-    for (QLineEdit* edit : {port_->lineEdit(), baud_->lineEdit(), host_}) {
+    for (QLineEdit* edit : {port_->lineEdit(), baud_->lineEdit(), host_, keyFile_}) {
         connect(edit, &QLineEdit::textEdited, choiceError_, &QLabel::hide);
     }
     connect(&refresh_, &QTimer::timeout, this, &ConnectionPanel::refreshPorts);
@@ -137,6 +165,7 @@ void ConnectionPanel::setChoice(const ConnectionChoice& c) {
         host_->setText(c.host);
         tcpPort_->setValue(c.tcpPort);
     }
+    keyFile_->setText(c.keyFile);
     updateFields();
 }
 
@@ -147,6 +176,7 @@ ConnectionChoice ConnectionPanel::choice() const {
     c.baud = baud_->currentText().trimmed().toInt();
     c.host = host_->text().trimmed();
     c.tcpPort = static_cast<quint16>(tcpPort_->value());
+    c.keyFile = keyFile_->text().trimmed();
     return c;
 }
 
@@ -182,14 +212,46 @@ void ConnectionPanel::addOptionRow(const QString& label, QWidget* field) {
     form_->insertRow(row, label, field); // above the choice's error and the buttons
 }
 
+std::optional<link::LinkKey> ConnectionPanel::readKey() const {
+    const QString path = keyFile_->text().trimmed();
+    if (path.isEmpty())
+        return std::nullopt;
+    return link::readKeyFile(path);
+}
+
+void ConnectionPanel::refuse(const QString& why) {
+    choiceError_->setText(why); // where it was typed; nothing is asked of the link
+    choiceError_->show();
+}
+
+bool ConnectionPanel::explainKeyFile() {
+    try {
+        readKey();
+        return true;
+    } catch (const link::KeyFileError& e) {
+        refuse(tr("Key file: %1").arg(QString::fromStdString(e.what())));
+        return false;
+    }
+}
+
+QString ConnectionPanel::choiceErrorText() const {
+    return choiceError_->isHidden() ? QString() : choiceError_->text();
+}
+
 void ConnectionPanel::requestConnect() {
     if (const QString why = problem(); !why.isEmpty()) {
-        choiceError_->setText(why); // where it was typed; nothing is asked of the link
-        choiceError_->show();
+        refuse(why);
+        return;
+    }
+    ConnectionChoice c = choice();
+    try {
+        c.key = readKey(); // read now, as --key reads it: a changed file is read again
+    } catch (const link::KeyFileError& e) {
+        refuse(tr("Key file: %1").arg(QString::fromStdString(e.what())));
         return;
     }
     choiceError_->hide();
-    emit connectRequested(choice());
+    emit connectRequested(c);
 }
 
 void ConnectionPanel::updateFields() {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "link/Authenticator.h"
 #include "link/ConnectionState.h"
 
 #include <QSerialPortInfo>
@@ -7,10 +8,12 @@
 #include <QWidget>
 
 #include <functional>
+#include <optional>
 
 class QComboBox;
 class QFormLayout;
 class QLabel;
+class QFileDialog;
 class QLineEdit;
 class QPushButton;
 class QSpinBox;
@@ -25,6 +28,10 @@ struct ConnectionChoice {
     qint32 baud = 115200; ///< Serial
     QString host;         ///< Tcp
     quint16 tcpPort = 0;  ///< Tcp
+    /// The link's key file (any kind of target); empty: the link is not authenticated.
+    QString keyFile;
+    /// The key read from keyFile when Connect was asked (connectRequested()); none otherwise.
+    std::optional<link::LinkKey> key;
 
     friend bool operator==(const ConnectionChoice&, const ConnectionChoice&) = default;
 };
@@ -34,8 +41,10 @@ struct ConnectionChoice {
 /// typed), its baud rate (picked or typed), a TCP host and port (a Wi-Fi serial bridge), or
 /// the built-in simulated robot; Connect and Disconnect; and where the connection stands with
 /// its reason, as the link says it (link::ConnectionState: the retries and the next attempt's
-/// time while it tries). A choice that cannot be right (no port, a baud rate that is not a
-/// number) is refused where it was typed, and nothing is asked.
+/// time while it tries). The link's key file, chosen or typed, is read when Connect is asked
+/// (the same reading as --key: link::readKeyFile). A choice that cannot be right (no port, a
+/// baud rate that is not a number, a key file that is missing, malformed or readable by
+/// others) is refused where it was typed, saying why, and nothing is asked.
 class ConnectionPanel : public QWidget {
     Q_OBJECT
 public:
@@ -54,6 +63,11 @@ public:
     QString problem() const;
     /// A row for a further option of the connection (e.g. the link's key), above the buttons.
     void addOptionRow(const QString& label, QWidget* field);
+    /// Says under the fields why the key file cannot be used (as Connect would), e.g. for a
+    /// remembered key file that is gone; false when it can be read.
+    bool explainKeyFile();
+    /// The refusal shown under the fields (empty when none), for tests.
+    QString choiceErrorText() const;
     /// The state as shown ("reconnecting — attempt 3, next in 0.4 s"), for tests.
     QString stateText() const;
     QString reasonText() const;
@@ -72,6 +86,9 @@ private:
     void updateFields();
     void updateStateText();
     void showPortDetails();
+    /// The key of the key file field (none when it is empty); throws link::KeyFileError.
+    std::optional<link::LinkKey> readKey() const;
+    void refuse(const QString& why);
 
     PortLister ports_;
     QTimer refresh_;
@@ -84,6 +101,8 @@ private:
     QComboBox* baud_ = nullptr;
     QLineEdit* host_ = nullptr;
     QSpinBox* tcpPort_ = nullptr;
+    QLineEdit* keyFile_ = nullptr;
+    QFileDialog* keyDialog_ = nullptr;
     QLabel* choiceError_ = nullptr;
     QPushButton* connect_ = nullptr;
     QPushButton* disconnect_ = nullptr;

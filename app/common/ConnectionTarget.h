@@ -31,6 +31,8 @@ struct ConnectionTarget {
     /// --key: the link's key, the console's and (Simulator) the simulated robot's too. None:
     /// the link is not authenticated.
     std::optional<link::LinkKey> key;
+    /// The file `key` was read from (the console shows and remembers it); empty: none.
+    QString keyFile;
 
     QString describe() const;
 };

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "ConnectionTarget.h"
+#include "ConsoleOptions.h"
 
 #include "widgets/ConnectionPanel.h"
 
@@ -23,6 +24,16 @@ class MainWindow;
 /// `base` (the session's target).
 widgets::ConnectionChoice choiceFor(const ConnectionTarget& target);
 ConnectionTarget targetFor(const widgets::ConnectionChoice& choice, const ConnectionTarget& base);
+
+/// The last connection (SettingsStore's "connection": the kind, port, baud rate, TCP address
+/// and the key file's path, never the key), kept when the window asks to connect and whenever
+/// a target connects.
+void rememberTarget(const ConnectionTarget& target);
+/// When the command line named no target (`options.targetGiven`) and scripts no walk, the
+/// remembered one is the session's; a --key given wins over the remembered key file. A
+/// remembered key file that cannot be read is kept as the choice, with no key, and the console
+/// does not connect at start (the connection panel says why). Nothing remembered: unchanged.
+void takeRememberedTarget(ConsoleOptions& options);
 
 /// The connection panel and the disturbance panel as docks, wired to the session: connecting
 /// from the window, the state with its reason, the link panel's latency and the robot's own

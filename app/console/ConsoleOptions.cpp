@@ -9,7 +9,8 @@ std::optional<ConsoleOptions> parseConsoleOptions(const QStringList& arguments) 
     auto parser = cli::CliParser::forProgram(
         QStringLiteral("zmp-console"),
         QStringLiteral("Operator console for the sagittal-plane balance of a biped robot. "
-                       "Without --port or --tcp it connects to the built-in simulated robot."));
+                       "Without --simulate, --port or --tcp it connects to the last target it "
+                       "connected to (the built-in simulated robot the first time)."));
     const QCommandLineOption version({"v", "version"}, QStringLiteral("Show the version."));
     const QCommandLineOption simulate(
         QStringLiteral("simulate"),
@@ -120,7 +121,10 @@ std::optional<ConsoleOptions> parseConsoleOptions(const QStringList& arguments) 
             throw cli::UsageError(std::string("--tcp: ") + e.what());
         }
     }
+    options.targetGiven =
+        parser.isSet(name(simulate)) || parser.isSet(name(port)) || parser.isSet(name(tcp));
     options.target.key = cli::keyFromOption(parser);
+    options.target.keyFile = parser.value(QStringLiteral("key"));
     return options;
 }
 

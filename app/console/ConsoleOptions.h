@@ -13,6 +13,8 @@ namespace zmp::app {
 struct ConsoleOptions {
     bool showVersion = false;
     ConnectionTarget target; ///< the simulated robot unless --port or --tcp
+    /// --simulate, --port or --tcp named the target (else the console may take the last one).
+    bool targetGiven = false;
     bool connectAtStart = true;
     QString robotFile;  ///< empty: the paper's robot
     QString gaitFile;   ///< --gait-file: walk this gait cycle (empty: the designed gait)

@@ -1,5 +1,6 @@
 #include "ApplicationSetup.h"
 #include "CliOptions.h"
+#include "ConnectionDocks.h"
 #include "ConsoleOptions.h"
 #include "ConsoleSession.h"
 #include "MainWindow.h"
@@ -90,6 +91,7 @@ int main(int argc, char** argv) {
             return 2;
         }
     }
+    zmp::app::takeRememberedTarget(*options); // the last connection, unless the line names one
     zmp::app::ConsoleSession session(robot, *options);
     if (!options->recordPath.isEmpty() && session.recordingPath().isEmpty()) {
         std::fprintf(stderr, "zmp-console: --record: cannot record into %s\n",

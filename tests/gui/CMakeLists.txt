@@ -16,6 +16,12 @@ zmp_add_test(tst_console_gait SOURCES console/tst_ConsoleGait.cpp LABEL gui LIBS
 zmp_add_test(tst_walk_buttons SOURCES console/tst_WalkButtons.cpp LABEL gui LIBS zmp_console_app TIMEOUT 300)
 zmp_add_test(tst_connection_panel SOURCES widgets/tst_ConnectionPanel.cpp LABEL gui LIBS zmp_widgets)
 zmp_add_test(tst_connection_docks SOURCES console/tst_ConnectionDocks.cpp LABEL gui LIBS zmp_console_app TIMEOUT 180)
+zmp_add_test(tst_connection_choice SOURCES console/tst_ConnectionChoice.cpp LABEL gui LIBS zmp_console_app
+  TIMEOUT 300)
+target_compile_definitions(tst_connection_choice PRIVATE ZMP_ROBOT_SIM_PATH="$<TARGET_FILE:zmp-robot-sim>")
+add_dependencies(tst_connection_choice zmp-robot-sim)
+zmp_add_test(tst_export_plots_dialog SOURCES console/tst_ExportPlotsDialog.cpp LABEL gui
+  LIBS zmp_console_app TIMEOUT 300)
 zmp_add_test(tst_emergency_stop SOURCES console/tst_EmergencyStop.cpp LABEL gui LIBS zmp_console_app TIMEOUT 180)
 zmp_add_test(tst_let_go SOURCES console/tst_LetGo.cpp LABEL gui LIBS zmp_console_app TIMEOUT 300)
 zmp_add_test(tst_screenshots SOURCES console/tst_Screenshots.cpp LABEL gui LIBS zmp_console_app TIMEOUT 300)

@@ -4,6 +4,9 @@
 
 #include "ConsoleOptions.h"
 
+#include "widgets/ConnectionPanel.h"
+#include "widgets/LinkStatusPanel.h"
+
 #include <QLabel>
 #include <QPushButton>
 #include <QWidget>
@@ -22,6 +25,17 @@ inline app::ConsoleOptions simulated(bool record = false) {
 
 inline QPushButton* button(QWidget& w, const char* name) {
     return w.findChild<QPushButton*>(QString::fromLatin1(name));
+}
+
+inline widgets::ConnectionPanel& connectionPanel(QWidget& w) {
+    auto* p = w.findChild<widgets::ConnectionPanel*>(QStringLiteral("connectionPanel"));
+    if (!p)
+        qFatal("no connection panel");
+    return *p;
+}
+
+inline widgets::LinkStatusPanel& linkPanel(QWidget& w) {
+    return *w.findChild<widgets::LinkStatusPanel*>(QStringLiteral("linkStatusPanel"));
 }
 
 /// The loop's state as WalkControls shows it.

@@ -31,14 +31,11 @@ using widgets::ConnectionPanel;
 namespace {
 
 ConnectionPanel& panelOf(QWidget& window) {
-    auto* p = window.findChild<ConnectionPanel*>(QStringLiteral("connectionPanel"));
-    if (!p)
-        qFatal("no connection panel");
-    return *p;
+    return test::connectionPanel(window);
 }
 
 widgets::LinkStatusPanel& linkPanelOf(QWidget& window) {
-    return *window.findChild<widgets::LinkStatusPanel*>(QStringLiteral("linkStatusPanel"));
+    return test::linkPanel(window);
 }
 
 widgets::DisturbancePanel& disturbancesOf(QWidget& window) {

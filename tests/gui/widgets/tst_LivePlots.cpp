@@ -2,6 +2,7 @@
 // read (bounded, continued across a new run, its support phases), the channels (the designed
 // angles taken back from the command), the shared time axis, pause, zoom and the wheel, the
 // cursor's reading, the time window, the operator's choices, the shading, and the export.
+#include "tst_ImageInk.h"
 #include "widgets/ChannelSeries.h"
 #include "widgets/LivePlots.h"
 #include "widgets/LivePlotsCurve.h"
@@ -403,17 +404,9 @@ private slots:
         QVERIFY2(plots.exporter()->write(png, QSize(1200, 900), &error), qPrintable(error));
         QImage image(png);
         QCOMPARE(image.size(), QSize(1200, 900));
-        QSet<QRgb> colours;
-        int blue = 0; // X_ZMP's pen
-        for (int y = 0; y < image.height(); y += 2) {
-            for (int x = 0; x < image.width(); x += 2) {
-                const QRgb c = image.pixel(x, y);
-                colours.insert(c);
-                blue += c == qRgb(0, 90, 200) ? 1 : 0;
-            }
-        }
-        QVERIFY2(colours.size() > 20, qPrintable(QString::number(colours.size())));
-        QVERIFY2(blue > 100, qPrintable(QString::number(blue)));
+        const zmp::test::Ink ink = zmp::test::inkOf(image, qRgb(0, 90, 200)); // X_ZMP's pen
+        QVERIFY2(ink.colours > 20, qPrintable(QString::number(ink.colours)));
+        QVERIFY2(ink.pen > 100, qPrintable(QString::number(ink.pen)));
 
         const QString svg = dir.filePath(QStringLiteral("plots.svg"));
         QVERIFY2(plots.exporter()->write(svg, QSize(1200, 900), &error), qPrintable(error));

@@ -8,6 +8,7 @@
 // commands goes on, the robot never holding. A keyed robot refuses an unkeyed console and the
 // other way round, in words; zmpctl walk --key walks 2 steps against zmp-robot-sim --key.
 // Oracle for the frames: COBS and the frame layout written here from the specification.
+#include "tst_KeyFile.h"
 #include "tst_ProgramRun.h"
 #include "tst_RobotSimProcess.h"
 
@@ -43,14 +44,7 @@ const link::LinkKey kOtherKey{1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 2};
 
 /// A key file as zmpctl key new writes it, mode 0600.
 QString writeKey(const QTemporaryDir& dir, const QString& name, const link::LinkKey& key) {
-    const QString path = dir.filePath(name);
-    QFile f(path);
-    f.open(QIODevice::WriteOnly);
-    f.write("zmp-link-key-v1 " + QByteArray(reinterpret_cast<const char*>(key.data()), 16).toHex() +
-            "\n");
-    f.close();
-    f.setPermissions(QFileDevice::ReadOwner | QFileDevice::WriteOwner);
-    return path;
+    return test::writeKeyFile(dir, name, key);
 }
 
 // COBS, as docs/protocol.md states it (frames are shorter than 254 bytes).
