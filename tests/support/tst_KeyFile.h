@@ -1,6 +1,6 @@
 #pragma once
-// A link key file as `zmpctl key new` writes it (docs/protocol.md, "Keys"): one line,
-// "zmp-link-key-v1 " and 32 hex digits, readable by its owner only.
+// A link key file for a test, as `zmpctl key new` writes it (docs/protocol.md, "Keys"): the
+// text `zmp-link-key-v1 ` and 32 hex digits on one line, mode 0600 unless asked otherwise.
 
 #include "link/Authenticator.h"
 
@@ -11,15 +11,17 @@
 
 namespace zmp::test {
 
-inline QString writeKeyFile(const QTemporaryDir& dir, const QString& name,
-                            const link::LinkKey& key) {
+inline QString writeKeyFile(const QTemporaryDir& dir, const QString& name, const link::LinkKey& key,
+                            QFileDevice::Permissions permissions = QFileDevice::ReadOwner |
+                                                                   QFileDevice::WriteOwner) {
     const QString path = dir.filePath(name);
     QFile f(path);
-    f.open(QIODevice::WriteOnly);
-    f.write("zmp-link-key-v1 " + QByteArray(reinterpret_cast<const char*>(key.data()), 16).toHex() +
-            "\n");
+    if (!f.open(QIODevice::WriteOnly))
+        return {};
+    f.write("zmp-link-key-v1 " +
+            QByteArray(reinterpret_cast<const char*>(key.data()), int(key.size())).toHex() + "\n");
     f.close();
-    f.setPermissions(QFileDevice::ReadOwner | QFileDevice::WriteOwner);
+    f.setPermissions(permissions);
     return path;
 }
 
