@@ -1,5 +1,6 @@
 # core/session: recording sessions in SQLite, reading them back, CSV export, the paper's
-# performance indexes (eqs. 12-13). Qt Core (threads, timers) and Debian's sqlite3 C API; never
+# performance indexes (eqs. 12-13), α_e and H_e of recorded walks (eqs. 9-10) and what they
+# mean for the pending parameters. Qt Core (threads, timers) and Debian's sqlite3 C API; never
 # Widgets. PerformanceIndexes is plain C++ so that the live loop can use it as it is.
 zmp_add_library(zmp_session
   SOURCES
@@ -18,6 +19,9 @@ zmp_add_library(zmp_session
     CsvExport.cpp CsvExport.h
     SupportPhaseText.h
     SessionSwing.cpp SessionSwing.h
+    SessionEstimate.cpp SessionEstimate.h
+    SessionEstimates.cpp SessionEstimates.h
+    EstimatedParameters.cpp EstimatedParameters.h
     ReplayCursor.cpp ReplayCursor.h
     SessionTimeline.cpp SessionTimeline.h
     ReplayPlayer.cpp ReplayPlayer.h
@@ -25,5 +29,5 @@ zmp_add_library(zmp_session
     RecorderStats.h
     RecorderWorker.cpp RecorderWorker.h
     Recorder.cpp Recorder.h
-  PUBLIC_LIBS Qt6::Core zmp_estimation
+  PUBLIC_LIBS Qt6::Core zmp_estimation zmp_loop
   PRIVATE_LIBS SQLite::SQLite3 zmp_version)
