@@ -37,25 +37,15 @@ estimation::HPoint point(const QString& text) {
 // JSON's "excluded"): a walk of several swing times, none recorded, or an H_e outside [0, 1].
 std::optional<estimation::HPoint> sessionPoint(const QString& file, QJsonArray& used,
                                                QJsonArray& excluded) {
-    const SessionSwingInput in = readSessionSwingInput(file, std::nullopt, "hlaw");
-    QString why;
-    if (in.swing.swingTimes_s.empty()) {
-        why = QStringLiteral("it records no swing time (no parameters)");
-    } else if (in.swing.swingTimes_s.size() > 1) {
-        why = QStringLiteral("its swing time changed during the walk (%1 values): a point needs "
-                             "a walk at one T_s")
-                  .arg(in.swing.swingTimes_s.size());
-    } else if (const std::string problem = estimation::hPointProblem(in.estimate.hE);
-               !problem.empty()) {
-        why = QStringLiteral("H_e: ") + QString::fromStdString(problem);
-    }
+    const session::SessionEstimate in = readSessionSwingInput(file, std::nullopt, "hlaw");
+    const QString why = QString::fromStdString(in.hLawExclusion());
     if (!why.isEmpty()) {
         std::fprintf(stderr, "zmpctl hlaw: warning: %s is left out: %s\n",
                      qPrintable(printable(file, kQuotedInputChars)), qPrintable(why));
         excluded.append(QJsonObject{{"file", file}, {"h_e", in.estimate.hE}, {"why", why}});
         return std::nullopt;
     }
-    const estimation::HPoint p{in.swing.swingTimes_s[0], in.estimate.hE};
+    const estimation::HPoint p{*in.swingTime_s(), in.estimate.hE};
     used.append(QJsonObject{{"file", file}, {"swing_time_s", p.swingTime}, {"h_e", p.h}});
     return p;
 }

@@ -25,12 +25,6 @@ QString alphaText(const estimation::SwingEstimate& e) {
     return e.alphaE ? number(*e.alphaE) : QString();
 }
 
-// The one T_s the walk had, if it had one.
-std::optional<double> swingTime(const SessionSwingInput& in) {
-    return in.swing.swingTimes_s.size() == 1 ? std::optional<double>(in.swing.swingTimes_s[0])
-                                             : std::nullopt;
-}
-
 // RFC 4180: a file name may hold a comma or a quote.
 QString quoted(const QString& text) {
     QString q = text;
@@ -38,8 +32,8 @@ QString quoted(const QString& text) {
     return QLatin1Char('"') + q + QLatin1Char('"');
 }
 
-void warnOutOfRange(const QString& what, const estimation::SwingEstimate& e) {
-    if (const std::string why = estimation::hPointProblem(e.hE); !why.empty()) {
+void warnOutOfRange(const QString& what, const std::string& why) {
+    if (!why.empty()) {
         std::fprintf(stderr, "zmpctl session estimate: warning: %s: H_e: %s\n",
                      printable(what.toStdString()).c_str(), why.c_str());
     }
@@ -67,10 +61,10 @@ int runSessionEstimate(const QStringList& arguments) {
     QJsonArray perSession;
     QStringList rows;
     for (const QString& file : files) {
-        const SessionSwingInput in = readSessionSwingInput(file, xs, "session estimate");
+        const session::SessionEstimate in = readSessionSwingInput(file, xs, "session estimate");
         pooled.add(in.swing, in.sensorX_m);
-        warnOutOfRange(file, in.estimate);
-        const std::optional<double> ts = swingTime(in);
+        warnOutOfRange(file, in.hProblem());
+        const std::optional<double> ts = in.swingTime_s();
         perSession.append(QJsonObject{{"file", file},
                                       {"alpha_e", alphaJson(in.estimate)},
                                       {"h_e", in.estimate.hE},
@@ -91,7 +85,7 @@ int runSessionEstimate(const QStringList& arguments) {
         throw UsageError(e.what());
     }
     if (files.size() > 1) {
-        warnOutOfRange(QStringLiteral("all sessions"), all);
+        warnOutOfRange(QStringLiteral("all sessions"), estimation::hPointProblem(all.hE));
     }
     if (parser.isSet(kJsonOption)) {
         printJson(QJsonObject{{"alpha_e", alphaJson(all)},

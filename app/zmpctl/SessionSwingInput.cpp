@@ -3,52 +3,28 @@
 #include "Command.h"
 #include "SessionSubcommands.h"
 
-#include "estimation/EstimationError.h"
-
 #include <cstdio>
 #include <stdexcept>
 
 namespace zmp::cli {
 
-SessionSwingInput readSessionSwingInput(const QString& file, std::optional<double> sensorX,
-                                        const char* command) {
-    SessionSwingInput in;
-    in.file = file;
+session::SessionEstimate readSessionSwingInput(const QString& file, std::optional<double> sensorX,
+                                               const char* command) {
     session::SessionReader reader = openSessionFile(file);
+    const std::string where = printable(reader.path());
+    session::SessionEstimate in;
     try {
-        in.swing = session::readSessionSwing(reader);
+        in = session::estimateRecordedWalk(reader, sensorX);
     } catch (const session::SessionError& e) {
         throwAsExitCode(e);
-    }
-    const std::string where = printable(reader.path());
-    if (sensorX) {
-        in.sensorX_m = *sensorX;
-    } else if (in.swing.sensorX_m) {
-        in.sensorX_m = *in.swing.sensorX_m;
-    } else {
-        throw UsageError(where + ": its metadata sensor_x_m is not a positive length; give "
-                                 "--sensor-x");
-    }
-    if (in.swing.samples.empty()) {
-        throw UsageError(where + ": no single-support samples of a walk to estimate from (did "
-                                 "the robot walk?)");
-    }
-    try {
-        in.estimate = session::estimateSession(in.swing, in.sensorX_m);
+    } catch (const session::UnknownSensorReach& e) {
+        throw UsageError(where + ": " + e.what() + "; give --sensor-x");
     } catch (const std::invalid_argument& e) { // EstimationError, gait::ParameterError
         throw UsageError(where + ": " + e.what());
     }
-    if (in.swing.unmeasured > 0) {
-        std::fprintf(stderr,
-                     "zmpctl %s: warning: %s: %zu single-support samples have no X_ZMP (nothing "
-                     "loaded the feet) and are left out\n",
-                     command, where.c_str(), in.swing.unmeasured);
-    }
-    if (in.estimate.beyondXs > 0) {
-        std::fprintf(stderr,
-                     "zmpctl %s: warning: %s: %d samples lie beyond +-X_S = %g m (the measured "
-                     "ZMP left the foot)\n",
-                     command, where.c_str(), in.estimate.beyondXs, in.sensorX_m);
+    for (const std::string& warning : in.warnings()) {
+        std::fprintf(stderr, "zmpctl %s: warning: %s: %s\n", command, where.c_str(),
+                     warning.c_str());
     }
     return in;
 }

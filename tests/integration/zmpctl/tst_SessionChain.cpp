@@ -3,10 +3,10 @@
 // is; session estimate gives eqs. 9-10 per session and over all; hlaw --session fits the H law
 // through the recorded walks; an H outside [0, 1] is explained, not refused silently. Oracles:
 // eqs. 9-10 and the least-squares line computed here from the exported CSV, by hand.
-#include "session/SessionMetadata.h"
-#include "session/SessionWriter.h"
-
 #include "tst_ProgramRun.h"
+#include "tst_RecordedWalks.h"
+#include "tst_SwingOracle.h"
+#include "tst_SwingSession.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -33,48 +33,8 @@ QJsonObject json(const Run& r) {
     return QJsonDocument::fromJson(r.out).object();
 }
 
-// Eqs. 9-10 by hand over exported CSV rows: per step the extremes of the single-support
-// X_ZMP / X_S; alpha_e = sum(max+min) / (2 sum(max-min)), H_e = sum(max-min) / n / 2.
-struct Extremes {
-    std::map<std::pair<int, long long>, std::pair<double, double>> byStep; // (file, step)
-    void add(int file, long long step, double x) {
-        auto [it, added] = byStep.try_emplace({file, step}, x, x);
-        it->second.first = std::min(it->second.first, x);
-        it->second.second = std::max(it->second.second, x);
-    }
-    double alphaE() const {
-        double sums = 0, ranges = 0;
-        for (const auto& [k, mm] : byStep) {
-            sums += mm.first + mm.second;
-            ranges += mm.second - mm.first;
-        }
-        return sums / (2 * ranges);
-    }
-    double hE() const {
-        double ranges = 0;
-        for (const auto& [k, mm] : byStep)
-            ranges += mm.second - mm.first;
-        return ranges / static_cast<double>(byStep.size()) / 2;
-    }
-};
-
-// The single-support rows of session export's CSV into `e`, normalised by xs.
-int addExport(const QByteArray& csv, int file, double xs, Extremes& e) {
-    const QList<QByteArray> lines = csv.split('\n');
-    const QList<QByteArray> header = lines.value(0).split(',');
-    const auto step = header.indexOf("step");
-    const auto phase = header.indexOf("phase");
-    const auto x = header.indexOf("x_zmp_m");
-    int rows = 0;
-    for (qsizetype i = 1; i < lines.size(); ++i) {
-        const QList<QByteArray> cells = lines[i].split(',');
-        if (cells.size() != header.size() || cells[phase] != "0")
-            continue;
-        e.add(file, cells[step].toLongLong(), cells[x].toDouble() / xs);
-        ++rows;
-    }
-    return rows;
-}
+using zmp::test::addExport;
+using zmp::test::Extremes;
 
 bool close(double a, double b) {
     return std::fabs(a - b) <= 1e-12 * std::max(1.0, std::fabs(b));
@@ -94,10 +54,9 @@ private slots:
         QVERIFY(dir_.isValid());
         for (double ts : swingTimes_) {
             const QString db = dir_.filePath(QStringLiteral("walk-%1.db").arg(ts));
-            const Run r = zmpctl({"walk", "--simulate", "--steps", "4", "--swing-time",
-                                  QString::number(ts), "--record", db, "--json"});
-            QVERIFY2(r.exitCode == 0, qPrintable(r.err + r.outText()));
-            QCOMPARE(json(r)["ended"].toString(), QStringLiteral("walked"));
+            const QString failed =
+                zmp::test::recordSimulatedWalk(QStringLiteral(ZMPCTL_PATH), db, ts);
+            QVERIFY2(failed.isEmpty(), qPrintable(failed));
             walks_ << db;
         }
     }
@@ -175,18 +134,9 @@ private slots:
             addExport(zmpctl({"session", "export", walks_[i]}).out, 0, 0.047, e);
             points.emplace_back(swingTimes_[i], e.hE());
         }
-        double tm = 0, hm = 0;
-        for (const auto& [t, h] : points) {
-            tm += t / points.size();
-            hm += h / points.size();
-        }
-        double stt = 0, sth = 0;
-        for (const auto& [t, h] : points) {
-            stt += (t - tm) * (t - tm);
-            sth += (t - tm) * (h - hm);
-        }
-        const double slope = sth / stt;
-        const double intercept = hm - slope * tm;
+        const zmp::test::Line line = zmp::test::leastSquares(points);
+        const double slope = line.slope;
+        const double intercept = line.intercept;
 
         const Run r = zmpctl(QStringList{"hlaw", "--json", "--session"} + walks_);
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
@@ -207,28 +157,8 @@ private slots:
 
         // A recorded walk whose ZMP swung beyond +-X_S (H_e = 1.5): left out with the reason,
         // and the line fitted through the others.
-        using namespace zmp::session;
         const QString wild = dir_.filePath("wild.db");
-        {
-            SessionMetadata m;
-            m.robotId = "sim";
-            m.values["parameters"] = R"({"swing-time": 2.2})";
-            m.values[metadata_key::kSensorX_m] = "0.047";
-            SessionWriter writer(wild.toStdString(), m);
-            std::vector<LoopSample> samples;
-            for (int i = 0; i < 100; ++i) {
-                LoopSample s;
-                s.period = static_cast<std::uint64_t>(i);
-                s.arrival_ns = 1'000'000'000 + i * 10'000'000LL;
-                s.state = LoopState::Walking;
-                s.step = 1 + i / 50;
-                s.phase = SupportPhase::Single;
-                s.xZmp_m = (i % 2 ? 1.5 : -1.5) * 0.047; // range 3 X_S: H_e = 1.5
-                samples.push_back(s);
-            }
-            writer.write(samples, {});
-            writer.close("walked");
-        }
+        zmp::test::writeSwingSession(wild, 2.2, 1.5); // range 3 X_S: H_e = 1.5
         const Run r = zmpctl({"hlaw", "--json", "--session", walks_[0], walks_[2], wild});
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
         QVERIFY2(r.err.contains(wild) && r.err.contains("left out") &&
