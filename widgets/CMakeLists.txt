@@ -8,8 +8,10 @@ zmp_add_library(zmp_widgets
     ColorScheme.cpp ColorScheme.h
     DockScroll.cpp DockScroll.h
     EmergencyStopKeys.cpp EmergencyStopKeys.h
+    EstimateDialog.cpp EstimateDialog.h
     EventLog.cpp EventLog.h
     GaitSelector.cpp GaitSelector.h
+    HLawEditor.cpp HLawEditor.h
     LinkStatusPanel.cpp LinkStatusPanel.h
     ConnectionPanel.cpp ConnectionPanel.h
     DisturbancePanel.cpp DisturbancePanel.h
@@ -27,6 +29,8 @@ zmp_add_library(zmp_widgets
     ReplayTimeline.cpp ReplayTimeline.h
     ReplayBar.cpp ReplayBar.h
     SupportShading.cpp SupportShading.h
+    SessionAnalysisDialog.cpp SessionAnalysisDialog.h
+    SessionEstimateText.cpp SessionEstimateText.h
     SettingsStore.cpp SettingsStore.h
     UserGuideDialog.cpp UserGuideDialog.h
   PUBLIC_LIBS Qt6::Widgets Qt6::Svg Qt6::SerialPort Qwt::Qwt zmp_version zmp_loop zmp_balance zmp_link zmp_robot zmp_session)

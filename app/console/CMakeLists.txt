@@ -1,6 +1,7 @@
 # The window lives in a library so the GUI tests can open it; main.cpp only starts it.
 zmp_add_library(zmp_console_app
   SOURCES
+    AnalysisWiring.cpp AnalysisWiring.h
     ApplicationSetup.cpp ApplicationSetup.h
     ConsoleOptions.cpp ConsoleOptions.h
     ConnectionDocks.cpp ConnectionDocks.h

@@ -1,5 +1,6 @@
 #include "MainWindow.h"
 
+#include "AnalysisWiring.h"
 #include "ConnectionDocks.h"
 #include "ConsoleSession.h"
 #include "LetGoGuard.h"
@@ -102,6 +103,7 @@ MainWindow::MainWindow(ConsoleSession& session, QWidget* parent)
 
     panels_.status = statusBar();
     SessionWiring::connect(session_, panels_, *letGo_);
+    new AnalysisWiring(*this, *menus_->sessions(), *panels_.parameters); // estimate, the H law
     showRecordingState();
     fitToScreen();
     widgets::SettingsStore::restoreWindow(*this); // the operator's layout, when there is one

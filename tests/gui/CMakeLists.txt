@@ -22,3 +22,11 @@ zmp_add_test(tst_screenshots SOURCES console/tst_Screenshots.cpp LABEL gui LIBS 
 zmp_add_test(tst_replay_window SOURCES console/tst_ReplayWindow.cpp LABEL gui LIBS zmp_console_app TIMEOUT 120)
 target_compile_definitions(tst_replay_window PRIVATE ZMP_CONSOLE_PATH="$<TARGET_FILE:zmp-console>")
 add_dependencies(tst_replay_window zmp-console)
+# Estimate α and H, the H law (issue 14): the widgets on walks the real simulator records
+# (zmpctl walk --simulate --record), checked against zmpctl session estimate; the menu's wiring.
+zmp_add_test(tst_session_analysis SOURCES widgets/tst_SessionAnalysis.cpp LABEL gui LIBS zmp_widgets
+  TIMEOUT 600)
+target_compile_definitions(tst_session_analysis PRIVATE ZMPCTL_PATH="$<TARGET_FILE:zmpctl>")
+add_dependencies(tst_session_analysis zmpctl)
+zmp_add_test(tst_analysis_wiring SOURCES console/tst_AnalysisWiring.cpp LABEL gui LIBS zmp_console_app
+  TIMEOUT 120)
