@@ -22,14 +22,24 @@ zmp_add_library(zmp_widgets
     ParameterPanel.cpp ParameterPanel.h
     ReferencePreview.cpp ReferencePreview.h
     PlotCursor.cpp PlotCursor.h
-    PlotExport.cpp PlotExport.h
     SampleHistory.cpp SampleHistory.h
     ReplayTimeline.cpp ReplayTimeline.h
     ReplayBar.cpp ReplayBar.h
     SupportShading.cpp SupportShading.h
     SettingsStore.cpp SettingsStore.h
     UserGuideDialog.cpp UserGuideDialog.h
-  PUBLIC_LIBS Qt6::Widgets Qt6::Svg Qt6::SerialPort Qwt::Qwt zmp_version zmp_loop zmp_balance zmp_link zmp_robot zmp_session)
+    ExperimentWindow.cpp ExperimentWindow.h
+    ExperimentDialog.cpp ExperimentDialog.h
+  PUBLIC_LIBS zmp_plot_files Qt6::Widgets Qt6::Svg Qt6::SerialPort Qwt::Qwt zmp_version zmp_loop zmp_balance zmp_link zmp_robot zmp_session zmp_experiment)
+
+# Plots drawn to files (PNG, SVG) without a window: the plots' export, the experiments' figures
+# and the sweep's heat map; zmpctl experiment links this alone, not the console's widgets.
+zmp_add_library(zmp_plot_files
+  SOURCES
+    PlotExport.cpp PlotExport.h
+    FigurePlot.cpp FigurePlot.h
+    SweepHeatMap.cpp SweepHeatMap.h
+  PUBLIC_LIBS Qt6::Widgets Qt6::Svg Qwt::Qwt zmp_experiment)
 
 # The console's icons, SVG so that they stay sharp at any scale (HiDPI); the application's own
 # icon is resources/icons/zmp-console.svg, the one the package installs.

@@ -34,10 +34,11 @@ target_link_libraries(zmpctl PRIVATE zmp_balance zmp_app_common zmp_session zmp_
 target_sources(zmpctl PRIVATE SvrCommand.cpp SvrCommand.h SvrInfoCommand.cpp SvrPredictCommand.cpp SvrTrainCommand.cpp)
 target_link_libraries(zmpctl PRIVATE zmp_control)
 # experiment: the paper's experiments on the simulated robot (issue 15)
-target_sources(zmpctl PRIVATE ExperimentCommand.cpp ExperimentTable1Command.cpp
-  ExperimentTable2Command.cpp ExperimentSupport.cpp ExperimentSupport.h ExperimentWalk.cpp
-  ExperimentWalk.h ExperimentPaper.h)
-target_link_libraries(zmpctl PRIVATE zmp_estimation zmp_session zmp_balance zmp_app_common)
+# (core/experiment; sweep and figures draw with Qwt offscreen: widgets/FigurePlot, SweepHeatMap)
+target_sources(zmpctl PRIVATE ExperimentCommand.cpp ExperimentOptions.cpp ExperimentOptions.h
+  ExperimentTable1Command.cpp ExperimentTable2Command.cpp ExperimentSweepCommand.cpp
+  ExperimentFiguresCommand.cpp)
+target_link_libraries(zmpctl PRIVATE zmp_experiment zmp_plot_files zmp_app_common Qt6::Widgets)
 
 # key (issue 16): the link's keys
 target_sources(zmpctl PRIVATE KeyCommand.cpp)

@@ -4,11 +4,13 @@
 
 #include "core/Version.h"
 
+#include <QApplication>
 #include <QCoreApplication>
 
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <memory>
 
 namespace {
 
@@ -24,7 +26,17 @@ void printUsage(std::FILE* out) {
 
 // The program, its standard output checked by main() once it is done.
 int run(int argc, char** argv) {
-    QCoreApplication app(argc, argv);
+    // zmpctl experiment draws its figures and heat maps with Qwt, whose plots are widgets: a
+    // QApplication there, offscreen unless the caller chose a platform (no display is needed).
+    std::unique_ptr<QCoreApplication> app;
+    if (argc > 1 && std::strcmp(argv[1], "experiment") == 0) {
+        if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) {
+            qputenv("QT_QPA_PLATFORM", "offscreen");
+        }
+        app = std::make_unique<QApplication>(argc, argv);
+    } else {
+        app = std::make_unique<QCoreApplication>(argc, argv);
+    }
     zmp::cli::useLocaleFreeNumbers();
     QCoreApplication::setApplicationName(QStringLiteral("zmpctl"));
     QCoreApplication::setApplicationVersion(QString::fromUtf8(zmp::kVersion));

@@ -38,6 +38,10 @@ zmp_add_test(tst_zmpctl_experiment SOURCES zmpctl/tst_ZmpctlExperiment.cpp LABEL
   TIMEOUT 900)
 target_compile_definitions(tst_zmpctl_experiment PRIVATE ZMPCTL_PATH="$<TARGET_FILE:zmpctl>")
 add_dependencies(tst_zmpctl_experiment zmpctl)
+zmp_add_test(tst_zmpctl_sweep SOURCES zmpctl/tst_ZmpctlSweep.cpp LABEL integration
+  LIBS Qt6::Gui Eigen3::Eigen TIMEOUT 900)
+target_compile_definitions(tst_zmpctl_sweep PRIVATE ZMPCTL_PATH="$<TARGET_FILE:zmpctl>")
+add_dependencies(tst_zmpctl_sweep zmpctl)
 
 # The command-line layer, files, output and input bounds (issue 12): the three programs run.
 function(zmp_programs_test name source)

@@ -55,3 +55,4 @@ zmp_add_test(tst_gait_cycle_input SOURCES gait/tst_GaitCycleInput.cpp LABEL unit
 zmp_add_test(tst_hlaw_fit SOURCES estimation/tst_HLawFit.cpp LABEL unit LIBS zmp_estimation)
 zmp_add_test(tst_latency_window SOURCES loop/tst_LatencyWindow.cpp LABEL unit LIBS zmp_loop)
 zmp_add_test(tst_open_fault SOURCES link/tst_OpenFault.cpp LABEL unit LIBS zmp_link)
+zmp_add_test(tst_sweep_grid SOURCES experiment/tst_SweepGrid.cpp LABEL unit LIBS zmp_experiment)

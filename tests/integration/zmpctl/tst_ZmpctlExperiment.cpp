@@ -4,6 +4,7 @@
 // law's line through the two points by hand; one session per walk, never written over; a
 // progress line per walk; SIGINT stops the batch with the walk's session closed.
 #include "tst_ProgramRun.h"
+#include "tst_SessionCsv.h"
 
 #include <QDir>
 #include <QFile>
@@ -21,91 +22,12 @@
 namespace {
 
 using Run = zmp::test::ProgramRun;
+using namespace zmp::test;
 
 Run zmpctl(const QStringList& arguments, int timeout_ms = 600000) {
     zmp::test::ProgramOptions options;
     options.timeout_ms = timeout_ms;
     return zmp::test::runProgram(QStringLiteral(ZMPCTL_PATH), arguments, options);
-}
-
-/// The columns of an exported session, by name.
-struct Csv {
-    QStringList header;
-    std::vector<QStringList> rows;
-    int column(const QString& name) const { return header.indexOf(name); }
-};
-
-Csv exportSession(const QString& session, const QString& dir) {
-    const QString out = dir + "/export.csv";
-    QFile::remove(out);
-    const Run r = zmpctl({"session", "export", session, "--output", out}, 60000);
-    Csv csv;
-    if (r.exitCode != 0) {
-        qWarning() << r.err;
-        return csv;
-    }
-    QFile f(out);
-    if (!f.open(QIODevice::ReadOnly)) {
-        return csv;
-    }
-    csv.header = QString::fromUtf8(f.readLine()).trimmed().split(',');
-    while (!f.atEnd()) {
-        csv.rows.push_back(QString::fromUtf8(f.readLine()).trimmed().split(','));
-    }
-    return csv;
-}
-
-bool walkingState(const QString& s) {
-    return s == "3" || s == "4"; // walking, stopping (session-format.md)
-}
-
-/// Eqs. 9-10 from the swing (single support, phase 0) rows of the walking steps.
-std::pair<double, double> alphaH(const Csv& csv, double xs) {
-    std::map<int, std::pair<double, double>> range; // step: min, max (normalised)
-    const int state = csv.column("state"), step = csv.column("step"), phase = csv.column("phase"),
-              x = csv.column("x_zmp_m");
-    for (const auto& row : csv.rows) {
-        if (!walkingState(row[state]) || row[phase] != "0") {
-            continue;
-        }
-        const double v = row[x].toDouble() / xs;
-        auto [it, fresh] = range.try_emplace(row[step].toInt(), v, v);
-        it->second.first = std::min(it->second.first, v);
-        it->second.second = std::max(it->second.second, v);
-    }
-    double sum = 0, span = 0;
-    for (const auto& [k, mm] : range) {
-        sum += mm.second + mm.first;
-        span += mm.second - mm.first;
-    }
-    return {sum / (2 * span), span / static_cast<double>(range.size()) / 2};
-}
-
-/// Eq. 12 and 13 from the walking rows, each step's RMS then the mean over steps.
-std::pair<double, double> indexes(const Csv& csv, double xs) {
-    std::map<int, std::vector<double>> e2, t2;
-    const int state = csv.column("state"), step = csv.column("step"), x = csv.column("x_zmp_m"),
-              ref = csv.column("x_zmp_ref_m"), torso = csv.column("theta_torso_deg");
-    for (const auto& row : csv.rows) {
-        if (!walkingState(row[state])) {
-            continue;
-        }
-        const double e = row[x].toDouble() - row[ref].toDouble();
-        e2[row[step].toInt()].push_back(e * e);
-        t2[row[step].toInt()].push_back(std::pow(row[torso].toDouble(), 2));
-    }
-    double xn = 0, nm = 0;
-    for (const auto& [k, v] : e2) {
-        double s = 0;
-        for (double d : v)
-            s += d;
-        xn += std::sqrt(s / v.size()) / xs;
-        double t = 0;
-        for (double d : t2[k])
-            t += d;
-        nm += std::sqrt(t / t2[k].size());
-    }
-    return {xn / e2.size(), nm / t2.size()};
 }
 
 } // namespace
@@ -136,7 +58,7 @@ private slots:
             QCOMPARE(walk["ended"].toString(), QStringLiteral("walked"));
             const QString session = walk["session"].toString();
             QVERIFY2(QFile::exists(session), qPrintable(session));
-            const auto [alpha, h] = alphaH(exportSession(session, dir.path()), 0.047);
+            const auto [alpha, h] = alphaH(exportSession(ZMPCTL_PATH, session, dir.path()), 0.047);
             QVERIFY(std::abs(walk["alpha_e"].toDouble() - alpha) < 1e-9);
             QVERIFY(std::abs(walk["h_e"].toDouble() - h) < 1e-9);
             QVERIFY2(h > 0 && h <= 1, qPrintable(QString::number(h))); // the CoP is on the sole
@@ -196,7 +118,7 @@ private slots:
                 continue;
             }
             const auto [xn, nm] =
-                indexes(exportSession(walk["session"].toString(), dir.path()), 0.047);
+                indexes(exportSession(ZMPCTL_PATH, walk["session"].toString(), dir.path()), 0.047);
             QVERIFY2(
                 std::abs(row["xn_rms"].toObject()["mean"].toDouble() - xn) < 1e-9,
                 qPrintable(
@@ -224,9 +146,9 @@ private slots:
             << QStringList{"experiment", "table1", "--swing-times", "1.8,x"}
             << "--swing-times: 'x' is not a swing time";
         QTest::newRow("subcommand")
-            << QStringList{"experiment", "figures"} << "unknown subcommand 'figures'";
-        QTest::newRow("no subcommand")
-            << QStringList{"experiment"} << "missing the subcommand (table1, table2)";
+            << QStringList{"experiment", "table3"} << "unknown subcommand 'table3'";
+        QTest::newRow("no subcommand") << QStringList{"experiment"}
+                                       << "missing the subcommand (table1, table2, sweep, figures)";
     }
     void badCommandLinesExit2NamingWhat() {
         QFETCH(QStringList, arguments);

@@ -1,8 +1,7 @@
-#include "ExperimentWalk.h"
+#include "TwinWalk.h"
 
-#include "CliOptions.h"
-#include "ConnectionTarget.h"
-#include "TerminationSignals.h"
+#include "CancelToken.h"
+#include "ExperimentError.h"
 
 #include "control/SvrController.h"
 #include "loop/BalanceParameters.h"
@@ -10,33 +9,28 @@
 #include "loop/RecorderSink.h"
 #include "loop/WalkRun.h"
 #include "session/Recorder.h"
+#include "sim/SimTransport.h"
 
-#include <QCoreApplication>
 #include <QEventLoop>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 
-namespace zmp::cli {
+namespace zmp::experiment {
 
-ExperimentWalk runExperimentWalk(const ExperimentWalkSpec& spec,
-                                 app::TerminationSignals& terminate) {
+TwinWalk walkOnTwin(const TwinWalkSpec& spec, CancelToken& cancel) {
     const robot::RobotDescription& robot = *spec.robot;
-    app::ConnectionTarget target;
-    target.kind = app::ConnectionTarget::Kind::Simulator;
-    target.realTime = false; // lock-step: as fast as the machine allows, the same walk
-    target.seed = spec.seed;
-
     if (std::filesystem::exists(spec.recordPath)) {
         // Never written over: an earlier experiment's sessions are kept.
-        throw IoFailure("experiment: " + spec.recordPath + " exists already");
+        throw ExperimentIoError("experiment: " + spec.recordPath + " exists already");
     }
     session::Recorder recorder;
     session::SessionMetadata metadata;
     metadata.robotId = robot.name;
     metadata.values[session::metadata_key::kSensorX_m] = std::to_string(robot.normalisation.xZmpM);
     metadata.values["parameters"] = spec.parameters.toJson();
-    metadata.values["target"] = target.describe().toStdString();
+    metadata.values["target"] = "simulated robot (lock-step)";
     metadata.values["steps"] = std::to_string(spec.steps);
     metadata.values["seed"] = std::to_string(spec.seed);
     metadata.values["experiment"] = spec.experiment;
@@ -46,7 +40,7 @@ ExperimentWalk runExperimentWalk(const ExperimentWalkSpec& spec,
     try {
         recorder.open(spec.recordPath, metadata);
     } catch (const std::exception& e) {
-        throw IoFailure("experiment: " + spec.recordPath + ": " + e.what());
+        throw ExperimentIoError("experiment: " + spec.recordPath + ": " + e.what());
     }
     loop::RecorderSink sink(recorder);
 
@@ -60,10 +54,17 @@ ExperimentWalk runExperimentWalk(const ExperimentWalkSpec& spec,
     settings.timeout = std::chrono::milliseconds(
         static_cast<long long>(std::max(60.0, 10 * stepTime * (spec.steps + 2)) * 1000));
 
-    ExperimentWalk walk;
+    TwinWalk walk;
     {
         loop::LoopThread thread(robot, exchange, 0);
-        thread.setTransport([&] { return app::makeTransport(target, robot); });
+        const std::uint64_t seed = spec.seed;
+        thread.setTransport([&robot, seed] {
+            sim::SimulatorConfig config;
+            config.robot.seed = seed; // the same seed, the same walk
+            // Lock-step: as fast as the machine allows, the same walk on any machine.
+            return std::make_unique<sim::SimTransport>(robot, config,
+                                                       sim::SimTransport::Pacing::LockStep);
+        });
         thread.invokeAndWait([&](loop::BalanceLoop& l) {
             l.setSink(&sink);
             l.setSvr(spec.svr);
@@ -73,11 +74,14 @@ ExperimentWalk runExperimentWalk(const ExperimentWalkSpec& spec,
         });
         loop::WalkRun run(thread, settings); // it drains the loop's ring itself
         QEventLoop events;
-        const auto interrupt =
-            QObject::connect(&terminate, &app::TerminationSignals::received, &run,
-                             [&run](int, const QString& name) { run.interrupt(name); });
+        // Heard on this thread (queued from the one that asks).
+        const auto interrupt = QObject::connect(&cancel, &CancelToken::requested, &run,
+                                                [&run](const QString& why) { run.interrupt(why); });
         QObject::connect(&run, &loop::WalkRun::finished, &events, &QEventLoop::quit);
         run.start();
+        if (cancel.isRequested()) {
+            run.interrupt(QStringLiteral("cancelled")); // asked before the connection was made
+        }
         if (!run.isFinished()) {
             events.exec();
         }
@@ -92,4 +96,4 @@ ExperimentWalk runExperimentWalk(const ExperimentWalkSpec& spec,
     return walk;
 }
 
-} // namespace zmp::cli
+} // namespace zmp::experiment

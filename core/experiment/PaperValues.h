@@ -1,10 +1,11 @@
 #pragma once
-// The paper's published results, set beside ours by zmpctl experiment (docs/results.md).
+// The paper's published results (Tables 1 and 2, eq. 11), set beside ours by every experiment
+// (docs/results.md). The one home of these numbers.
 
 #include <optional>
 #include <string_view>
 
-namespace zmp::cli::paper {
+namespace zmp::experiment::paper {
 
 /// Table 1: α_e and H_e of the paper's robot, 0.07 m steps.
 struct Table1Row {
@@ -54,4 +55,4 @@ inline std::optional<Table2Row> table2At(double stepLength_m, double swingTime_s
     return std::nullopt;
 }
 
-} // namespace zmp::cli::paper
+} // namespace zmp::experiment::paper

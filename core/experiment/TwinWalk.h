@@ -1,5 +1,5 @@
 #pragma once
-// One recorded walk of an experiment on the built-in simulated robot (lock-step), through
+// One recorded walk of an experiment on the twin, the simulated robot in lock-step, through
 // loop::WalkRun, the one walk (docs/results.md).
 
 #include "loop/GaitFile.h"
@@ -9,21 +9,19 @@
 
 #include <cstdint>
 #include <memory>
-#include <optional>
 #include <string>
 #include <utility>
 
 namespace zmp::control {
 class SvrController;
 }
-namespace zmp::app {
-class TerminationSignals;
-}
 
-namespace zmp::cli {
+namespace zmp::experiment {
 
-struct ExperimentWalkSpec {
-    explicit ExperimentWalkSpec(loop::ParameterSet walkParameters)
+class CancelToken;
+
+struct TwinWalkSpec {
+    explicit TwinWalkSpec(loop::ParameterSet walkParameters)
         : parameters(std::move(walkParameters)) {}
 
     const robot::RobotDescription* robot = nullptr;
@@ -36,16 +34,16 @@ struct ExperimentWalkSpec {
     std::string experiment; ///< recorded in the session's metadata ("table2")
 };
 
-struct ExperimentWalk {
+struct TwinWalk {
     loop::WalkResult result{0};
     bool recorded = false; ///< the session was written and closed
     std::string recordError;
 };
 
-/// Walks `spec` and returns how it went. SIGINT/SIGTERM (`terminate`) interrupt it as they
-/// interrupt zmpctl walk: the robot holds, the recording closes, the outcome is Interrupted.
-/// Throws IoFailure when the recording cannot be opened.
-ExperimentWalk runExperimentWalk(const ExperimentWalkSpec& spec,
-                                 app::TerminationSignals& terminate);
+/// Walks `spec` on the calling thread (it runs an event loop until the walk ends) and returns
+/// how it went. `cancel` interrupts it as SIGINT interrupts zmpctl walk: the robot holds, the
+/// recording closes, the outcome is Interrupted. Throws ExperimentIoError when the recording
+/// exists already or cannot be opened.
+TwinWalk walkOnTwin(const TwinWalkSpec& spec, CancelToken& cancel);
 
-} // namespace zmp::cli
+} // namespace zmp::experiment

@@ -1,0 +1,77 @@
+// zmpctl experiment sweep: the proposed reference with a constant H walked on the simulated
+// robot over a grid of α and H (experiment::runSweep), XN_RMS and NM_RMS per cell, the best
+// cell, and with --output the heat map as PNG and SVG (docs/results.md, docs/cli.md).
+#include "ExperimentOptions.h"
+
+#include "experiment/Sweep.h"
+#include "widgets/SweepHeatMap.h"
+
+#include <QDir>
+#include <QJsonArray>
+
+namespace zmp::cli {
+
+namespace {
+
+experiment::SweepSpec specFrom(const CliParser& parser) {
+    experiment::SweepSpec spec;
+    if (!parser.isSet("alpha") || !parser.isSet("h")) {
+        throw UsageError("--alpha FROM:TO:N and --h FROM:TO:N are both needed");
+    }
+    spec.alpha = experiment::parseGridAxis(parser.value("alpha"), "--alpha", -1, 1);
+    spec.h = experiment::parseGridAxis(parser.value("h"), "--h", 0, 1);
+    spec.stepLength_m = parser.number("step-length", 0.07, 0.001, 0.15);
+    spec.swingTime_s = parser.number("swing-time", 2.0, 0.5, 10);
+    spec.controller = controllerFrom(parser).toStdString();
+    return spec;
+}
+
+} // namespace
+
+int runExperimentSweep(const QStringList& arguments) {
+    ExperimentCommand command;
+    command.name = QStringLiteral("sweep");
+    command.description = QStringLiteral(
+        "Walks the proposed reference with a constant H over the grid of α and H on the "
+        "simulated robot (lock-step, the walks spread over --workers): XN_RMS and NM_RMS "
+        "(eqs. 12-13) per cell, the best cell (the lowest mean XN_RMS among the cells whose "
+        "every walk walked; a fallen cell is never best), and with --output the heat map "
+        "sweep-heatmap.png and .svg. Exit codes as zmpctl experiment table2's.");
+    command.addOptions = [](CliParser& parser) {
+        parser.addOption(
+            {"alpha", "The grid's α: FROM:TO:N (each in [-1, 1], N 1-50).", "a0:a1:n"});
+        parser.addOption(
+            {"h", "The grid's constant H: FROM:TO:N (each in [0, 1], N 1-50).", "h0:h1:n"});
+        parser.addOption({"step-length", "Step length B (default 0.07 m).", "m"});
+        parser.addOption({"swing-time", "Swing time T_s (default 2 s).", "s"});
+        parser.addOption({"controller", "svr (default, the paper's), pd or none.", "name"});
+    };
+    command.stepLengths = [](const CliParser& parser) {
+        return std::vector<double>{parser.number("step-length", 0.07, 0.001, 0.15)};
+    };
+    command.needsSvr = [](const CliParser& parser) {
+        return controllerFrom(parser) == "svr";
+    };
+    command.prepare = [](const CliParser& parser) {
+        const experiment::SweepSpec spec = specFrom(parser);
+        return [spec](experiment::Experiment& e) {
+            const auto result = experiment::runSweep(e, spec);
+            ExperimentOutput out{result.toJson({}), result.table(), {}};
+            if (e.keepsSessions()) {
+                const QString base = QDir(QString::fromStdString(e.folder()))
+                                         .filePath(QStringLiteral("sweep-heatmap"));
+                QString error;
+                if (widgets::writeSweepHeatMap(result, base, &error)) {
+                    out.json.insert("heat_map", QJsonArray{base + ".png", base + ".svg"});
+                    out.table.notes << QStringLiteral("heat map: %1.png, %1.svg").arg(base);
+                } else {
+                    out.fileError = "sweep: the heat map: " + error.toStdString();
+                }
+            }
+            return out;
+        };
+    };
+    return runExperimentCommand(arguments, command);
+}
+
+} // namespace zmp::cli
