@@ -77,7 +77,7 @@ int runExperimentCommand(const QStringList& arguments, const ExperimentCommand& 
     CliParser parser(QStringLiteral("experiment ") + command.name, command.description);
     addExperimentOptions(parser);
     command.addOptions(parser);
-    if (!parser.parse(arguments.mid(1))) {
+    if (!parser.parse(renameConstantH(arguments.mid(1)))) { // sweep's --h
         return Ok;
     }
     try {

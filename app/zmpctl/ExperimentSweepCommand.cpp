@@ -15,11 +15,11 @@ namespace {
 
 experiment::SweepSpec specFrom(const CliParser& parser) {
     experiment::SweepSpec spec;
-    if (!parser.isSet("alpha") || !parser.isSet("h")) {
+    if (!parser.isSet("alpha") || !parser.isSet(kConstantHOption)) {
         throw UsageError("--alpha FROM:TO:N and --h FROM:TO:N are both needed");
     }
     spec.alpha = experiment::parseGridAxis(parser.value("alpha"), "--alpha", -1, 1);
-    spec.h = experiment::parseGridAxis(parser.value("h"), "--h", 0, 1);
+    spec.h = experiment::parseGridAxis(parser.value(kConstantHOption), "--h", 0, 1);
     spec.stepLength_m = parser.number("step-length", 0.07, 0.001, 0.15);
     spec.swingTime_s = parser.number("swing-time", 2.0, 0.5, 10);
     spec.controller = controllerFrom(parser).toStdString();
@@ -41,7 +41,9 @@ int runExperimentSweep(const QStringList& arguments) {
         parser.addOption(
             {"alpha", "The grid's α: FROM:TO:N (each in [-1, 1], N 1-50).", "a0:a1:n"});
         parser.addOption(
-            {"h", "The grid's constant H: FROM:TO:N (each in [0, 1], N 1-50).", "h0:h1:n"});
+            // --h, parsed under another name (-h is --help's): renameConstantH.
+            {kConstantHOption, "--h: the grid's constant H: FROM:TO:N (each in [0, 1], N 1-50).",
+             "h0:h1:n"});
         parser.addOption({"step-length", "Step length B (default 0.07 m).", "m"});
         parser.addOption({"swing-time", "Swing time T_s (default 2 s).", "s"});
         parser.addOption({"controller", "svr (default, the paper's), pd or none.", "name"});

@@ -63,6 +63,14 @@ QJsonValue Experiment::sessionJson(const std::string& label) const {
     return keepsSessions() ? QJsonValue(QString::fromStdString(sessionPath(label))) : QJsonValue();
 }
 
+QJsonObject Experiment::walkJson(const WalkJob& job, const WalkRecord& record) const {
+    return QJsonObject{
+        {"seed", static_cast<qint64>(job.seed)},        {"ended", record.summary.value("ended")},
+        {"steps_done", record.result.stepsDone()},      {"xn_rms", record.summary.value("xn_rms")},
+        {"nm_rms_deg", record.summary.value("nm_rms")}, {"session", sessionJson(job.label)},
+    };
+}
+
 WalkRecord Experiment::walkOne(const WalkJob& job) {
     TwinWalkSpec spec(job.parameters);
     spec.robot = &setup_.robot;

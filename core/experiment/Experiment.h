@@ -84,6 +84,8 @@ public:
     QJsonObject header() const;
     /// The session of `label` as JSON: its path when kept, else null.
     QJsonValue sessionJson(const std::string& label) const;
+    /// A walk of a table's cell as JSON: {seed, ended, steps_done, xn_rms, nm_rms_deg, session}.
+    QJsonObject walkJson(const WalkJob& job, const WalkRecord& record) const;
 
 private:
     WalkRecord walkOne(const WalkJob& job);

@@ -93,14 +93,7 @@ SweepResult runSweep(Experiment& experiment, const SweepSpec& spec) {
         } else if (cell.state != CellState::Fell) {
             cell.state = CellState::NotWalked;
         }
-        cell.walkList.append(QJsonObject{
-            {"seed", static_cast<qint64>(jobs[i].seed)},
-            {"ended", w.summary.value("ended")},
-            {"steps_done", w.result.stepsDone()},
-            {"xn_rms", w.summary.value("xn_rms")},
-            {"nm_rms_deg", w.summary.value("nm_rms")},
-            {"session", experiment.sessionJson(jobs[i].label)},
-        });
+        cell.walkList.append(experiment.walkJson(jobs[i], w));
     }
     out.best = bestCellOf(out.cells);
     return out;

@@ -101,14 +101,7 @@ Table2Result runTable2(Experiment& experiment, const Table2Spec& spec) {
             cell.xn.push_back(w.xnRms());
             cell.nm.push_back(w.nmRmsDeg());
         }
-        cell.walkList.append(QJsonObject{
-            {"seed", static_cast<qint64>(jobs[i].seed)},
-            {"ended", w.summary.value("ended")},
-            {"steps_done", w.result.stepsDone()},
-            {"xn_rms", w.summary.value("xn_rms")},
-            {"nm_rms_deg", w.summary.value("nm_rms")},
-            {"session", experiment.sessionJson(jobs[i].label)},
-        });
+        cell.walkList.append(experiment.walkJson(jobs[i], w));
     }
     for (const Table2Gait& gait : kTable2Gaits) {
         for (const QString& controller : controllers) {
