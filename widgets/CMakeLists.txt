@@ -28,9 +28,7 @@ zmp_add_library(zmp_widgets
     SupportShading.cpp SupportShading.h
     SettingsStore.cpp SettingsStore.h
     UserGuideDialog.cpp UserGuideDialog.h
-    ExperimentWindow.cpp ExperimentWindow.h
-    ExperimentDialog.cpp ExperimentDialog.h
-  PUBLIC_LIBS zmp_plot_files Qt6::Widgets Qt6::Svg Qt6::SerialPort Qwt::Qwt zmp_version zmp_loop zmp_balance zmp_link zmp_robot zmp_session zmp_experiment)
+  PUBLIC_LIBS zmp_plot_files Qt6::Widgets Qt6::Svg Qt6::SerialPort Qwt::Qwt zmp_version zmp_loop zmp_balance zmp_link zmp_robot zmp_session)
 
 # Plots drawn to files (PNG, SVG) without a window: the plots' export, the experiments' figures
 # and the sweep's heat map; zmpctl experiment links this alone, not the console's widgets.

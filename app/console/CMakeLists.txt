@@ -5,7 +5,6 @@ zmp_add_library(zmp_console_app
     ConsoleOptions.cpp ConsoleOptions.h
     ConnectionDocks.cpp ConnectionDocks.h
     ConsoleSession.cpp ConsoleSession.h
-    ExperimentsWiring.cpp ExperimentsWiring.h
     LetGoGuard.cpp LetGoGuard.h
     MainWindow.cpp MainWindow.h
     ScriptedWalk.cpp ScriptedWalk.h
@@ -14,7 +13,7 @@ zmp_add_library(zmp_console_app
     SessionWiring.cpp SessionWiring.h
     UserGuideLocation.cpp UserGuideLocation.h
     WindowMenus.cpp WindowMenus.h
-  PUBLIC_LIBS zmp_widgets zmp_balance zmp_app_common zmp_cli zmp_session zmp_resources zmp_experiment Qt6::Widgets zmp_version)
+  PUBLIC_LIBS zmp_widgets zmp_balance zmp_app_common zmp_cli zmp_session zmp_resources Qt6::Widgets zmp_version)
 target_include_directories(zmp_console_app PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 
 add_executable(zmp-console main.cpp)

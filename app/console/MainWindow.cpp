@@ -2,7 +2,6 @@
 
 #include "ConnectionDocks.h"
 #include "ConsoleSession.h"
-#include "ExperimentsWiring.h"
 #include "LetGoGuard.h"
 #include "RecentSessions.h"
 #include "SessionWiring.h"
@@ -66,7 +65,6 @@ MainWindow::MainWindow(ConsoleSession& session, QWidget* parent)
     openSession->setObjectName("actionOpenSession");
     openSession->setShortcut(QKeySequence::Open);
     file->addMenu(recent_->menu());
-    ExperimentsWiring::connect(*this, *menus_->experiments(), *recent_, session_.robot());
     file->addSeparator();
     file->addAction(plots_->exporter()->action());
     connect(plots_->exporter(), &widgets::PlotExport::exported, this, [this](const QString& path) {

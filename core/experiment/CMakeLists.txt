@@ -1,10 +1,9 @@
 # core/experiment: the paper's experiments on the twin (the simulated robot, lock-step) as one
-# code path for zmpctl experiment and the console's Experiments menu: the walks of an
+# code path for zmpctl experiment (and, to come, the console's Experiments menu): the walks of an
 # experiment on a pool of workers, their cells, the table1/table2/sweep definitions, the paper's
 # values (docs/results.md).
 zmp_add_library(zmp_experiment
   SOURCES
-    BackgroundExperiment.cpp BackgroundExperiment.h
     CancelToken.cpp CancelToken.h
     Experiment.cpp Experiment.h
     ExperimentError.h

@@ -22,4 +22,3 @@ zmp_add_test(tst_screenshots SOURCES console/tst_Screenshots.cpp LABEL gui LIBS 
 zmp_add_test(tst_replay_window SOURCES console/tst_ReplayWindow.cpp LABEL gui LIBS zmp_console_app TIMEOUT 120)
 target_compile_definitions(tst_replay_window PRIVATE ZMP_CONSOLE_PATH="$<TARGET_FILE:zmp-console>")
 add_dependencies(tst_replay_window zmp-console)
-zmp_add_test(tst_experiments_menu SOURCES console/tst_ExperimentsMenu.cpp LABEL gui LIBS zmp_console_app TIMEOUT 900)
