@@ -59,3 +59,4 @@ zmp_add_test(tst_open_fault SOURCES link/tst_OpenFault.cpp LABEL unit LIBS zmp_l
 if(TARGET zmp_sim_avr)
   zmp_add_test(tst_avr_servo_pulses SOURCES sim/tst_AvrServoPulses.cpp LABEL unit LIBS zmp_sim_avr)
 endif()
+zmp_add_test(tst_sweep_grid SOURCES experiment/tst_SweepGrid.cpp LABEL unit LIBS zmp_experiment)
