@@ -7,6 +7,7 @@
 #include "link/LinkStatisticsJson.h"
 #include "link/MonotonicClock.h"
 #include "loop/BalanceParameters.h"
+#include "session/StoredValue.h"
 
 #include <QCoreApplication>
 #include <QEvent>
@@ -20,8 +21,6 @@ namespace zmp::loop {
 namespace {
 
 constexpr std::size_t kGuiRingCapacity = 8192; // 80 s at 100 Hz: a stalled GUI loses nothing soon
-// Only until the robot's HELLO names its period (onEstablished): no period runs before it.
-constexpr double kPeriodBeforeHello_s = 0.01;
 // requestEmergencyStop()'s wake-up: posted at Qt::HighEventPriority, so that it overtakes the
 // loop's queued calls and is never delayed by work asked before it.
 const QEvent::Type kEmergencyEvent = static_cast<QEvent::Type>(QEvent::registerEventType());
@@ -164,7 +163,11 @@ bool BalanceLoop::setGait(const GaitFile& file) {
 
 void BalanceLoop::recordParameters() {
     if (sink_) {
-        sink_->record(session::ParameterSetRecord{period_, link::monotonicNs(), active_.version(),
+        // The first period these values are in force: this one when its step is still to come
+        // (applied in onSensorFrame), else the next (walk(), setSink() between frames), so that
+        // a re-run configures its pipeline before the very sample the loop did.
+        const std::uint64_t from = steppedPeriod_ == period_ ? period_ + 1 : period_;
+        sink_->record(session::ParameterSetRecord{from, link::monotonicNs(), active_.version(),
                                                   active_.toJson()});
     }
 }
@@ -515,8 +518,9 @@ void BalanceLoop::onSensorFrame(const link::ReceivedSensorFrame& frame) {
     std::copy(frame.frame.forces.begin(), frame.frame.forces.end(), in.forceCounts.begin());
     if (frame.frame.servoPositions) {
         robot::JointAngles q;
-        std::copy(frame.frame.servoPositions->begin(), frame.frame.servoPositions->end(),
-                  q.begin());
+        // As the recording keeps them (-0 as 0): a re-run is given exactly these.
+        std::transform(frame.frame.servoPositions->begin(), frame.frame.servoPositions->end(),
+                       q.begin(), session::asStored);
         in.servoPositions = q;
         lastMeasured_ = q;
     }
@@ -537,6 +541,7 @@ void BalanceLoop::onSensorFrame(const link::ReceivedSensorFrame& frame) {
     session::LoopSample sample;
     robot::JointAngles command{};
     pipeline_.step(in, walking, sample, command);
+    steppedPeriod_ = period_;
     const bool commanding = state == LoopState::Standing || walking;
     bool written = false;
     if (commanding && link_) {
@@ -578,8 +583,7 @@ void BalanceLoop::onSensorFrame(const link::ReceivedSensorFrame& frame) {
         ended = abandoned_; // the robot holds: the console may let go
     } else if (walking) {
         if (state == LoopState::Walking && pipeline_.closingStep()) {
-            take(machine_.stop(stepsWanted_ > 0 ? "the last step began" : "stop requested"),
-                 "stop");
+            take(machine_.stop(stepsWanted_ > 0 ? kLastStepBegan : "stop requested"), "stop");
         }
         if (pipeline_.walkFinished()) {
             take(machine_.stepFinished(), "walk finished");

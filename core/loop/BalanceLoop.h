@@ -97,6 +97,12 @@ public:
     /// How long disconnectLink() waits for the robot to report its hold before it closes the
     /// link anyway (saying so).
     static constexpr int kHoldBeforeClose_ms = 2000;
+    /// The control period the pipeline is made with, until the robot's HELLO names its own (no
+    /// period runs before it); a re-run (WhatIfRun) starts its pipeline the same way.
+    static constexpr double kPeriodBeforeHello_s = 0.01;
+    /// The reason of the walking -> stopping transition when a walk of N steps begins its last
+    /// step by itself (the operator's stop says "stop requested"): a re-run tells them apart.
+    static constexpr const char* kLastStepBegan = "the last step began";
 
 public slots:
     void connectLink();
@@ -187,6 +193,7 @@ private:
     LatencyWindow latency_; ///< of the commands written, the last 10 s
     LoopSink* sink_ = nullptr;
     std::uint64_t period_ = 0;
+    std::uint64_t steppedPeriod_ = 0; ///< the last period the pipeline stepped
     int stepsWanted_ = 0;
     std::optional<int> walkPending_;
     bool walkActive_ = false;          ///< walk() taken or pending, walkEnded() not yet emitted

@@ -3,7 +3,7 @@
 # Widgets. PerformanceIndexes is plain C++ so that the live loop can use it as it is.
 zmp_add_library(zmp_session
   SOURCES
-    LoopSample.h SessionEvent.h SessionMetadata.h SessionError.h
+    LoopSample.h SessionEvent.h SessionMetadata.h SessionError.h StoredValue.h
     PerformanceIndexes.cpp PerformanceIndexes.h
     SqliteDatabase.cpp SqliteDatabase.h
     SessionSchema.cpp SessionSchema.h

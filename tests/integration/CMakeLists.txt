@@ -26,6 +26,11 @@ target_compile_definitions(tst_sim_robot_process PRIVATE
 add_dependencies(tst_sim_robot_process zmp-robot-sim)
 zmp_add_test(tst_balance_loop_sim SOURCES loop/tst_BalanceLoopSim.cpp LABEL integration
   LIBS zmp_balance zmp_sim_transport TIMEOUT 180)
+# The what-if re-run (issue 14): recorded walks of the simulator re-run bit for bit.
+zmp_add_test(tst_whatif_run SOURCES loop/tst_WhatIfRun.cpp LABEL integration
+  LIBS zmp_balance zmp_sim_transport TIMEOUT 600)
+target_compile_definitions(tst_whatif_run PRIVATE
+  ZMP_DEFAULT_SVR_MODEL="${PROJECT_SOURCE_DIR}/resources/control/default-svr.model")
 zmp_add_test(tst_pty_link SOURCES link/tst_PtyLink.cpp LABEL integration LIBS zmp_link TIMEOUT 120)
 zmp_add_test(tst_tcp_link SOURCES link/tst_TcpLink.cpp LABEL integration LIBS zmp_link)
 zmp_add_test(tst_svr_cli SOURCES zmpctl/tst_SvrCli.cpp LABEL integration)
@@ -75,3 +80,4 @@ zmp_add_test(tst_session_chain SOURCES zmpctl/tst_SessionChain.cpp LABEL integra
   LIBS zmp_session TIMEOUT 300)
 target_compile_definitions(tst_session_chain PRIVATE ZMPCTL_PATH="$<TARGET_FILE:zmpctl>")
 add_dependencies(tst_session_chain zmpctl)
+
