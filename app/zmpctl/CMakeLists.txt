@@ -26,6 +26,9 @@ target_sources(zmpctl PRIVATE SessionCommand.cpp SessionSubcommands.h SessionSub
 target_link_libraries(zmpctl PRIVATE zmp_session)
 # session estimate, hlaw --session (issue 14): eqs. 9-10 and the H law from recorded walks.
 target_sources(zmpctl PRIVATE SessionEstimateCommand.cpp SessionSwingInput.cpp SessionSwingInput.h)
+# session rerun (issue 14): a recorded walk through a fresh pipeline (loop::WhatIfRun).
+target_sources(zmpctl PRIVATE SessionRerunCommand.cpp SessionRerunRecording.cpp
+  SessionRerunRecording.h)
 
 # walk (issue 8)
 target_sources(zmpctl PRIVATE WalkCommand.cpp WalkOptions.cpp WalkOptions.h GaitOption.cpp GaitOption.h)

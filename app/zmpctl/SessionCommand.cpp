@@ -1,5 +1,5 @@
 // zmpctl session: the subcommands over recorded sessions, one file each (SessionSubcommands.h):
-// info, export, metrics (eqs. 12-13), list, note, mark, estimate (eqs. 9-10).
+// info, export, metrics (eqs. 12-13), list, note, mark, estimate (eqs. 9-10), rerun.
 #include "CliOptions.h"
 #include "Command.h"
 #include "SessionSubcommands.h"
@@ -17,6 +17,8 @@ int runSession(const QStringList& arguments) {
         {"mark", "adds a marker at a session time (mark FILE TIME TEXT)", &runSessionMark},
         {"estimate", "alpha_e and H_e (eqs. 9-10) per session and over all (estimate FILE...)",
          &runSessionEstimate},
+        {"rerun", "a recorded walk through a fresh pipeline with other parameters (open loop)",
+         &runSessionRerun},
     };
     return runSubcommand("session", kSubs, arguments);
 }

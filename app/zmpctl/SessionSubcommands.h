@@ -26,6 +26,7 @@ int runSessionList(const QStringList& arguments);
 int runSessionNote(const QStringList& arguments);
 int runSessionMark(const QStringList& arguments);
 int runSessionEstimate(const QStringList& arguments);
+int runSessionRerun(const QStringList& arguments);
 
 /// A session file's problem as zmpctl's exit codes: I/O is 5 (IoFailure), anything wrong with
 /// the file or the request is bad input, 2 (UsageError).

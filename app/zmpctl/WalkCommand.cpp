@@ -95,16 +95,7 @@ int runWalk(const QStringList& arguments) {
     }
     const loop::ParameterSet parameters = parametersFrom(parser, model);
 
-    robot::RobotDescription robot;
-    try {
-        robot = parser.isSet("robot")
-                    ? robot::loadRobotDescription(parser.value("robot").toStdString())
-                    : robot::paperRobot();
-    } catch (const robot::DescriptionFileError& e) {
-        throw IoFailure(e.what());
-    } catch (const std::exception& e) {
-        throw UsageError(std::string("--robot: ") + e.what());
-    }
+    const robot::RobotDescription robot = robotFrom(parser);
 
     // The gait, checked against this walk's step length before anything connects.
     const double stepLength = parameters.value(loop::param::kStepLength);

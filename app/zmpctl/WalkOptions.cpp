@@ -9,6 +9,7 @@
 #include "control/SvrController.h"
 
 #include "loop/BalanceParameters.h"
+#include "robot/DescriptionLoader.h"
 
 #include <filesystem>
 #include <optional>
@@ -110,6 +111,18 @@ app::ConnectionTarget targetFrom(const CliParser& parser) {
     }
     t.key = keyFromOption(parser); // the simulated robot, too, is keyed with it
     return t;
+}
+
+robot::RobotDescription robotFrom(const CliParser& parser) {
+    try {
+        return parser.isSet("robot")
+                   ? robot::loadRobotDescription(parser.value("robot").toStdString())
+                   : robot::paperRobot();
+    } catch (const robot::DescriptionFileError& e) {
+        throw IoFailure(e.what());
+    } catch (const std::exception& e) {
+        throw UsageError(std::string("--robot: ") + e.what());
+    }
 }
 
 std::shared_ptr<control::SvrController> svrFrom(const CliParser& parser) {

@@ -5,6 +5,7 @@
 #include "ConnectionTarget.h"
 
 #include "loop/ParameterSet.h"
+#include "robot/RobotDescription.h"
 
 #include <memory>
 
@@ -23,6 +24,9 @@ loop::ParameterSet parametersFrom(const CliParser& parser,
 /// without --model: UsageError when there is none or it is refused, IoFailure when it cannot be
 /// read.
 std::shared_ptr<control::SvrController> svrFrom(const CliParser& parser);
+/// The robot description of --robot FILE, else the paper's robot (IoFailure when the file
+/// cannot be read, UsageError when it is refused).
+robot::RobotDescription robotFrom(const CliParser& parser);
 /// Exactly one of --port, --tcp, --simulate, with the simulator's disturbances and the link's
 /// --key (UsageError; IoFailure for a key file that cannot be read).
 app::ConnectionTarget targetFrom(const CliParser& parser);

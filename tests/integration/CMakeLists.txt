@@ -81,3 +81,8 @@ zmp_add_test(tst_session_chain SOURCES zmpctl/tst_SessionChain.cpp LABEL integra
 target_compile_definitions(tst_session_chain PRIVATE ZMPCTL_PATH="$<TARGET_FILE:zmpctl>")
 add_dependencies(tst_session_chain zmpctl)
 
+# zmpctl session rerun (issue 14): a walk recorded by the simulator, re-run from the command line.
+zmp_add_test(tst_session_rerun_cli SOURCES zmpctl/tst_SessionRerunCli.cpp LABEL integration
+  TIMEOUT 600)
+target_compile_definitions(tst_session_rerun_cli PRIVATE ZMPCTL_PATH="$<TARGET_FILE:zmpctl>")
+add_dependencies(tst_session_rerun_cli zmpctl)
