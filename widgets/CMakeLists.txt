@@ -21,6 +21,8 @@ zmp_add_library(zmp_widgets
     ParameterField.cpp ParameterField.h
     ParameterPanel.cpp ParameterPanel.h
     ReferencePreview.cpp ReferencePreview.h
+    RerunDialog.cpp RerunDialog.h
+    RunComparison.cpp RunComparison.h
     PlotCursor.cpp PlotCursor.h
     PlotExport.cpp PlotExport.h
     SampleHistory.cpp SampleHistory.h

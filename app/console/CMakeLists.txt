@@ -10,6 +10,7 @@ zmp_add_library(zmp_console_app
     ScriptedWalk.cpp ScriptedWalk.h
     ReplayWindow.cpp ReplayWindow.h
     RecentSessions.cpp RecentSessions.h
+    RerunWiring.cpp RerunWiring.h
     SessionWiring.cpp SessionWiring.h
     UserGuideLocation.cpp UserGuideLocation.h
     WindowMenus.cpp WindowMenus.h

@@ -4,6 +4,7 @@
 #include "ConsoleSession.h"
 #include "LetGoGuard.h"
 #include "RecentSessions.h"
+#include "RerunWiring.h"
 #include "SessionWiring.h"
 #include "UserGuideLocation.h"
 #include "WindowMenus.h"
@@ -65,6 +66,7 @@ MainWindow::MainWindow(ConsoleSession& session, QWidget* parent)
     openSession->setObjectName("actionOpenSession");
     openSession->setShortcut(QKeySequence::Open);
     file->addMenu(recent_->menu());
+    RerunWiring::addToSessionsMenu(menus_->sessions(), this, session_.robot()); // issue 14
     file->addSeparator();
     file->addAction(plots_->exporter()->action());
     connect(plots_->exporter(), &widgets::PlotExport::exported, this, [this](const QString& path) {

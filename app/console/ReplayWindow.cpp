@@ -1,4 +1,5 @@
 #include "ReplayWindow.h"
+#include "RerunWiring.h"
 
 #include "core/Version.h"
 #include "robot/RobotDescription.h"
@@ -87,6 +88,7 @@ ReplayWindow::ReplayWindow(const QString& path, const robot::RobotDescription& r
     connect(player_.get(), &session::ReplayPlayer::finished, this,
             [this] { statusBar()->showMessage(tr("Replay: the end of the recording")); });
     rebuild(player_->position_s());
+    RerunWiring::addToReplay(*this, path, robot); // issue 14: what-if re-run of this session
 }
 
 ReplayWindow::~ReplayWindow() = default;

@@ -22,3 +22,7 @@ zmp_add_test(tst_screenshots SOURCES console/tst_Screenshots.cpp LABEL gui LIBS 
 zmp_add_test(tst_replay_window SOURCES console/tst_ReplayWindow.cpp LABEL gui LIBS zmp_console_app TIMEOUT 120)
 target_compile_definitions(tst_replay_window PRIVATE ZMP_CONSOLE_PATH="$<TARGET_FILE:zmp-console>")
 add_dependencies(tst_replay_window zmp-console)
+# The what-if re-run from a replay window (issue 14): a walk of the simulator re-run with another
+# reference, both walks overlaid and their indexes side by side.
+zmp_add_test(tst_rerun_window SOURCES console/tst_RerunWindow.cpp LABEL gui
+  LIBS zmp_console_app zmp_sim_transport TIMEOUT 300)
