@@ -36,3 +36,7 @@ target_compile_definitions(tst_session_analysis PRIVATE ZMPCTL_PATH="$<TARGET_FI
 add_dependencies(tst_session_analysis zmpctl)
 zmp_add_test(tst_analysis_wiring SOURCES console/tst_AnalysisWiring.cpp LABEL gui LIBS zmp_console_app
   TIMEOUT 120)
+# The what-if re-run from a replay window (issue 14): a walk of the simulator re-run with another
+# reference, both walks overlaid and their indexes side by side.
+zmp_add_test(tst_rerun_window SOURCES console/tst_RerunWindow.cpp LABEL gui
+  LIBS zmp_console_app zmp_sim_transport TIMEOUT 300)
