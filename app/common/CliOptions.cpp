@@ -113,6 +113,11 @@ void CliParser::refuseContradictions() const {
     }
 }
 
+void refuseConstantHWithLaw(CliParser& parser) {
+    parser.addExclusive({kConstantHOption, QStringLiteral("h-slope")});
+    parser.addExclusive({kConstantHOption, QStringLiteral("h-intercept")});
+}
+
 QStringList renameConstantH(QStringList arguments) {
     for (QString& a : arguments) {
         if (a == QLatin1String("--h")) {

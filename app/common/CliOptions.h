@@ -88,6 +88,9 @@ private:
 /// "--h=V" into it first. Messages name it "--h" again (optionLabel).
 inline const QString kConstantHOption = QStringLiteral("h-constant");
 QStringList renameConstantH(QStringList arguments);
+/// A constant H or the H law's line, not both: "--h" excludes "--h-slope" and "--h-intercept",
+/// which go together (a law needs both). One rule for every command that takes them.
+void refuseConstantHWithLaw(CliParser& parser);
 /// "--NAME" as the user typed it (kConstantHOption is "--h").
 QString optionLabel(const QString& name);
 

@@ -82,7 +82,7 @@ void addOptions(CliParser& parser) {
                       QStringLiteral("world, or foot: the support foot's frame (default world)"),
                       QStringLiteral("frame")});
     // A constant H (eq. 8 with H fixed) or the H law's line, not both; omega or the height.
-    parser.addExclusive({kConstantH, key(l::hSlope), key(l::hIntercept)});
+    refuseConstantHWithLaw(parser);
     parser.addExclusive({key(l::omega), key(l::comHeight)});
 }
 

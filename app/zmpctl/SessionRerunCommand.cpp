@@ -99,8 +99,7 @@ int runSessionRerun(const QStringList& arguments) {
          QStringLiteral("out.db")},
         {kJsonOption, QStringLiteral("One JSON object.")},
     };
-    parser.addExclusive({kConstantHOption, QStringLiteral("h-slope")});
-    parser.addExclusive({kConstantHOption, QStringLiteral("h-intercept")});
+    refuseConstantHWithLaw(parser);
     if (!parseSub(parser, renameConstantH(arguments), options)) {
         return Ok;
     }

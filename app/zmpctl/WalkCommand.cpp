@@ -78,7 +78,7 @@ int runWalk(const QStringList& arguments) {
     addParameterOptions(parser, *model);
     parser.allowRepeated({"push", "slope", "noise", "drop-link"}); // events, each at its time
     parser.addExclusive({"port", "tcp", "simulate"});
-    parser.addExclusive({kConstantHOption, "h-slope", "h-intercept"});
+    refuseConstantHWithLaw(parser);
     if (!parser.parse(renameConstantH(arguments))) {
         return Ok;
     }

@@ -124,6 +124,9 @@ private slots:
         QTest::newRow("H and law")
             << QStringList{"reference", "--kind", "proposed", "--h", "0.5", "--h-slope", "-0.1"}
             << "--h and --h-slope exclude each other";
+        QTest::newRow("H and intercept")
+            << QStringList{"reference", "--kind", "proposed", "--h", "0.5", "--h-intercept", "0.4"}
+            << "--h and --h-intercept exclude each other";
         QTest::newRow("no kind") << QStringList{"reference"} << "--kind is required";
         QTest::newRow("unknown kind")
             << QStringList{"reference", "--kind", "human"} << "'human' is not one of";
@@ -153,6 +156,19 @@ private slots:
         QCOMPARE(r.code, 2);
         QVERIFY2(r.err.contains(message), qPrintable(r.err));
         QVERIFY(r.out.isEmpty());
+    }
+
+    // The H law is given whole, slope and intercept together (once refused as contradicting
+    // each other); a flat law is the constant H it reads as (eq. 11 with a = 0).
+    void theHLawIsGivenWhole() {
+        const Result law = zmpctl({"reference", "--kind", "proposed", "--h-slope", "0",
+                                   "--h-intercept", "0.45", "--duration", "2"});
+        QCOMPARE(law.code, 0);
+        const Result constant =
+            zmpctl({"reference", "--kind", "proposed", "--h", "0.45", "--duration", "2"});
+        QCOMPARE(constant.code, 0);
+        QCOMPARE(law.rows().size(), 2001);
+        QCOMPARE(law.out, constant.out);
     }
 
     void hLawValidityIsAWarning() {
