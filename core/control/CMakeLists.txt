@@ -17,7 +17,9 @@ zmp_add_library(zmp_control
     SvrModel.cpp SvrModel.h
     SvrModelReader.cpp SvrModelReader.h
     SvrModelWriter.cpp SvrModelWriter.h
+    SvrGridSearch.cpp SvrGridSearch.h
     SvrTrainer.cpp SvrTrainer.h
+    LibsvmProblem.cpp LibsvmProblem.h
     TextFile.cpp TextFile.h
     TextInput.cpp TextInput.h
   PUBLIC_LIBS Eigen3::Eigen

@@ -1,9 +1,9 @@
 #include "control/SvrTrainer.h"
 
 #include "control/Errors.h"
+#include "control/LibsvmProblem.h"
+#include "control/SvrGridSearch.h"
 #include "control/TextInput.h"
-
-#include <libsvm/svm.h>
 
 #include <cmath>
 #include <limits>
@@ -13,87 +13,6 @@
 namespace zmp::control {
 
 namespace {
-
-void quiet(const char*) {}
-
-// The rows as libsvm's sparse nodes, every feature written (zeros too), each row ended by -1.
-class LibsvmRows {
-public:
-    explicit LibsvmRows(const Eigen::MatrixXd& features)
-        : width_(features.cols())
-        , nodes_(static_cast<std::size_t>(features.rows() * (width_ + 1))) {
-        for (Eigen::Index i = 0; i < features.rows(); ++i) {
-            svm_node* row = this->row(i);
-            for (Eigen::Index j = 0; j < width_; ++j) {
-                row[j] = {static_cast<int>(j + 1), features(i, j)};
-            }
-            row[width_] = {-1, 0.0};
-        }
-    }
-    svm_node* row(Eigen::Index i) { return &nodes_[static_cast<std::size_t>(i * (width_ + 1))]; }
-
-private:
-    Eigen::Index width_;
-    std::vector<svm_node> nodes_;
-};
-
-struct ModelDeleter {
-    void operator()(svm_model* model) const { svm_free_and_destroy_model(&model); }
-};
-using ModelPointer = std::unique_ptr<svm_model, ModelDeleter>;
-
-svm_parameter libsvmParameter(const TrainerOptions& options, const HyperParameters& p,
-                              double tolerance) {
-    svm_parameter param{};
-    param.svm_type = EPSILON_SVR;
-    switch (options.kernel.type) {
-    case KernelType::Linear:
-        param.kernel_type = LINEAR;
-        break;
-    case KernelType::Polynomial:
-        param.kernel_type = POLY;
-        break;
-    case KernelType::Rbf:
-        param.kernel_type = RBF;
-        break;
-    case KernelType::Sigmoid:
-        param.kernel_type = SIGMOID;
-        break;
-    }
-    param.degree = options.kernel.degree;
-    param.gamma = p.gamma;
-    param.coef0 = options.kernel.coef0;
-    param.cache_size = options.cacheSize_mb;
-    param.eps = tolerance;
-    param.C = p.c;
-    param.p = p.epsilon;
-    param.nu = 0.5;
-    param.shrinking = options.shrinking ? 1 : 0;
-    param.probability = 0;
-    return param;
-}
-
-// A libsvm model (trained in memory) as our dense model.
-SvrModel toSvrModel(const svm_model& trained, const TrainerOptions& options, double gamma) {
-    Eigen::Index width = 0;
-    for (int i = 0; i < trained.l; ++i) {
-        for (const svm_node* node = trained.SV[i]; node->index != -1; ++node) {
-            width = std::max<Eigen::Index>(width, node->index);
-        }
-    }
-    Eigen::MatrixXd vectors = Eigen::MatrixXd::Zero(trained.l, width);
-    Eigen::VectorXd coefficients(trained.l);
-    for (int i = 0; i < trained.l; ++i) {
-        for (const svm_node* node = trained.SV[i]; node->index != -1; ++node) {
-            vectors(i, node->index - 1) = node->value;
-        }
-        coefficients(i) = trained.sv_coef[0][i];
-    }
-    Kernel kernel = options.kernel;
-    kernel.gamma = options.kernel.type == KernelType::Linear ? 0.0 : gamma;
-    return SvrModel(SvmType::EpsilonSvr, kernel, std::move(vectors), std::move(coefficients),
-                    trained.rho[0]);
-}
 
 void check(bool ok, const std::string& message) {
     if (!ok) {
@@ -148,19 +67,27 @@ public:
                                          std::to_string(folds) + " folds (2 rows a fold)");
         }
         total_ = static_cast<int>(candidates.size()) * folds + 1;
-        svm_set_print_string_function(&quiet);
+        silenceLibsvm();
 
         HyperParameters chosen = candidates.front();
         std::vector<GridPoint> grid;
         if (options_.grid) {
+            SvrGridSearch search(nodes, targets_, options_, tolerance_);
+            grid = search.run(
+                candidates, folds,
+                [this](const std::optional<GridPoint>& finished) {
+                    if (!finished) {
+                        ++done_;
+                    }
+                    report(finished);
+                },
+                cancel_);
             double best = std::numeric_limits<double>::infinity();
-            for (const HyperParameters& p : candidates) {
-                grid.push_back({p, crossValidate(nodes, p, folds)});
-                if (grid.back().cvMse_rad2 < best) {
-                    best = grid.back().cvMse_rad2;
-                    chosen = p;
+            for (const GridPoint& point : grid) { // the first in grid order on a tie
+                if (point.cvMse_rad2 < best) {
+                    best = point.cvMse_rad2;
+                    chosen = point.parameters;
                 }
-                report(grid.back());
             }
         }
         TrainingResult result{
@@ -202,7 +129,7 @@ private:
     }
 
     // libsvm's training on the given rows; the model refers to `problem`'s nodes.
-    ModelPointer train(svm_problem& problem, const HyperParameters& p) {
+    LibsvmModel train(svm_problem& problem, const HyperParameters& p) {
         if (cancel_ != nullptr && cancel_->load()) {
             throw TrainingCancelled();
         }
@@ -210,7 +137,7 @@ private:
         if (const char* error = svm_check_parameter(&problem, &param)) {
             throw InputError(std::string("train: libsvm refuses the parameters: ") + error);
         }
-        ModelPointer model(svm_train(&problem, &param));
+        LibsvmModel model(svm_train(&problem, &param));
         ++done_;
         report(std::nullopt);
         return model;
@@ -224,32 +151,8 @@ private:
             y.push_back(targets_(i));
         }
         svm_problem problem{static_cast<int>(y.size()), y.data(), x.data()};
-        const ModelPointer model = train(problem, p);
+        const LibsvmModel model = train(problem, p);
         return toSvrModel(*model, options_, p.gamma);
-    }
-
-    double crossValidate(LibsvmRows& nodes, const HyperParameters& p, int folds) {
-        const Eigen::Index rows = targets_.size();
-        double squares = 0.0;
-        for (int f = 0; f < folds; ++f) {
-            const Eigen::Index begin = rows * f / folds;
-            const Eigen::Index end = rows * (f + 1) / folds;
-            std::vector<svm_node*> x;
-            std::vector<double> y;
-            for (Eigen::Index i = 0; i < rows; ++i) {
-                if (i < begin || i >= end) {
-                    x.push_back(nodes.row(i));
-                    y.push_back(targets_(i));
-                }
-            }
-            svm_problem problem{static_cast<int>(y.size()), y.data(), x.data()};
-            const ModelPointer model = train(problem, p);
-            for (Eigen::Index i = begin; i < end; ++i) {
-                const double r = svm_predict(model.get(), nodes.row(i)) - targets_(i);
-                squares += r * r;
-            }
-        }
-        return squares / static_cast<double>(rows);
     }
 
     void report(const std::optional<GridPoint>& finished) const {

@@ -50,6 +50,9 @@ struct TrainerOptions {
     /// libsvm's kernel cache (-m) and shrinking heuristics (-h): svm-train's defaults.
     double cacheSize_mb = 100.0;
     bool shrinking = true;
+    /// The cross-validation's fits are spread over this many threads; 0: one a core
+    /// (std::thread::hardware_concurrency()). The result does not depend on it.
+    int workers = 0;
 };
 
 /// One grid point's cross-validated mean squared error, rad^2.
@@ -87,10 +90,13 @@ double targetSpread(const ControlSamples& samples);
 /// every fold; folds are contiguous blocks of rows (the rows of a walk are a time series, and
 /// interleaved folds would test on neighbours of training rows); the lowest mean squared error
 /// wins (the first in grid order on a tie); the final model is then trained on every row.
+/// The grid's (point, fold) fits run on options.workers threads (SvrGridSearch); the chosen
+/// point and every error are the same for any number of workers.
 /// Plain C++ for a worker thread: `progress` is called on the calling thread; `cancel` is
 /// polled before each libsvm training (one training cannot be interrupted) and, once set,
-/// makes this throw TrainingCancelled. InputError for too few rows or a bad parameter.
-/// libsvm's own console output is silenced (a process-wide setting of libsvm).
+/// makes this throw TrainingCancelled as soon as the trainings under way have ended. InputError for
+/// too few rows or a bad parameter. libsvm's own console output is silenced (a process-wide setting
+/// of libsvm).
 TrainingResult trainSvr(const ControlSamples& samples, const TrainerOptions& options,
                         const ProgressCallback& progress = {},
                         const std::atomic<bool>* cancel = nullptr);

@@ -4,6 +4,7 @@
 #include "control/Errors.h"
 #include "control/SvrController.h"
 #include "control/SvrFiles.h"
+#include "control/SvrGridSearch.h"
 #include "control/SvrTrainer.h"
 
 #include <QCryptographicHash>
@@ -13,8 +14,10 @@
 
 #include <libsvm/svm.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
+#include <thread>
 
 using namespace zmp::control;
 
@@ -106,10 +109,11 @@ double libsvmFoldMse(const ControlSamples& s, const HyperParameters& p, int fold
     return squares / rows;
 }
 
-TrainerOptions smallGrid(int folds) {
+TrainerOptions smallGrid(int folds, int workers = 0) {
     TrainerOptions options;
     options.grid = TrainingGrid{{1.0, 10.0}, {1e-3}, {0.5, 2.0}};
     options.folds = folds;
+    options.workers = workers;
     return options;
 }
 
@@ -142,11 +146,19 @@ private slots:
         QVERIFY2(gap <= 5e-5, qPrintable(QStringLiteral("worst gap %1 rad").arg(gap)));
     }
 
+    void crossValidationIsLibsvmOnContiguousFolds_data() {
+        QTest::addColumn<int>("workers");
+        QTest::newRow("1 worker") << 1;
+        QTest::newRow("2 workers") << 2;
+        QTest::newRow("3 workers") << 3;
+    }
+
     void crossValidationIsLibsvmOnContiguousFolds() {
+        QFETCH(int, workers);
         ControlSamples s = teacherSamples(120, 5);
         s.features.col(0) /= 0.02; // features already of order 1: no scaling needed
         s.features.col(1) /= 5e-4;
-        TrainerOptions options = smallGrid(4);
+        TrainerOptions options = smallGrid(4, workers);
         options.scaleFeatures = false;
         const TrainingResult result = trainSvr(s, options);
         QVERIFY(!result.scaling);
@@ -168,9 +180,65 @@ private slots:
         }
     }
 
+    // The default grid (32 points, 5 folds): the same chosen point and the same errors, to the
+    // bit, whatever the number of workers.
+    void gridResultDoesNotDependOnTheWorkers() {
+        const ControlSamples s = teacherSamples(150, 11);
+        TrainerOptions options;
+        options.grid = defaultGrid(s);
+        options.workers = 1;
+        const TrainingResult one = trainSvr(s, options);
+        options.workers = 2;
+        const TrainingResult two = trainSvr(s, options);
+        QCOMPARE(one.grid.size(), std::size_t(32));
+        QCOMPARE(two.grid.size(), one.grid.size());
+        for (std::size_t i = 0; i < one.grid.size(); ++i) {
+            QCOMPARE(two.grid[i].parameters.c, one.grid[i].parameters.c);
+            QCOMPARE(two.grid[i].parameters.epsilon, one.grid[i].parameters.epsilon);
+            QCOMPARE(two.grid[i].parameters.gamma, one.grid[i].parameters.gamma);
+            QVERIFY(two.grid[i].cvMse_rad2 == one.grid[i].cvMse_rad2); // bit for bit
+        }
+        QCOMPARE(two.chosen.c, one.chosen.c);
+        QCOMPARE(two.chosen.epsilon, one.chosen.epsilon);
+        QCOMPARE(two.chosen.gamma, one.chosen.gamma);
+        QVERIFY(two.trainingRmse_rad == one.trainingRmse_rad);
+        QCOMPARE(trainingWorkers(0, 160), int(std::max(1U, std::thread::hardware_concurrency())));
+        QCOMPARE(trainingWorkers(4, 3), 3);
+    }
+
+    // With several workers the points finish in any order, but every fit is counted once, the
+    // count only grows, and each finished point carries the error the result gives it.
+    void reportsProgressFromSeveralWorkers() {
+        std::vector<TrainingProgress> reports;
+        const TrainingResult result =
+            trainSvr(teacherSamples(60, 6), smallGrid(3, 2),
+                     [&](const TrainingProgress& p) { reports.push_back(p); });
+        QCOMPARE(reports.size(), std::size_t(13 + 4));
+        int done = 0;
+        std::size_t finished = 0;
+        for (const TrainingProgress& p : reports) {
+            QCOMPARE(p.total, 13);
+            if (p.finished) {
+                ++finished;
+                QCOMPARE(p.done, done);
+                const auto same = [&](const GridPoint& g) {
+                    return g.parameters.c == p.finished->parameters.c &&
+                           g.parameters.gamma == p.finished->parameters.gamma &&
+                           g.cvMse_rad2 == p.finished->cvMse_rad2;
+                };
+                QVERIFY(std::any_of(result.grid.begin(), result.grid.end(), same));
+            } else {
+                QCOMPARE(p.done, done + 1);
+                done = p.done;
+            }
+        }
+        QCOMPARE(done, 13);
+        QCOMPARE(finished, std::size_t(4));
+    }
+
     void reportsProgressForEveryTraining() {
         std::vector<TrainingProgress> reports;
-        trainSvr(teacherSamples(60, 6), smallGrid(3),
+        trainSvr(teacherSamples(60, 6), smallGrid(3, 1),
                  [&](const TrainingProgress& p) { reports.push_back(p); });
         // 4 grid points x 3 folds, then the final model; plus one report per finished point.
         QCOMPARE(reports.size(), std::size_t(13 + 4));
@@ -190,18 +258,27 @@ private slots:
         QCOMPARE(finished, 4);
     }
 
+    void cancellationStopsBeforeTheNextTraining_data() {
+        QTest::addColumn<int>("workers");
+        QTest::newRow("1 worker") << 1;
+        QTest::newRow("2 workers") << 2;
+    }
+
+    // Nothing is reported once the flag is set (fits under way end, no other starts).
     void cancellationStopsBeforeTheNextTraining() {
+        QFETCH(int, workers);
         std::atomic<bool> cancel{false};
         int reports = 0;
-        QVERIFY_THROWS_EXCEPTION(TrainingCancelled, trainSvr(
-                                                        teacherSamples(60, 7), smallGrid(3),
-                                                        [&](const TrainingProgress& p) {
-                                                            ++reports;
-                                                            if (p.done == 2) {
-                                                                cancel = true;
-                                                            }
-                                                        },
-                                                        &cancel));
+        QVERIFY_THROWS_EXCEPTION(TrainingCancelled,
+                                 trainSvr(
+                                     teacherSamples(60, 7), smallGrid(3, workers),
+                                     [&](const TrainingProgress& p) {
+                                         ++reports;
+                                         if (p.done == 2) {
+                                             cancel = true;
+                                         }
+                                     },
+                                     &cancel));
         QCOMPARE(reports, 2);
     }
 
