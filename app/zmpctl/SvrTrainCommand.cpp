@@ -1,13 +1,17 @@
-// zmpctl svr train: an epsilon-SVR fitted to a CSV of (e, Δe, correction), saved as libsvm's
-// model, svm-scale's scaling and a sidecar (docs/controller.md).
+// zmpctl svr train: an epsilon-SVR fitted to a CSV of (e, Δe, correction), or to the PD
+// teacher's rows of recorded walks, saved as libsvm's model, svm-scale's scaling and a sidecar
+// (docs/controller.md).
 #include "CliOptions.h"
 #include "Command.h"
+#include "SessionSubcommands.h"
 #include "SvrCommand.h"
 
 #include "control/ControlSamples.h"
 #include "control/SvrFiles.h"
 #include "control/SvrTrainer.h"
+#include "control/TextFile.h"
 #include "control/TextInput.h"
+#include "session/TeacherSamples.h"
 
 #include <cstdio>
 #include <limits>
@@ -24,6 +28,39 @@ double positive(const CliParser& parser, const QString& name, double fallback) {
     return v;
 }
 
+// The rows of --input, or of the sessions of --from-session (and the positional arguments after
+// it); the outputs are refused first when one of them is an input.
+control::ControlSamples trainingRows(const CliParser& parser, const std::filesystem::path& model,
+                                     const std::optional<std::filesystem::path>& rowsOut) {
+    std::vector<std::filesystem::path> inputs;
+    if (parser.isSet(QStringLiteral("input"))) {
+        inputs.push_back(localPath(parser.value(QStringLiteral("input"))));
+    } else {
+        for (const QString& file :
+             parser.values(QStringLiteral("from-session")) + parser.positional().mid(1)) {
+            inputs.push_back(localPath(file));
+        }
+    }
+    control::refuseTrainingOverInput(model, inputs);
+    if (rowsOut) {
+        for (const auto& file : inputs) {
+            control::refuseOutputOnInput(*rowsOut, {file});
+        }
+        for (const auto& output :
+             {model, control::scalePathFor(model), control::sidecarPathFor(model)}) {
+            control::refuseOutputOnInput(*rowsOut, {output});
+        }
+    }
+    if (parser.isSet(QStringLiteral("input"))) {
+        return control::loadControlSamples(inputs.front(), control::CsvTargets::Required);
+    }
+    try {
+        return session::teacherSamples(inputs);
+    } catch (const session::SessionError& e) {
+        throwAsExitCode(e);
+    }
+}
+
 } // namespace
 
 int runSvrTrain(const QStringList& arguments) {
@@ -33,6 +70,17 @@ int runSvrTrain(const QStringList& arguments) {
                                     "MODEL.scale and MODEL.meta."));
     parser.addOption(
         {QStringLiteral("input"), QStringLiteral("The training CSV."), QStringLiteral("FILE.csv")});
+    parser.addOption({QStringLiteral("from-session"),
+                      QStringLiteral("Train on the PD teacher's rows of recorded walks: this "
+                                     "session and any further FILE arguments."),
+                      QStringLiteral("FILE.db")});
+    parser.addOption({QStringLiteral("save-rows"),
+                      QStringLiteral("Also write the training rows as a CSV (what "
+                                     "training.sha256 is the hash of)."),
+                      QStringLiteral("FILE.csv")});
+    parser.addOption({QStringLiteral("workers"),
+                      QStringLiteral("Threads of the cross-validation (default: one a core)."),
+                      QStringLiteral("N")});
     parser.addOption({QStringLiteral("output"), QStringLiteral("The model file to write."),
                       QStringLiteral("MODEL")});
     parser.addOption(
@@ -61,13 +109,23 @@ int runSvrTrain(const QStringList& arguments) {
                       QStringLiteral("R")});
     parser.addOption({QStringLiteral("json"), QStringLiteral("The summary as one JSON object.")});
     parser.addOption({QStringLiteral("quiet"), QStringLiteral("No progress on standard error.")});
-    if (!parser.parse(arguments)) {
+    parser.addPositional(QStringLiteral("FILE.db..."),
+                         QStringLiteral("More sessions, after --from-session."));
+    parser.addExclusive({QStringLiteral("input"), QStringLiteral("from-session")});
+    if (!parser.parse(arguments, std::numeric_limits<int>::max())) {
         return Ok;
     }
-    for (const char* required : {"input", "output"}) {
-        if (!parser.isSet(QString::fromLatin1(required))) {
-            throw UsageError(QStringLiteral("--%1 is required").arg(required).toStdString());
-        }
+    if (!parser.isSet(QStringLiteral("input")) && !parser.isSet(QStringLiteral("from-session"))) {
+        throw UsageError("--input or --from-session is required");
+    }
+    if (!parser.isSet(QStringLiteral("output"))) {
+        throw UsageError("--output is required");
+    }
+    if (parser.isSet(QStringLiteral("input")) && parser.positional().size() > 1) {
+        throw UsageError(QStringLiteral("unexpected argument '%1' (sessions go after "
+                                        "--from-session)")
+                             .arg(printable(parser.positional().at(1), 80))
+                             .toStdString());
     }
     const bool grid = parser.isSet(QStringLiteral("grid"));
     for (const char* given : {"c", "epsilon", "gamma"}) {
@@ -97,11 +155,17 @@ int runSvrTrain(const QStringList& arguments) {
         parser.number(QStringLiteral("epsilon"), -1.0, 0.0, std::numeric_limits<double>::max());
     options.parameters.gamma = positive(parser, QStringLiteral("gamma"), 0.5);
     options.folds = static_cast<int>(parser.integer(QStringLiteral("folds"), 5, 2, 100));
+    options.workers = static_cast<int>(parser.integer(QStringLiteral("workers"), 0, 1, 256));
 
-    const std::filesystem::path input = parser.value(QStringLiteral("input")).toStdString();
-    control::refuseTrainingOverInput(parser.value(QStringLiteral("output")).toStdString(), input);
-    const control::ControlSamples samples =
-        control::loadControlSamples(input, control::CsvTargets::Required);
+    const std::filesystem::path model = localPath(parser.value(QStringLiteral("output")));
+    std::optional<std::filesystem::path> rowsOut;
+    if (parser.isSet(QStringLiteral("save-rows"))) {
+        rowsOut = localPath(parser.value(QStringLiteral("save-rows")));
+    }
+    const control::ControlSamples samples = trainingRows(parser, model, rowsOut);
+    if (rowsOut) {
+        control::writeTextFile(*rowsOut, control::controlSamplesCsv(samples));
+    }
     options.parameters.epsilon = epsilon >= 0.0 ? epsilon : 0.1 * control::targetSpread(samples);
     if (grid) {
         options.grid = control::defaultGrid(samples);
@@ -121,7 +185,6 @@ int runSvrTrain(const QStringList& arguments) {
                          control::formatShortest(h.gamma).c_str(),
                          control::formatShortest(p.finished->cvMse_rad2).c_str());
         });
-    const std::filesystem::path model = parser.value(QStringLiteral("output")).toStdString();
     control::saveTraining(result, samples, options, model);
 
     SvrRecord record{

@@ -116,6 +116,16 @@ ControlSamples readControlSamples(std::istream& in, const std::string& source, C
     return samples;
 }
 
+std::string controlSamplesCsv(const ControlSamples& samples) {
+    std::string text = "e_m,de_m,correction_rad\n";
+    for (Eigen::Index i = 0; i < samples.features.rows(); ++i) {
+        text += formatShortest(samples.features(i, 0)) + ',' +
+                formatShortest(samples.features(i, 1)) + ',' +
+                formatShortest(samples.targets_rad(i)) + '\n';
+    }
+    return text;
+}
+
 ControlSamples loadControlSamples(const std::filesystem::path& path, CsvTargets targets) {
     return withInputFile(
         path, [&](std::istream& in) { return readControlSamples(in, path.string(), targets); });

@@ -5,17 +5,34 @@
 #include <filesystem>
 #include <istream>
 #include <string>
+#include <vector>
 
 namespace zmp::control {
+
+/// A file that gave rows (a recorded session), and how many, in the order of the rows.
+struct SampleFile {
+    std::filesystem::path path;
+    Eigen::Index rows = 0;
+};
 
 /// Rows of controller inputs, and for training the correction each should give.
 /// features: column 0 = e in metres, column 1 = Δe in metres (SvrController's features).
 struct ControlSamples {
     Eigen::MatrixXd features;
     Eigen::VectorXd targets_rad; ///< empty when the file's targets were not asked for
-    std::string source;          ///< where the rows came from (a path)
-    std::string sha256;          ///< of the file's bytes, as sha256sum prints it
+    /// Where the rows came from: the CSV's path, or what gathered them from `files`.
+    std::string source;
+    /// Of the CSV's bytes, as sha256sum prints it; for rows gathered from files, of their
+    /// controlSamplesCsv() text (what --save-rows writes).
+    std::string sha256;
+    /// The files the rows were gathered from, when not one CSV (training writes over none).
+    std::vector<SampleFile> files;
 };
+
+/// The rows as a CSV that readControlSamples reads back to the same numbers: the header
+/// "e_m,de_m,correction_rad", then one row a line, each number in its shortest round-trip form,
+/// "\n" line ends. Requires targets.
+std::string controlSamplesCsv(const ControlSamples& samples);
 
 enum class CsvTargets { Required, Ignored };
 

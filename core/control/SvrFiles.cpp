@@ -67,11 +67,11 @@ LoadedSvr loadSvr(const std::filesystem::path& model,
 }
 
 Sidecar trainingSidecar(const TrainingResult& result, const ControlSamples& samples,
-                        const TrainerOptions& options, const std::string& modelFile,
+                        const TrainerOptions& options, const std::filesystem::path& model,
                         const std::string& scaleFile) {
     Sidecar s;
     s.set("format", std::string(Sidecar::kFormat));
-    s.set("model", modelFile);
+    s.set("model", model.filename().string());
     s.set("scale", scaleFile);
     s.set("feature.1", "e_m");
     s.set("feature.2", "de_m");
@@ -79,6 +79,14 @@ Sidecar trainingSidecar(const TrainingResult& result, const ControlSamples& samp
     s.set("training.source", samples.source);
     s.set("training.rows", std::to_string(samples.features.rows()));
     s.set("training.sha256", samples.sha256);
+    const std::filesystem::path folder = std::filesystem::absolute(model).parent_path();
+    for (std::size_t i = 0; i < samples.files.size(); ++i) {
+        const std::string key = "training.file." + std::to_string(i + 1);
+        const std::filesystem::path file =
+            std::filesystem::absolute(samples.files[i].path).lexically_normal();
+        s.set(key, file.lexically_relative(folder.lexically_normal()).generic_string());
+        s.set(key + ".rows", std::to_string(samples.files[i].rows));
+    }
     s.set("svm_type", std::string(toString(result.model.svmType())));
     s.set("kernel", std::string(toString(options.kernel.type)));
     if (options.kernel.type == KernelType::Polynomial) {
@@ -120,22 +128,35 @@ Sidecar trainingSidecar(const TrainingResult& result, const ControlSamples& samp
 }
 
 void refuseTrainingOverInput(const std::filesystem::path& model,
-                             const std::filesystem::path& input) {
+                             const std::vector<std::filesystem::path>& inputs) {
     // svr train --output equal to --input truncated the training table.
     for (const auto& output : {model, scalePathFor(model), sidecarPathFor(model)}) {
-        refuseOutputOnInput(output, {input});
+        for (const std::filesystem::path& input : inputs) {
+            refuseOutputOnInput(output, {input});
+        }
     }
+}
+
+std::vector<std::filesystem::path> inputFiles(const ControlSamples& samples) {
+    if (samples.files.empty()) {
+        return {samples.source};
+    }
+    std::vector<std::filesystem::path> files;
+    for (const SampleFile& file : samples.files) {
+        files.push_back(file.path);
+    }
+    return files;
 }
 
 void saveTraining(const TrainingResult& result, const ControlSamples& samples,
                   const TrainerOptions& options, const std::filesystem::path& model) {
     const std::filesystem::path scale = scalePathFor(model);
-    refuseTrainingOverInput(model, samples.source);
+    refuseTrainingOverInput(model, inputFiles(samples));
     saveSvrModel(result.model, model);
     if (result.scaling) {
         saveFeatureScaling(*result.scaling, scale);
     }
-    saveSidecar(trainingSidecar(result, samples, options, model.filename().string(),
+    saveSidecar(trainingSidecar(result, samples, options, model,
                                 result.scaling ? scale.filename().string() : std::string()),
                 sidecarPathFor(model));
 }

@@ -7,6 +7,8 @@
 
 #include <filesystem>
 #include <optional>
+#include <string>
+#include <vector>
 
 namespace zmp::control {
 
@@ -31,14 +33,18 @@ struct LoadedSvr {
 LoadedSvr loadSvr(const std::filesystem::path& model,
                   const std::optional<std::filesystem::path>& scale = std::nullopt);
 
-/// What the sidecar of a training says (docs/controller.md lists the keys).
+/// What the sidecar of a training says (docs/controller.md lists the keys). The files the
+/// rows came from are named relative to `model`'s folder, so that the sidecar still names them
+/// when the folder moves with its data.
 Sidecar trainingSidecar(const TrainingResult& result, const ControlSamples& samples,
-                        const TrainerOptions& options, const std::string& modelFile,
+                        const TrainerOptions& options, const std::filesystem::path& model,
                         const std::string& scaleFile);
 
-/// InputError when MODEL, MODEL.scale or MODEL.meta is the file `input` (links seen through).
+/// InputError when MODEL, MODEL.scale or MODEL.meta is one of `inputs` (links seen through).
 void refuseTrainingOverInput(const std::filesystem::path& model,
-                             const std::filesystem::path& input);
+                             const std::vector<std::filesystem::path>& inputs);
+/// The files `samples` were read from: its CSV, or each of its files.
+std::vector<std::filesystem::path> inputFiles(const ControlSamples& samples);
 
 /// Writes MODEL, MODEL.scale (when the features were scaled) and MODEL.meta, each whole or not
 /// at all (ReplacingFile); refuses first when one of them is the training table.

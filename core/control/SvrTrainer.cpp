@@ -183,9 +183,17 @@ double targetSpread(const ControlSamples& samples) {
     return std::isfinite(spread) && spread > 0 ? spread : 1e-3;
 }
 
-TrainingGrid defaultGrid(const ControlSamples& samples) {
+TrainingGrid gridFor(const ControlSamples& samples, const GridSettings& settings) {
     const double base = targetSpread(samples);
-    return {{0.1, 1.0, 10.0, 100.0}, {0.01 * base, 0.1 * base}, {0.1, 0.5, 2.0, 8.0}};
+    TrainingGrid grid{settings.c, {}, settings.gamma};
+    for (const double factor : settings.epsilonFactor) {
+        grid.epsilon.push_back(factor * base);
+    }
+    return grid;
+}
+
+TrainingGrid defaultGrid(const ControlSamples& samples) {
+    return gridFor(samples, GridSettings{});
 }
 
 TrainingResult trainSvr(const ControlSamples& samples, const TrainerOptions& options,

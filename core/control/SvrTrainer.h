@@ -26,9 +26,20 @@ struct TrainingGrid {
     std::vector<double> gamma;
 };
 
+/// A grid as the operator gives it, before the data are known: epsilon as factors of the
+/// targets' standard deviation (targetSpread). The defaults are the default grid's.
+struct GridSettings {
+    std::vector<double> c{0.1, 1.0, 10.0, 100.0};
+    std::vector<double> epsilonFactor{0.01, 0.1};
+    std::vector<double> gamma{0.1, 0.5, 2.0, 8.0};
+};
+
+/// The grid of `settings` for these samples (epsilon = factor x targetSpread(samples)).
+TrainingGrid gridFor(const ControlSamples& samples, const GridSettings& settings);
+
 /// The default grid: C in {0.1, 1, 10, 100}; gamma in {0.1, 0.5, 2, 8} (features scaled to
 /// [-1, 1]); epsilon in {0.01, 0.1} times the targets' standard deviation (1e-3 rad if they do
-/// not vary).
+/// not vary): gridFor(samples, GridSettings{}).
 TrainingGrid defaultGrid(const ControlSamples& samples);
 
 struct TrainerOptions {

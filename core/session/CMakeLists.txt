@@ -21,9 +21,10 @@ zmp_add_library(zmp_session
     ReplayCursor.cpp ReplayCursor.h
     SessionTimeline.cpp SessionTimeline.h
     ReplayPlayer.cpp ReplayPlayer.h
+    TeacherSamples.cpp TeacherSamples.h
     RecordQueue.cpp RecordQueue.h
     RecorderStats.h
     RecorderWorker.cpp RecorderWorker.h
     Recorder.cpp Recorder.h
-  PUBLIC_LIBS Qt6::Core zmp_estimation
+  PUBLIC_LIBS Qt6::Core zmp_estimation zmp_control
   PRIVATE_LIBS SQLite::SQLite3 zmp_version)

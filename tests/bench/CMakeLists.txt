@@ -8,6 +8,7 @@ zmp_add_benchmark(bench_decoder SOURCES bench_decoder.cpp LIBS zmp_link_codec)
 if(TARGET bench_decoder)
   endif()
 zmp_add_benchmark(bench_svr SOURCES bench_svr.cpp LIBS zmp_control LibSVM::LibSVM Eigen3::Eigen)
+zmp_add_benchmark(bench_svr_train SOURCES bench_svr_train.cpp LIBS zmp_control Eigen3::Eigen)
 zmp_add_benchmark(bench_pipeline SOURCES bench_pipeline.cpp LIBS zmp_balance)
 
 zmp_add_benchmark(bench_plots SOURCES bench_plots.cpp LIBS zmp_widgets zmp_sim_transport)

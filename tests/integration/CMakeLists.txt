@@ -75,3 +75,8 @@ zmp_add_test(tst_session_chain SOURCES zmpctl/tst_SessionChain.cpp LABEL integra
   LIBS zmp_session TIMEOUT 300)
 target_compile_definitions(tst_session_chain PRIVATE ZMPCTL_PATH="$<TARGET_FILE:zmpctl>")
 add_dependencies(tst_session_chain zmpctl)
+
+# zmpctl svr train --from-session on walks recorded under the PD teacher (issue 14).
+zmp_add_test(tst_svr_from_session SOURCES zmpctl/tst_SvrFromSession.cpp LABEL integration TIMEOUT 600)
+target_compile_definitions(tst_svr_from_session PRIVATE ZMPCTL_PATH="$<TARGET_FILE:zmpctl>")
+add_dependencies(tst_svr_from_session zmpctl)

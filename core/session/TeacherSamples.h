@@ -1,0 +1,25 @@
+#pragma once
+
+#include "control/ControlSamples.h"
+
+#include <filesystem>
+#include <vector>
+
+namespace zmp::session {
+
+/// The most rows gathered from sessions (an hour of walking at 100 Hz is 360,000): the bound
+/// on what training reads.
+inline constexpr Eigen::Index kMaxTeacherRows = 2'000'000;
+
+/// Training rows from recorded walks under the PD teacher (docs/controller.md, "Training from
+/// sessions"): every walking sample (isWalkingState) while the parameter set in force named the
+/// PD controller gives one row, its e and Δe -> the correction as recorded (after the output
+/// stage, as the teacher drove the robot). Sessions in the order given, each's samples in
+/// recording order. `files` names each session and its rows; `sha256` is that of the rows'
+/// controlSamplesCsv() text; `source` is "sessions".
+/// SessionError for a file that is not a readable session; control::InputError naming the
+/// file for a session without a PD-teacher walk (saying which controller it had instead), and
+/// for more than kMaxTeacherRows rows in all.
+control::ControlSamples teacherSamples(const std::vector<std::filesystem::path>& sessions);
+
+} // namespace zmp::session
