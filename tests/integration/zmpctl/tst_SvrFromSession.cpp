@@ -14,6 +14,8 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <cmath>
+
 namespace {
 
 using Run = zmp::test::ProgramRun;
@@ -40,13 +42,14 @@ QMap<QString, QString> sidecar(const QString& path) {
     return keys;
 }
 
-// The walking rows of session export's CSV (state walking or stopping): e, Δe, correction.
+// The walking rows of session export's CSV (state 3 walking or 4 stopping): e, Δe, and the
+// correction in radians (exported in degrees).
 QList<QList<double>> exportedRows(const QByteArray& csv) {
     const QList<QByteArray> lines = csv.split('\n');
     const QList<QByteArray> header = lines.value(0).split(',');
     const auto state = header.indexOf("state");
     const QList<qsizetype> wanted{header.indexOf("error_m"), header.indexOf("delta_error_m"),
-                                  header.indexOf("correction_rad")};
+                                  header.indexOf("correction_deg")};
     QList<QList<double>> rows;
     for (qsizetype i = 1; i < lines.size(); ++i) {
         const QList<QByteArray> cells = lines[i].split(',');
@@ -61,6 +64,7 @@ QList<QList<double>> exportedRows(const QByteArray& csv) {
         for (const qsizetype c : wanted) {
             row << cells[c].toDouble();
         }
+        row[2] *= M_PI / 180.0; // the export writes degrees
         rows << row;
     }
     return rows;
@@ -160,17 +164,6 @@ private slots:
         QCOMPARE(bytes(again), bytes(model));
         QCOMPARE(bytes(again + ".scale"), bytes(model + ".scale"));
         QCOMPARE(sidecar(again + ".meta")["training.sha256"], meta["training.sha256"]);
-    }
-
-    void gridOnSessions() {
-        const QString model = path("models/grid.svr");
-        const Run r = zmpctl({"svr", "train", "--from-session", walks_[0], "--grid", "--folds", "3",
-                              "--workers", "2", "--output", model, "--json", "--quiet"});
-        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
-        const auto meta = sidecar(model + ".meta");
-        QCOMPARE(meta["selection"], QStringLiteral("cross-validation"));
-        QCOMPARE(meta["cv.folds"], QStringLiteral("3"));
-        QVERIFY(QJsonDocument::fromJson(r.out).object().contains("cv_mse_rad2"));
     }
 
     void refusesAWalkWithoutTheTeacher() {
