@@ -5,6 +5,7 @@
 #include "SessionSubcommands.h"
 
 #include "session/CsvExport.h"
+#include "session/ExportOutput.h"
 
 #include "control/Errors.h"
 #include "control/TextFile.h"
@@ -36,22 +37,11 @@ int runSessionExport(const QStringList& arguments) {
     // a symlink or a hard link truncated the session to a CSV header. Checked before opening.
     std::optional<control::ReplacingFile> file;
     if (parser.isSet(QStringLiteral("output"))) {
-        const std::filesystem::path output = localPath(parser.value(QStringLiteral("output")));
-        const std::filesystem::path recording = localPath(parser.positional().at(1));
-        try {
-            control::refuseOutputOnInput(output, {recording});
-        } catch (const control::InputError& e) {
-            throw UsageError(std::string("--output: ") + e.what());
-        }
-        // SQLite's companions, by name: they come and go, and one written over corrupts it.
-        std::error_code error;
-        const auto named = std::filesystem::weakly_canonical(output, error).string();
-        const auto base = std::filesystem::weakly_canonical(recording, error).string();
-        for (const char* suffix : {"-wal", "-shm", "-journal"}) {
-            if (named == base + suffix) {
-                throw UsageError("--output: " + output.string() + " is the recording's " +
-                                 (suffix + 1) + " file: writing it would destroy the recording");
-            }
+        const std::string problem =
+            session::exportOutputProblem(localPath(parser.value(QStringLiteral("output"))),
+                                         localPath(parser.positional().at(1)));
+        if (!problem.empty()) {
+            throw UsageError("--output: " + problem);
         }
     }
     session::SessionReader reader = openSession(parser);

@@ -16,6 +16,8 @@ zmp_add_library(zmp_session
     SessionWriter.cpp SessionWriter.h
     SessionReader.cpp SessionReader.h
     CsvExport.cpp CsvExport.h
+    ExportOutput.cpp ExportOutput.h
+    SessionExportJob.cpp SessionExportJob.h
     SupportPhaseText.h
     SessionSwing.cpp SessionSwing.h
     ReplayCursor.cpp ReplayCursor.h
@@ -26,4 +28,4 @@ zmp_add_library(zmp_session
     RecorderWorker.cpp RecorderWorker.h
     Recorder.cpp Recorder.h
   PUBLIC_LIBS Qt6::Core zmp_estimation
-  PRIVATE_LIBS SQLite::SQLite3 zmp_version)
+  PRIVATE_LIBS SQLite::SQLite3 zmp_version zmp_control)

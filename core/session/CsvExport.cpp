@@ -98,14 +98,29 @@ std::string eventCsvRow(const SessionEvent& event, std::int64_t timeOrigin_ns) {
 }
 
 std::size_t exportSamplesCsv(SessionReader& reader, const SampleRange& range, std::ostream& out) {
+    return exportSamplesCsv(reader, range, out, {}).rows;
+}
+
+ExportResult exportSamplesCsv(SessionReader& reader, const SampleRange& range, std::ostream& out,
+                              const ExportProgress& progress) {
+    // The reader's row loop has no way out but an exception: this one, caught right here.
+    struct Stopped {};
     writeLine(out, sampleCsvHeader(reader.schemaVersion()), reader);
-    std::size_t rows = 0;
+    ExportResult result;
     const std::int64_t origin = reader.timeOrigin_ns();
-    reader.forEachSample(range, [&](const LoopSample& s) {
-        writeLine(out, sampleCsvRow(s, origin, reader.schemaVersion()), reader);
-        ++rows;
-    });
-    return rows;
+    try {
+        reader.forEachSample(range, [&](const LoopSample& s) {
+            writeLine(out, sampleCsvRow(s, origin, reader.schemaVersion()), reader);
+            ++result.rows;
+            if (progress && !progress(s, result.rows)) {
+                throw Stopped{};
+            }
+        });
+    } catch (const Stopped&) {
+        return result;
+    }
+    result.complete = true;
+    return result;
 }
 
 std::size_t exportEventsCsv(SessionReader& reader, std::ostream& out) {

@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <ostream>
 #include <string>
 
@@ -32,6 +33,19 @@ std::string eventCsvRow(const SessionEvent& event, std::int64_t timeOrigin_ns);
 /// Writes the header and every sample of `range` to `out`; returns the rows written. Throws
 /// SessionError (Io) when `out` fails.
 std::size_t exportSamplesCsv(SessionReader& reader, const SampleRange& range, std::ostream& out);
+
+/// Asked after each row written (the row's sample, the rows written so far): false stops the
+/// export after that row (the console's Cancel).
+using ExportProgress = std::function<bool(const LoopSample& sample, std::size_t rows)>;
+/// The rows an export wrote, and whether it wrote all of them (false: its progress stopped it).
+struct ExportResult {
+    std::size_t rows = 0;
+    bool complete = false;
+};
+/// The same export (the same header and rows: one code path for zmpctl and the console), asking
+/// `progress` after each row.
+ExportResult exportSamplesCsv(SessionReader& reader, const SampleRange& range, std::ostream& out,
+                              const ExportProgress& progress);
 /// Writes the header and every event to `out`; returns the rows written.
 std::size_t exportEventsCsv(SessionReader& reader, std::ostream& out);
 

@@ -18,6 +18,11 @@ zmp_add_test(tst_session_recorder SOURCES session/tst_SessionRecorder.cpp LABEL 
 zmp_add_test(tst_session_recorder_cli SOURCES zmpctl/tst_SessionRecorderCli.cpp LABEL integration
   LIBS zmp_session SQLite::SQLite3)
 target_compile_definitions(tst_session_recorder_cli PRIVATE ZMPCTL_PATH="$<TARGET_FILE:zmpctl>")
+# The console's background export writes what zmpctl session export writes (issue 14).
+zmp_add_test(tst_session_export_job SOURCES session/tst_SessionExportJob.cpp LABEL integration
+  LIBS zmp_session)
+target_compile_definitions(tst_session_export_job PRIVATE ZMPCTL_PATH="$<TARGET_FILE:zmpctl>")
+add_dependencies(tst_session_export_job zmpctl)
 add_dependencies(tst_session_recorder_cli zmpctl)
 zmp_add_test(tst_sim_robot_process SOURCES sim/tst_SimRobotProcess.cpp LABEL integration
   LIBS zmp_robot zmp_link_codec mujoco::mujoco Qt6::SerialPort Qt6::Network)
