@@ -28,6 +28,9 @@ zmp_add_library(zmp_widgets
     ReplayBar.cpp ReplayBar.h
     SupportShading.cpp SupportShading.h
     SettingsStore.cpp SettingsStore.h
+    SessionBrowser.cpp SessionBrowser.h
+    SessionSortProxy.cpp SessionSortProxy.h
+    SessionTableModel.cpp SessionTableModel.h
     UserGuideDialog.cpp UserGuideDialog.h
   PUBLIC_LIBS Qt6::Widgets Qt6::Svg Qt6::SerialPort Qwt::Qwt zmp_version zmp_loop zmp_balance zmp_link zmp_robot zmp_session)
 

@@ -11,6 +11,7 @@ zmp_add_test(tst_console_cli SOURCES console/tst_ConsoleCli.cpp LABEL gui LIBS z
 target_compile_definitions(tst_console_cli PRIVATE ZMP_CONSOLE_PATH="$<TARGET_FILE:zmp-console>"
   ZMP_ROBOT_SIM_PATH="$<TARGET_FILE:zmp-robot-sim>")
 add_dependencies(tst_console_cli zmp-console zmp-robot-sim)
+zmp_add_test(tst_session_browser SOURCES widgets/tst_SessionBrowser.cpp LABEL gui LIBS zmp_widgets)
 zmp_add_test(tst_gait_selector SOURCES widgets/tst_GaitSelector.cpp LABEL gui LIBS zmp_widgets)
 zmp_add_test(tst_console_gait SOURCES console/tst_ConsoleGait.cpp LABEL gui LIBS zmp_console_app TIMEOUT 120)
 zmp_add_test(tst_walk_buttons SOURCES console/tst_WalkButtons.cpp LABEL gui LIBS zmp_console_app TIMEOUT 300)
