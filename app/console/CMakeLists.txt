@@ -2,6 +2,8 @@
 zmp_add_library(zmp_console_app
   SOURCES
     ApplicationSetup.cpp ApplicationSetup.h
+    BrowserWiring.cpp BrowserWiring.h
+    CsvExportRunner.cpp CsvExportRunner.h
     ConsoleOptions.cpp ConsoleOptions.h
     ConnectionDocks.cpp ConnectionDocks.h
     ConsoleSession.cpp ConsoleSession.h

@@ -186,10 +186,14 @@ void ConsoleSession::useGait(const loop::GaitFile& file) {
     thread_->invoke([file](loop::BalanceLoop& l) { l.setGait(file); });
 }
 
+QString ConsoleSession::dataFolder() {
+    return QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) +
+           QStringLiteral("/sessions");
+}
+
 void ConsoleSession::startRecording() {
     // Every session is recorded (the brief): one file per console run, in the data folder.
-    const QString folder = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) +
-                           QStringLiteral("/sessions");
+    const QString folder = dataFolder();
     if (options_.recordPath.isEmpty() && !QDir().mkpath(folder)) {
         recordingError_ = tr("the data folder %1 cannot be made").arg(folder);
         qWarning("zmp-console: not recording: %s", qPrintable(recordingError_));

@@ -39,6 +39,8 @@ public:
     loop::LoopThread& loopThread() const { return *thread_; }
     /// The SVR model in the loop (the default one at start), or nullptr.
     std::shared_ptr<const control::LoadedSvr> svrFiles() const { return svrFiles_; }
+    /// The data folder, where the console records (one file a run) and the browser looks first.
+    static QString dataFolder();
     /// The file this session records into; empty when not recording.
     QString recordingPath() const { return recordingPath_; }
     /// Why the session is not recorded although it was asked to be (empty otherwise).

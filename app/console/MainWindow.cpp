@@ -1,5 +1,6 @@
 #include "MainWindow.h"
 
+#include "BrowserWiring.h"
 #include "ConnectionDocks.h"
 #include "ConsoleSession.h"
 #include "LetGoGuard.h"
@@ -65,6 +66,7 @@ MainWindow::MainWindow(ConsoleSession& session, QWidget* parent)
     openSession->setObjectName("actionOpenSession");
     openSession->setShortcut(QKeySequence::Open);
     file->addMenu(recent_->menu());
+    new BrowserWiring(*this, session_, *recent_); // issue 14: the session browser and export
     file->addSeparator();
     file->addAction(plots_->exporter()->action());
     connect(plots_->exporter(), &widgets::PlotExport::exported, this, [this](const QString& path) {

@@ -1,4 +1,5 @@
 #include "ReplayWindow.h"
+#include "BrowserWiring.h"
 
 #include "core/Version.h"
 #include "robot/RobotDescription.h"
@@ -87,6 +88,7 @@ ReplayWindow::ReplayWindow(const QString& path, const robot::RobotDescription& r
     connect(player_.get(), &session::ReplayPlayer::finished, this,
             [this] { statusBar()->showMessage(tr("Replay: the end of the recording")); });
     rebuild(player_->position_s());
+    BrowserWiring::addReplayExport(*this); // issue 14: CSV of the shown range or all, the plots
 }
 
 ReplayWindow::~ReplayWindow() = default;

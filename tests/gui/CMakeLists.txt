@@ -20,6 +20,7 @@ zmp_add_test(tst_connection_docks SOURCES console/tst_ConnectionDocks.cpp LABEL 
 zmp_add_test(tst_emergency_stop SOURCES console/tst_EmergencyStop.cpp LABEL gui LIBS zmp_console_app TIMEOUT 180)
 zmp_add_test(tst_let_go SOURCES console/tst_LetGo.cpp LABEL gui LIBS zmp_console_app TIMEOUT 300)
 zmp_add_test(tst_screenshots SOURCES console/tst_Screenshots.cpp LABEL gui LIBS zmp_console_app TIMEOUT 300)
+zmp_add_test(tst_session_export SOURCES console/tst_SessionExport.cpp LABEL gui LIBS zmp_console_app TIMEOUT 300)
 zmp_add_test(tst_replay_window SOURCES console/tst_ReplayWindow.cpp LABEL gui LIBS zmp_console_app TIMEOUT 120)
 target_compile_definitions(tst_replay_window PRIVATE ZMP_CONSOLE_PATH="$<TARGET_FILE:zmp-console>")
 add_dependencies(tst_replay_window zmp-console)
