@@ -57,6 +57,24 @@ QPushButton* button(const QString& text, const char* name, QWidget* parent) {
     return b;
 }
 
+// A question or a warning that does not block the window (the emergency stop stays within
+// reach): `yes` runs when it is answered Yes (a question's default is Cancel).
+template <typename F>
+void ask(QWidget* parent, QMessageBox::Icon icon, const QString& title, const QString& text,
+         const char* name, F yes) {
+    const bool question = icon == QMessageBox::Question || icon == QMessageBox::Warning;
+    auto* box = new QMessageBox(icon, title, text,
+                                question ? QMessageBox::Yes | QMessageBox::Cancel : QMessageBox::Ok,
+                                parent);
+    box->setObjectName(QLatin1String(name));
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    if (question) {
+        box->setDefaultButton(QMessageBox::Cancel);
+    }
+    QObject::connect(box, &QMessageBox::finished, parent, [yes](int answer) { yes(answer); });
+    box->open();
+}
+
 } // namespace
 
 SessionBrowser::SessionBrowser(QWidget* parent)
@@ -327,12 +345,8 @@ void SessionBrowser::editNote() {
     connect(dialog, &QInputDialog::textValueSelected, this, [this, path](const QString& text) {
         if (QString why; !setNote(path, text, &why)) {
             say(tr("Note refused: %1").arg(why));
-            auto* box = new QMessageBox(QMessageBox::Warning, tr("Note"),
-                                        tr("The note was not written:\n%1").arg(why),
-                                        QMessageBox::Ok, this);
-            box->setObjectName("noteRefused");
-            box->setAttribute(Qt::WA_DeleteOnClose);
-            box->open();
+            ask(this, QMessageBox::Critical, tr("Note"),
+                tr("The note was not written:\n%1").arg(why), "noteRefused", [](int) {});
         } else {
             say(tr("Note written: %1").arg(QFileInfo(path).fileName()));
         }
@@ -388,62 +402,52 @@ void SessionBrowser::deleteSelected() {
                         .arg(QFileInfo(QString::fromStdString(e.file)).fileName());
         }
     }
-    auto* box = new QMessageBox(QMessageBox::Question, tr("Delete sessions"), text,
-                                QMessageBox::Yes | QMessageBox::Cancel, this);
-    box->setObjectName("deleteConfirm");
-    box->setDefaultButton(QMessageBox::Cancel);
-    box->setAttribute(Qt::WA_DeleteOnClose);
-    connect(box, &QMessageBox::finished, this, [this, paths](int answer) {
-        if (answer != QMessageBox::Yes) {
-            return;
-        }
-        QStringList trashed;
-        QStringList noTrash;
-        for (const QString& p : paths) {
-            if (QString why; moveToTrash(p, &why)) {
-                trashed << p;
-            } else {
-                noTrash << p;
+    ask(this, QMessageBox::Question, tr("Delete sessions"), text, "deleteConfirm",
+        [this, paths](int answer) {
+            if (answer != QMessageBox::Yes) {
+                return;
             }
-        }
-        if (!trashed.isEmpty()) {
-            say(tr("Moved to the trash: %1").arg(names(trashed)));
-        }
-        if (!noTrash.isEmpty()) {
-            deleteForGood(noTrash);
-        }
-        refresh();
-    });
-    box->open();
+            QStringList trashed;
+            QStringList noTrash;
+            for (const QString& p : paths) {
+                if (QString why; moveToTrash(p, &why)) {
+                    trashed << p;
+                } else {
+                    noTrash << p;
+                }
+            }
+            if (!trashed.isEmpty()) {
+                say(tr("Moved to the trash: %1").arg(names(trashed)));
+            }
+            if (!noTrash.isEmpty()) {
+                deleteForGood(noTrash);
+            }
+            refresh();
+        });
 }
 
 void SessionBrowser::deleteForGood(const QStringList& paths) {
-    auto* box =
-        new QMessageBox(QMessageBox::Warning, tr("Delete sessions for good"),
-                        tr("There is no trash for %1 here. Delete for good? This cannot be undone.")
-                            .arg(names(paths)),
-                        QMessageBox::Yes | QMessageBox::Cancel, this);
-    box->setObjectName("deleteForGoodConfirm");
-    box->setDefaultButton(QMessageBox::Cancel);
-    box->setAttribute(Qt::WA_DeleteOnClose);
-    connect(box, &QMessageBox::finished, this, [this, paths](int answer) {
-        if (answer != QMessageBox::Yes) {
-            say(tr("Not deleted: %1").arg(names(paths)));
-            return;
-        }
-        QStringList failed;
-        for (const QString& p : paths) {
-            for (const QString& f : filesOf(p)) {
-                if (!isRecording(p) && !QFile::remove(f)) {
-                    failed << f;
+    ask(this, QMessageBox::Warning, tr("Delete sessions for good"),
+        tr("There is no trash for %1 here. Delete for good? This cannot be undone.")
+            .arg(names(paths)),
+        "deleteForGoodConfirm", [this, paths](int answer) {
+            if (answer != QMessageBox::Yes) {
+                say(tr("Not deleted: %1").arg(names(paths)));
+                return;
+            }
+            QStringList failed;
+            for (const QString& p : paths) {
+                for (const QString& f : filesOf(p)) {
+                    if (!isRecording(p) && !QFile::remove(f)) {
+                        failed << f;
+                    }
                 }
             }
-        }
-        say(failed.isEmpty() ? tr("Deleted for good: %1").arg(names(paths))
-                             : tr("Could not delete: %1").arg(failed.join(QStringLiteral(", "))));
-        refresh();
-    });
-    box->open();
+            say(failed.isEmpty()
+                    ? tr("Deleted for good: %1").arg(names(paths))
+                    : tr("Could not delete: %1").arg(failed.join(QStringLiteral(", "))));
+            refresh();
+        });
 }
 
 void SessionBrowser::chooseFolder() {

@@ -23,6 +23,7 @@
 
 #include "tst_ConsoleWindow.h"
 #include "tst_SessionFolder.h"
+#include "tst_VisibleDialog.h"
 #include <QAction>
 #include <QDir>
 #include <QDockWidget>
@@ -53,16 +54,6 @@ namespace {
 
 constexpr std::int64_t kHourSamples = 360'000; // one hour at 100 Hz
 
-template <typename T> T* visibleDialog(const char* name) {
-    for (QWidget* w : QApplication::topLevelWidgets()) {
-        if (auto* d = qobject_cast<T*>(w);
-            d && d->objectName() == QLatin1String(name) && d->isVisible()) {
-            return d;
-        }
-    }
-    return nullptr;
-}
-
 int rowOf(const widgets::SessionBrowser& b, const QString& fileName) {
     for (int row = 0; row < b.proxy()->rowCount(); ++row) {
         if (b.proxy()->index(row, widgets::SessionTableModel::File).data().toString() == fileName) {
@@ -87,7 +78,7 @@ QList<QByteArray> lines(const QString& path) {
 // Chooses `path` in the export's file dialog.
 bool chooseFile(const QString& path) {
     QFileDialog* d = nullptr;
-    if (!QTest::qWaitFor([&] { return (d = visibleDialog<QFileDialog>("exportCsvDialog")); },
+    if (!QTest::qWaitFor([&] { return (d = test::visibleDialog<QFileDialog>("exportCsvDialog")); },
                          20000)) {
         return false;
     }

@@ -13,6 +13,7 @@
 #include "widgets/SessionTableModel.h"
 
 #include "tst_SessionFolder.h"
+#include "tst_VisibleDialog.h"
 
 #include <QApplication>
 #include <QDir>
@@ -61,16 +62,6 @@ void select(SessionBrowser& b, const QStringList& fileNames) {
         b.view()->selectionModel()->setCurrentIndex(b.proxy()->index(row, 0),
                                                     QItemSelectionModel::NoUpdate);
     }
-}
-
-template <typename T> T* dialog(const char* name) {
-    for (QWidget* w : QApplication::topLevelWidgets()) {
-        if (auto* d = qobject_cast<T*>(w);
-            d && d->objectName() == QLatin1String(name) && d->isVisible()) {
-            return d;
-        }
-    }
-    return nullptr;
 }
 
 QString noteIn(const QString& path) {
@@ -207,7 +198,7 @@ private slots:
         select(*browser_, {nameOf(4)});
         browser_->findChild<QPushButton*>("noteSession")->click();
         QInputDialog* d = nullptr;
-        QTRY_VERIFY((d = dialog<QInputDialog>("noteDialog")) != nullptr);
+        QTRY_VERIFY((d = test::visibleDialog<QInputDialog>("noteDialog")) != nullptr);
         d->setTextValue(QStringLiteral("slipped on the mat\nsecond line"));
         d->accept();
         QCOMPARE(noteIn(path(nameOf(4))), QStringLiteral("slipped on the mat\nsecond line"));
@@ -237,14 +228,14 @@ private slots:
         select(*browser_, {nameOf(9)});
         browser_->findChild<QPushButton*>("deleteSession")->click();
         QMessageBox* box = nullptr;
-        QTRY_VERIFY((box = dialog<QMessageBox>("deleteConfirm")) != nullptr);
+        QTRY_VERIFY((box = test::visibleDialog<QMessageBox>("deleteConfirm")) != nullptr);
         QVERIFY2(box->text().contains(nameOf(9)), qPrintable(box->text()));
         box->button(QMessageBox::Cancel)->click();
         QVERIFY(QFile::exists(path(nameOf(9))));
 
         select(*browser_, {nameOf(9)});
         browser_->findChild<QPushButton*>("deleteSession")->click();
-        QTRY_VERIFY((box = dialog<QMessageBox>("deleteConfirm")) != nullptr);
+        QTRY_VERIFY((box = test::visibleDialog<QMessageBox>("deleteConfirm")) != nullptr);
         box->button(QMessageBox::Yes)->click();
         QVERIFY(!QFile::exists(path(nameOf(9))));
         QVERIFY2(QFile::exists(trash_ + "/files/" + nameOf(9)), qPrintable(trash_));
@@ -262,7 +253,7 @@ private slots:
         QVERIFY(!said.isEmpty());
         QVERIFY2(said.last().at(0).toString().contains("recorded"),
                  qPrintable(said.last().at(0).toString()));
-        QVERIFY(dialog<QMessageBox>("deleteConfirm") == nullptr);
+        QVERIFY(test::visibleDialog<QMessageBox>("deleteConfirm") == nullptr);
         QString why;
         QVERIFY(!browser_->moveToTrash(path(nameOf(10)), &why));
         QVERIFY(QFile::exists(path(nameOf(10))));
