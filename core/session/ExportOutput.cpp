@@ -14,10 +14,15 @@ std::string exportOutputProblem(const std::filesystem::path& output,
     } catch (const control::InputError& e) {
         return e.what();
     }
-    // The companions by name: they need not exist now to be written over later.
+    // The companions by name: they need not exist now to be written over later. Absolute
+    // first: weakly_canonical leaves a relative name that does not exist relative, and
+    // "walk.db-wal" never matched "/here/walk.db" + "-wal" (zmpctl wrote its CSV over the log).
     std::error_code error;
-    const auto named = std::filesystem::weakly_canonical(output, error).string();
-    const auto base = std::filesystem::weakly_canonical(recording, error).string();
+    const auto named =
+        std::filesystem::weakly_canonical(std::filesystem::absolute(output, error), error).string();
+    const auto base =
+        std::filesystem::weakly_canonical(std::filesystem::absolute(recording, error), error)
+            .string();
     for (const char* suffix : {"-wal", "-shm", "-journal"}) {
         if (named == base + suffix) {
             return output.string() + " is the recording's " + (suffix + 1) +

@@ -4,6 +4,7 @@
 // 1000; a cancelled export leaves no file (nor a temporary one) and an older file as it was; the
 // recording and its companions are refused as outputs; an unreadable session and an output that
 // cannot be written end in failed(), naming the file.
+#include "session/ExportOutput.h"
 #include "session/SessionExportJob.h"
 #include "session/SessionWriter.h"
 
@@ -12,6 +13,7 @@
 
 #include <QDir>
 #include <QFile>
+#include <QScopeGuard>
 #include <QSemaphore>
 #include <QSignalSpy>
 #include <QTemporaryDir>
@@ -141,6 +143,25 @@ private slots:
         QVERIFY(!job.start({session_, link, session::SampleRange::all()}, &why));
         QVERIFY(!job.running());
         QCOMPARE(contents(session_), before);
+    }
+
+    // A companion named relative to the working folder, as a shell gives it: weakly_canonical
+    // left "walk.db-wal" relative and it never matched the recording's (zmpctl exited 0 and
+    // wrote its CSV over the log's name).
+    void refusesTheCompanionsByARelativeName() {
+        const QString here = QDir::currentPath();
+        const auto back = qScopeGuard([&here] { QDir::setCurrent(here); });
+        QVERIFY(QDir::setCurrent(dir_.path()));
+        for (const char* suffix : {"-wal", "-shm", "-journal"}) {
+            const std::string problem =
+                session::exportOutputProblem(std::string("walk.db") + suffix, "walk.db");
+            QVERIFY2(problem.find("destroy the recording") != std::string::npos, suffix);
+            const auto r = test::runProgram(
+                QStringLiteral(ZMPCTL_PATH),
+                {"session", "export", "walk.db", "--output", QStringLiteral("walk.db") + suffix});
+            QCOMPARE(r.exitCode, 2);
+            QVERIFY(!QFile::exists(dir_.filePath(QStringLiteral("walk.db") + suffix)));
+        }
     }
 
     void unreadableSessionFails() {
