@@ -34,6 +34,9 @@ zmp_add_library(zmp_widgets
     SessionAnalysisDialog.cpp SessionAnalysisDialog.h
     SessionEstimateText.cpp SessionEstimateText.h
     SettingsStore.cpp SettingsStore.h
+    SessionBrowser.cpp SessionBrowser.h
+    SessionSortProxy.cpp SessionSortProxy.h
+    SessionTableModel.cpp SessionTableModel.h
     UserGuideDialog.cpp UserGuideDialog.h
   PUBLIC_LIBS zmp_plot_files Qt6::Widgets Qt6::Svg Qt6::SerialPort Qwt::Qwt zmp_version zmp_loop zmp_balance zmp_link zmp_robot zmp_session)
 

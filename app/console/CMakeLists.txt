@@ -3,6 +3,8 @@ zmp_add_library(zmp_console_app
   SOURCES
     AnalysisWiring.cpp AnalysisWiring.h
     ApplicationSetup.cpp ApplicationSetup.h
+    BrowserWiring.cpp BrowserWiring.h
+    CsvExportRunner.cpp CsvExportRunner.h
     ConsoleOptions.cpp ConsoleOptions.h
     ConnectionDocks.cpp ConnectionDocks.h
     ConsoleSession.cpp ConsoleSession.h

@@ -1,6 +1,7 @@
 #include "MainWindow.h"
 
 #include "AnalysisWiring.h"
+#include "BrowserWiring.h"
 #include "ConnectionDocks.h"
 #include "ConsoleSession.h"
 #include "LetGoGuard.h"
@@ -21,6 +22,7 @@
 #include "widgets/MetricsTable.h"
 #include "widgets/ParameterPanel.h"
 #include "widgets/PlotExport.h"
+#include "widgets/SessionBrowser.h"
 #include "widgets/SettingsStore.h"
 #include "widgets/UserGuideDialog.h"
 #include "widgets/WalkControls.h"
@@ -68,6 +70,7 @@ MainWindow::MainWindow(ConsoleSession& session, QWidget* parent)
     openSession->setShortcut(QKeySequence::Open);
     file->addMenu(recent_->menu());
     RerunWiring::addToSessionsMenu(menus_->sessions(), this, session_.robot()); // issue 14
+    browser_ = new BrowserWiring(*this, session_, *recent_); // issue 14: the browser, export
     file->addSeparator();
     file->addAction(plots_->exporter()->action());
     connect(plots_->exporter(), &widgets::PlotExport::exported, this, [this](const QString& path) {
@@ -105,7 +108,8 @@ MainWindow::MainWindow(ConsoleSession& session, QWidget* parent)
 
     panels_.status = statusBar();
     SessionWiring::connect(session_, panels_, *letGo_);
-    new AnalysisWiring(*this, *menus_->sessions(), *panels_.parameters); // estimate, the H law
+    auto* analysis = new AnalysisWiring(*this, *menus_->sessions(), *panels_.parameters);
+    analysis->setSelection([b = browser_->browser()] { return b->selectedPaths(); });
     showRecordingState();
     fitToScreen();
     widgets::SettingsStore::restoreWindow(*this); // the operator's layout, when there is one

@@ -14,6 +14,7 @@ class ConsoleSession;
 class LetGoGuard;
 class WindowMenus;
 class RecentSessions;
+class BrowserWiring;
 
 /// The console's main window: the live plots in the middle, docks around them (the walk and
 /// its controls, the parameters, the link's health, the event log). It only wires the
@@ -56,6 +57,7 @@ private:
     widgets::LivePlots* plots_ = nullptr;
     ConsolePanels panels_;
     RecentSessions* recent_ = nullptr;
+    BrowserWiring* browser_ = nullptr;
 };
 
 } // namespace zmp::app

@@ -1,4 +1,5 @@
 #include "ReplayWindow.h"
+#include "BrowserWiring.h"
 #include "RerunWiring.h"
 
 #include "core/Version.h"
@@ -89,6 +90,7 @@ ReplayWindow::ReplayWindow(const QString& path, const robot::RobotDescription& r
             [this] { statusBar()->showMessage(tr("Replay: the end of the recording")); });
     rebuild(player_->position_s());
     RerunWiring::addToReplay(*this, path, robot); // issue 14: what-if re-run of this session
+    BrowserWiring::addReplayExport(*this); // issue 14: CSV of the shown range or all, the plots
 }
 
 ReplayWindow::~ReplayWindow() = default;

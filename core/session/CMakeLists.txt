@@ -17,6 +17,8 @@ zmp_add_library(zmp_session
     SessionWriter.cpp SessionWriter.h
     SessionReader.cpp SessionReader.h
     CsvExport.cpp CsvExport.h
+    ExportOutput.cpp ExportOutput.h
+    SessionExportJob.cpp SessionExportJob.h
     SupportPhaseText.h
     SessionSwing.cpp SessionSwing.h
     SessionEstimate.cpp SessionEstimate.h
