@@ -304,8 +304,8 @@ private slots:
         const QString missing = QStringLiteral("/nonexistent/zmp/none.svr");
         QTest::newRow("no action") << QStringList{"svr"} << 2 << "an action is needed";
         QTest::newRow("unknown action") << QStringList{"svr", "fit"} << 2 << "unknown action 'fit'";
-        QTest::newRow("train without input")
-            << QStringList{"svr", "train", "--output", "x.svr"} << 2 << "--input is required";
+        QTest::newRow("train without input") << QStringList{"svr", "train", "--output", "x.svr"}
+                                             << 2 << "--input or --from-session is required";
         QTest::newRow("grid and c")
             << QStringList{"svr",   "train",  "--input", "a.csv", "--output",
                            "x.svr", "--grid", "--c",     "1"}
