@@ -63,6 +63,10 @@ BrowserWiring::BrowserWiring(MainWindow& window, const ConsoleSession& session,
     if (auto* metrics = window.findChild<QDockWidget*>(QStringLiteral("metricsDock"))) {
         window.tabifyDockWidget(metrics, dock); // the bottom row keeps its height
     }
+    // The event log stays the tab in front, as before the browser: the operator's first look.
+    if (auto* events = window.findChild<QDockWidget*>(QStringLiteral("eventLogDock"))) {
+        events->raise();
+    }
     connect(browser_, &widgets::SessionBrowser::replayRequested, &recent, &RecentSessions::open);
     connect(browser_, &widgets::SessionBrowser::exportRequested, exporter_,
             [this](const QString& path) { exporter_->ask(path, session::SampleRange::all()); });
