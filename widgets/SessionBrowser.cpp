@@ -72,7 +72,8 @@ void ask(QWidget* parent, QMessageBox::Icon icon, const QString& title, const QS
         box->setDefaultButton(QMessageBox::Cancel);
     }
     QObject::connect(box, &QMessageBox::finished, parent, [yes](int answer) { yes(answer); });
-    box->open();
+    box->setWindowModality(Qt::NonModal); // the emergency stop's button stays within reach
+    box->show();
 }
 
 } // namespace

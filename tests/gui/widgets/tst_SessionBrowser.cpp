@@ -230,6 +230,9 @@ private slots:
         QMessageBox* box = nullptr;
         QTRY_VERIFY((box = test::visibleDialog<QMessageBox>("deleteConfirm")) != nullptr);
         QVERIFY2(box->text().contains(nameOf(9)), qPrintable(box->text()));
+        // Not modal: the main window's emergency stop button stays within reach meanwhile.
+        QCOMPARE(box->windowModality(), Qt::NonModal);
+        QCOMPARE(QApplication::activeModalWidget(), nullptr);
         box->button(QMessageBox::Cancel)->click();
         QVERIFY(QFile::exists(path(nameOf(9))));
 
