@@ -33,6 +33,7 @@ zmp_add_library(zmp_widgets
     SupportShading.cpp SupportShading.h
     SessionAnalysisDialog.cpp SessionAnalysisDialog.h
     SessionEstimateText.cpp SessionEstimateText.h
+    Notice.h
     SettingsStore.cpp SettingsStore.h
     SessionBrowser.cpp SessionBrowser.h
     SessionSortProxy.cpp SessionSortProxy.h

@@ -3,6 +3,7 @@
 #include "ReplayWindow.h"
 
 #include "session/SessionError.h"
+#include "widgets/Notice.h"
 
 #include <QAction>
 #include <QFileDialog>
@@ -67,8 +68,9 @@ bool RecentSessions::open(const QString& path) {
         remember(path);
         return true;
     } catch (const session::SessionError& e) {
-        QMessageBox::warning(window_, tr("Open session"),
-                             tr("Cannot replay this file:\n%1").arg(QString::fromUtf8(e.what())));
+        widgets::showNotice(window_, QMessageBox::Warning, tr("Open session"),
+                            tr("Cannot replay this file:\n%1").arg(QString::fromUtf8(e.what())),
+                            QStringLiteral("replayRefused"));
         return false;
     }
 }

@@ -7,6 +7,7 @@
 #include "loop/BalanceParameters.h"
 #include "session/SessionError.h"
 #include "session/SessionReader.h"
+#include "widgets/Notice.h"
 #include "widgets/RerunDialog.h"
 
 #include <QAction>
@@ -95,8 +96,9 @@ RerunWiring* RerunWiring::open(QWidget* window, const QString& path,
         recorded = loop::ParameterSet::defaults(model).withValues(
             loop::parametersFromJson(*model, reader.parameterSets().front().parameters));
     } catch (const std::exception& e) {
-        QMessageBox::warning(window, tr("Re-run"),
-                             tr("%1 cannot be re-run: %2").arg(path, QString::fromUtf8(e.what())));
+        widgets::showNotice(window, QMessageBox::Warning, tr("Re-run"),
+                            tr("%1 cannot be re-run: %2").arg(path, QString::fromUtf8(e.what())),
+                            QStringLiteral("rerunRefused"));
         return nullptr;
     }
     auto* wiring = new RerunWiring(window, path, robot);

@@ -18,8 +18,11 @@
 
 #include "tst_ProgramRun.h"
 
+#include <QApplication>
 #include <QComboBox>
+#include <QFile>
 #include <QLabel>
+#include <QMessageBox>
 #include <QPlainTextEdit>
 #include <QPushButton>
 #include <QStandardPaths>
@@ -151,6 +154,25 @@ private slots:
         QCOMPARE(recent.recent().value(0), QFileInfo(path_).absoluteFilePath());
         auto* replay = live.findChild<app::ReplayWindow*>();
         QVERIFY(replay && replay->isWindow() && replay->isVisible());
+    }
+
+    // A file that is no session is refused with a message that does not block the window (a
+    // modal one would keep the live window's emergency stop button out of reach).
+    void aFileThatIsNoSessionIsRefusedWithoutBlockingTheWindow() {
+        QWidget live;
+        app::RecentSessions recent(&live, robot::paperRobot());
+        QTemporaryDir dir;
+        const QString bogus = dir.filePath(QStringLiteral("not-a-session.db"));
+        QFile f(bogus);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("this is not an SQLite file\n");
+        f.close();
+        QVERIFY(!recent.open(bogus));
+        auto* notice = live.findChild<QMessageBox*>(QStringLiteral("replayRefused"));
+        QVERIFY(notice && notice->isVisible());
+        QCOMPARE(QApplication::activeModalWidget(), nullptr);
+        QVERIFY(live.findChild<app::ReplayWindow*>() == nullptr);
+        notice->close();
     }
 
     void theCommandLineRefusesTheRobotsOptionsAndABadFile() {
