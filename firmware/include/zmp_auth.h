@@ -56,12 +56,19 @@ typedef struct zmp_auth_nonces {
     uint32_t rx_last; /* the peer's last accepted counter in that session */
 } zmp_auth_nonces;
 
+/* A console's HELLOs that went unanswered before it said HELLO again (a slow link or a busy
+ * robot): an answer to one of them may still come, and what follows it is a genuine session's,
+ * counted as other_session rather than as forgeries. The last few are kept. */
+#define ZMP_AUTH_UNANSWERED 3
+
 typedef struct zmp_auth {
     uint8_t key[ZMP_MAC_KEY_SIZE];
     uint8_t keyed;
     uint8_t role;  /* this side: ZMP_ROLE_CONSOLE or ZMP_ROLE_ROBOT */
     uint8_t flags; /* internal state bits */
     zmp_auth_nonces current, previous;
+    uint8_t unanswered[ZMP_AUTH_UNANSWERED][ZMP_NONCE_SIZE]; /* a console's, newest first */
+    uint8_t unanswered_count;
     uint32_t rx_seen;     /* bit i: counter rx_last - i was accepted */
     uint16_t tx_high;     /* this side's counter: tx_high << 16 | the frame's sequence number */
     uint16_t tx_last_seq; /* detects the sequence number's wrap */
@@ -70,7 +77,8 @@ typedef struct zmp_auth {
 
 /* `key` NULL: an unkeyed side (the bench): frames go untagged and tagged frames are refused. */
 void zmp_auth_init(zmp_auth* auth, uint8_t role, const uint8_t key[ZMP_MAC_KEY_SIZE]);
-/* The console, before each HELLO: a fresh nonce; the session so far becomes the previous one. */
+/* The console, before each HELLO: a fresh nonce; the session so far becomes the previous one
+ * (or, when the last HELLO was never answered, its nonce is kept among the unanswered). */
 void zmp_auth_begin(zmp_auth* auth, const uint8_t console_nonce[ZMP_NONCE_SIZE]);
 /* Either side, on accepting the peer's HELLO (sequence number `peer_hello_seq`): the session
  * of these nonces starts; the robot's own counter restarts with the HELLO it answers with. */

@@ -10,7 +10,8 @@ enum {
     ESTABLISHED = 0x01, /* current holds both nonces of an accepted HELLO */
     HAVE_PREVIOUS = 0x02,
     TX_STARTED = 0x04, /* tx_last_seq is meaningful */
-    USED = 0x08        /* a frame after the HELLO was accepted in the current session */
+    USED = 0x08,       /* a frame after the HELLO was accepted in the current session */
+    BEGUN = 0x10       /* the console has said HELLO with current.console_nonce */
 };
 
 /* How far behind the last accepted counter a frame is still known to have been accepted. */
@@ -37,11 +38,25 @@ static void keep_previous(zmp_auth* a) {
     a->flags &= (uint8_t)~USED;
 }
 
+/* The console's last HELLO went unanswered: its nonce goes first among the unanswered. */
+static void keep_unanswered(zmp_auth* a) {
+    if ((a->flags & (BEGUN | ESTABLISHED)) != BEGUN) {
+        return;
+    }
+    memmove(a->unanswered[1], a->unanswered[0], (ZMP_AUTH_UNANSWERED - 1) * ZMP_NONCE_SIZE);
+    memcpy(a->unanswered[0], a->current.console_nonce, ZMP_NONCE_SIZE);
+    if (a->unanswered_count < ZMP_AUTH_UNANSWERED) {
+        ++a->unanswered_count;
+    }
+}
+
 void zmp_auth_begin(zmp_auth* a, const uint8_t console_nonce[ZMP_NONCE_SIZE]) {
+    keep_unanswered(a);
     keep_previous(a);
     memset(&a->current, 0, sizeof a->current);
     memcpy(a->current.console_nonce, console_nonce, ZMP_NONCE_SIZE);
     a->flags &= (uint8_t) ~(ESTABLISHED | TX_STARTED); /* the HELLO is the counter's base */
+    a->flags |= BEGUN;
     a->tx_high = 0;
 }
 
@@ -172,6 +187,23 @@ static enum zmp_auth_verdict check_counter(zmp_auth* a, uint32_t counter) {
     return count(a, ZMP_AUTH_STALE);
 }
 
+/* A genuine robot HELLO answering one of the console's unanswered HELLOs: the session it starts
+ * becomes the previous one, so that its frames, still on their way, are known for another
+ * session's and not taken for forgeries. */
+static enum zmp_auth_verdict answers_unanswered(zmp_auth* a, const zmp_hello* h, uint16_t seq) {
+    uint8_t i;
+    for (i = 0; i < a->unanswered_count; ++i) {
+        if (memcmp(h->peer_nonce, a->unanswered[i], ZMP_NONCE_SIZE) == 0) {
+            memcpy(a->previous.console_nonce, a->unanswered[i], ZMP_NONCE_SIZE);
+            memcpy(a->previous.robot_nonce, h->nonce, ZMP_NONCE_SIZE);
+            a->previous.rx_last = seq;
+            a->flags |= HAVE_PREVIOUS;
+            break;
+        }
+    }
+    return count(a, ZMP_AUTH_OTHER_SESSION);
+}
+
 /* A peer's HELLO: its tag is under the nonces it carries (a console's, before it knows the
  * robot's, under its own and zeros), so the rules can start the session it names. */
 static enum zmp_auth_verdict open_hello(zmp_auth* a, const uint8_t* payload, size_t length,
@@ -194,7 +226,7 @@ static enum zmp_auth_verdict open_hello(zmp_auth* a, const uint8_t* payload, siz
     }
     /* A robot's HELLO answers one console HELLO: it must name the nonce of the last one. */
     if (memcmp(h->peer_nonce, a->current.console_nonce, ZMP_NONCE_SIZE) != 0) {
-        return count(a, ZMP_AUTH_OTHER_SESSION);
+        return answers_unanswered(a, h, zmp_get_u16(payload + 1));
     }
     if (established && memcmp(h->nonce, a->current.robot_nonce, ZMP_NONCE_SIZE) == 0) {
         return count(a, ZMP_AUTH_REPLAYED);

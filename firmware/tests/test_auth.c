@@ -301,6 +301,63 @@ static void test_other_session(void) {
     CHECK(feed(&robot, out, n, &got) == ZMP_DECODE_MESSAGE);
 }
 
+/* The console says HELLO again before the robot's answer came (a slow link, a busy board): the
+ * robot answers both, and the first session's frames, still on their way, are another
+ * session's, not forgeries. */
+static void test_answer_to_an_unanswered_hello(void) {
+    side console, robot;
+    uint8_t sensor1[ZMP_MAX_ENCODED], out[ZMP_MAX_ENCODED];
+    static const uint8_t console_nonce2[8] = {9, 9, 9, 9, 9, 9, 9, 9};
+    static const uint8_t robot_nonce2[8] = {7, 7, 7, 7, 7, 7, 7, 7};
+    zmp_message m = hello(ZMP_ROLE_CONSOLE);
+    zmp_message got;
+    size_t n, n_sensor1;
+    side_init(&console, ZMP_ROLE_CONSOLE, key, 0);
+    side_init(&robot, ZMP_ROLE_ROBOT, key, 0);
+    zmp_auth_begin(&console.auth, console_nonce);
+    n = write(&console, &m, out);
+    CHECK(n == sizeof wire_console_hello && memcmp(out, wire_console_hello, n) == 0);
+    /* the robot answers the first HELLO (the worked example) and streams in that session ... */
+    CHECK(feed(&robot, out, n, &got) == ZMP_DECODE_MESSAGE);
+    zmp_auth_adopt(&robot.auth, got.body.hello.nonce, robot_nonce, got.seq);
+    m = hello(ZMP_ROLE_ROBOT);
+    n = write(&robot, &m, out);
+    CHECK(n == sizeof wire_robot_hello && memcmp(out, wire_robot_hello, n) == 0);
+    m = command(); /* any frame type: the tag does not depend on it */
+    n_sensor1 = write(&robot, &m, sensor1);
+    /* ... while the console, tired of waiting, said HELLO again with a fresh nonce */
+    zmp_auth_begin(&console.auth, console_nonce2);
+    m = hello(ZMP_ROLE_CONSOLE);
+    n = write(&console, &m, out);
+    /* the first answer and its frame arrive: another session's, not forgeries */
+    CHECK(feed(&console, wire_robot_hello, sizeof wire_robot_hello, &got) == ZMP_DECODE_REJECTED);
+    CHECK(console.decoder.verdict == ZMP_AUTH_OTHER_SESSION);
+    CHECK(feed(&console, sensor1, n_sensor1, &got) == ZMP_DECODE_REJECTED);
+    CHECK(console.decoder.verdict == ZMP_AUTH_OTHER_SESSION);
+    CHECK(console.auth.stats.other_session == 2 && console.auth.stats.bad_mac == 0);
+    CHECK(!zmp_auth_established(&console.auth));
+    /* the second answer starts the session the console waits for */
+    CHECK(feed(&robot, out, n, &got) == ZMP_DECODE_MESSAGE);
+    zmp_auth_adopt(&robot.auth, got.body.hello.nonce, robot_nonce2, got.seq);
+    m = hello(ZMP_ROLE_ROBOT);
+    n = write(&robot, &m, out);
+    CHECK(feed(&console, out, n, &got) == ZMP_DECODE_MESSAGE);
+    zmp_auth_adopt(&console.auth, console_nonce2, got.body.hello.nonce, got.seq);
+    m = command();
+    n = write(&robot, &m, out);
+    CHECK(feed(&console, out, n, &got) == ZMP_DECODE_MESSAGE);
+    /* a stranger's frame is still a forgery */
+    {
+        side stranger;
+        side_init(&stranger, ZMP_ROLE_ROBOT, other_key, 90);
+        zmp_auth_adopt(&stranger.auth, console_nonce, robot_nonce, 0);
+        m = command();
+        n = write(&stranger, &m, out);
+        CHECK(feed(&console, out, n, &got) == ZMP_DECODE_REJECTED);
+        CHECK(console.decoder.verdict == ZMP_AUTH_BAD_MAC && console.auth.stats.bad_mac == 1);
+    }
+}
+
 static void test_keyed_against_unkeyed(void) {
     side keyed, plain;
     uint8_t out[ZMP_MAX_ENCODED];
@@ -335,6 +392,7 @@ int main(void) {
     test_replayed_and_stale_frames();
     test_counter_wraps_past_16_bits();
     test_other_session();
+    test_answer_to_an_unanswered_hello();
     test_keyed_against_unkeyed();
     return check_summary();
 }

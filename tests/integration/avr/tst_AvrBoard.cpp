@@ -211,7 +211,10 @@ private slots:
         QCOMPARE(s.value("steps_done").toInt(), 2);
         const QJsonObject l = s.value("link").toObject();
         QCOMPARE(l.value("authenticated").toBool(), true);
-        QCOMPARE(l.value("bad_mac").toInt(-1), 0);
+        // A late answer to a HELLO the console had repeated is another session's, not a
+        // forgery (docs/protocol.md, "Session nonces").
+        QVERIFY2(l.value("bad_mac").toInt(-1) == 0,
+                 qPrintable(QString::fromUtf8(QJsonDocument(l).toJson()) + board.err));
 
         // A console without the key: refused in words, exit 9.
         const auto unkeyed = walk(pty, {});
