@@ -22,7 +22,8 @@ namespace {
 
 constexpr std::size_t kGuiRingCapacity = 8192; // 80 s at 100 Hz: a stalled GUI loses nothing soon
 // requestEmergencyStop()'s wake-up: posted at Qt::HighEventPriority, so that it overtakes the
-// loop's queued calls and is never delayed by work asked before it.
+// loop's queued calls posted after the batch of events its thread is working through (the calls
+// of that batch take the request themselves: LoopThread).
 const QEvent::Type kEmergencyEvent = static_cast<QEvent::Type>(QEvent::registerEventType());
 
 std::string describe(const ParameterSet& set, const std::vector<std::size_t>& indices) {

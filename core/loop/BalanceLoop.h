@@ -93,6 +93,11 @@ public:
     /// the next sensor frame, whichever comes first. Safe to call from the GUI thread while the
     /// loop's thread is busy: it returns at once.
     void requestEmergencyStop();
+    /// Takes a pending requestEmergencyStop(), once (on the loop's thread). LoopThread calls
+    /// it before each call it runs: Qt puts an event posted while its thread works through a
+    /// batch of events behind that whole batch, high priority or not, so the event alone does
+    /// not overtake calls queued before the batch began.
+    void takeEmergencyRequest();
 
     /// How long disconnectLink() waits for the robot to report its hold before it closes the
     /// link anyway (saying so): this many of the robot's sensor frames (2 s of its time at
@@ -170,8 +175,6 @@ protected:
     bool event(QEvent* e) override;
 
 private:
-    /// Takes a pending requestEmergencyStop(), once.
-    void takeEmergencyRequest();
     void finishClose(const std::string& how);
     void onSensorFrame(const link::ReceivedSensorFrame& frame);
     void onEstablished(const link::Hello& robot);

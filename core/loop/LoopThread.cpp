@@ -29,9 +29,16 @@ void LoopThread::setTransport(const TransportFactory& factory, link::LinkSetting
     invokeAndWait([&](BalanceLoop& loop) { loop.setTransport(factory(), settings); });
 }
 
+// Each call first takes an emergency stop asked for since it was queued: the stop overtakes
+// every call queued before it (BalanceLoop::takeEmergencyRequest says why the event does not).
 void LoopThread::invoke(std::function<void(BalanceLoop&)> f) {
     QMetaObject::invokeMethod(
-        loop_, [this, f = std::move(f)] { f(*loop_); }, Qt::QueuedConnection);
+        loop_,
+        [this, f = std::move(f)] {
+            loop_->takeEmergencyRequest();
+            f(*loop_);
+        },
+        Qt::QueuedConnection);
 }
 
 void LoopThread::invokeAndWait(std::function<void(BalanceLoop&)> f) {
@@ -40,7 +47,12 @@ void LoopThread::invokeAndWait(std::function<void(BalanceLoop&)> f) {
         return;
     }
     QMetaObject::invokeMethod(
-        loop_, [this, &f] { f(*loop_); }, Qt::BlockingQueuedConnection);
+        loop_,
+        [this, &f] {
+            loop_->takeEmergencyRequest();
+            f(*loop_);
+        },
+        Qt::BlockingQueuedConnection);
 }
 
 } // namespace zmp::loop

@@ -1,6 +1,7 @@
 // The emergency stop from anywhere, on the real built-in simulator (lock-step), offscreen:
 // Esc with a dialog open, in a field, in an open drop-down, in a file dialog; Space where it is
 // not typed text; never delayed by work queued to the loop before it; the button's looks.
+#include "tst_Patience.h"
 #include "tst_StandingConsole.h"
 
 #include "widgets/AboutDialog.h"
@@ -119,22 +120,33 @@ private slots:
     }
 
     // The stop overtakes work queued to the loop before it, and asking for it never waits on
-    // the loop's thread: here that thread is blocked while Esc is pressed.
+    // the loop's thread: here that thread is blocked while Esc is pressed. The calls are queued
+    // while an earlier one holds the thread, so that the stop is asked in the middle of the
+    // batch of events that holds them: Qt posts an event asked then behind the whole batch,
+    // whatever its priority (it failed so, on a loaded machine, before each call took a
+    // pending stop first).
     void theStopOvertakesQueuedWorkAndNeverWaits() {
         test::StandingConsole c;
         QVERIFY(c.stand());
-        QSemaphore gate;
+        QSemaphore first, gate, entered;
         std::atomic<bool> probed{false};
         std::optional<session::LoopState> seen;
-        c.session.loopThread().invoke([&gate](loop::BalanceLoop&) { gate.acquire(); });
-        c.session.loopThread().invoke([&](loop::BalanceLoop& l) {
+        auto& thread = c.session.loopThread();
+        thread.invoke([&first](loop::BalanceLoop&) { first.acquire(); });
+        thread.invoke([&](loop::BalanceLoop&) {
+            entered.release();
+            gate.acquire();
+        });
+        thread.invoke([&](loop::BalanceLoop& l) {
             seen = l.state(); // queued before the stop
             probed = true;
         });
+        first.release();
+        QVERIFY(entered.tryAcquire(1, test::kPatienceMs)); // the thread is held by the gate
         press(&c.window, Qt::Key_Escape); // returns while the loop's thread is blocked
         QVERIFY(!probed);
         gate.release();
-        QTRY_VERIFY_WITH_TIMEOUT(probed.load(), 10000);
+        QTRY_VERIFY_WITH_TIMEOUT(probed.load(), test::kPatienceMs);
         QCOMPARE(*seen, session::LoopState::Holding);
         QVERIFY(holds(c));
     }
