@@ -9,7 +9,7 @@ function(zmp_warnings target)
     # GCC 12's -Wrestrict misfires at -O2/-O3 in C++20 on `"text" + std::string` inside
     # libstdc++'s char_traits ("__builtin_memcpy accessing 9223372036854775810 or more bytes ...
     # may overlap"); a known compiler false positive, gone in GCC 13. It stays a warning there,
-    # not an error, so that the Release build in CI (ci-release) can be -Werror at all.
+    # not an error, so that the optimised build in CI (the ci preset) can be -Werror at all.
     # -Wnull-dereference acts only when optimising; at -O2/-O3 GCC 12 reports "potential null
     # pointer dereference" inside libstdc++ (streambuf, stl_construct, vector::operator[] on a
     # vector it cannot prove non-empty) where none can happen. Also kept a warning, not an error.
