@@ -246,7 +246,8 @@ void BalanceLoop::closeLink() {
     }
     closeAfterHold_ = false;
     holdBeforeCloseTimer_.stop();
-    if (commanding()) {
+    if (commanding() ||
+        (machine_.state() == LoopState::Holding && !(lastStatus_ & link::StatusBit::HoldActive))) {
         link_->engageHold(); // the robot is left holding, never walking, when the console lets go
     }
     link_->close();
@@ -344,11 +345,19 @@ void BalanceLoop::onLinkLost(const QString& reason) {
                     ") before the robot reported its hold");
         return;
     }
+    const bool wasCommanding = commanding();
     if (machine_.state() == LoopState::Connected) {
         take(machine_.linkClosed(reason.toStdString()), "link lost");
     } else {
         take(machine_.linkLost(reason.toStdString()), "link lost");
         holdCause_ = {WalkOutcome::LinkLost, "link lost: " + reason.toStdString()};
+    }
+    if (wasCommanding && link_) {
+        // "Holding" must be the robot's state, not only the console's: a loss shorter than the
+        // robot's watchdog leaves it obeying commands (the console's heartbeats keep that
+        // watchdog fed). The HOLD goes out again with every frame until the robot reports it
+        // (link::Link), so it reaches the robot as soon as the link is back.
+        link_->engageHold();
     }
     // Walking, or still standing up for it: the walk is over either way.
     if (abandoned_) {

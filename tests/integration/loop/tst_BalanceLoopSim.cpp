@@ -18,6 +18,7 @@
 #include <QtTest>
 
 #include <cmath>
+#include <optional>
 
 using namespace zmp;
 using session::LoopState;
@@ -256,6 +257,35 @@ private slots:
         for (const auto& e : rig.events)
             said = said || e.text.find("link lost") != std::string::npos;
         QVERIFY(said);
+    }
+
+    // A loss shorter than the robot's own watchdog (300 ms against 500 ms) left the robot
+    // obeying commands while the console said "Holding": the console's heartbeats kept the
+    // robot's watchdog fed and no HOLD was sent. Once frames flow again the robot must report
+    // the hold it was told, not one of its watchdog's.
+    void aLostLinkThatComesBackFindsTheRobotHolding() {
+        sim::Disturbance drop;
+        drop.kind = sim::Disturbance::Kind::LinkDrop;
+        drop.atS = 5.0;
+        drop.durationS = 0.3;
+        Rig rig(parameters("proposed", "pd"), {drop});
+        QVERIFY(rig.standUp());
+        bool restored = false;
+        std::optional<std::uint16_t> statusAfter;
+        QObject::connect(rig.balance.link(), &link::Link::linkRestored, [&] { restored = true; });
+        QObject::connect(rig.balance.link(), &link::Link::sensorFrameReceived,
+                         [&](const link::ReceivedSensorFrame& f) {
+                             if (restored && !statusAfter &&
+                                 f.frame.has(link::StatusBit::HoldActive)) {
+                                 statusAfter = f.frame.status;
+                             }
+                         });
+        QCOMPARE(rig.walk(0), QStringLiteral("link_lost"));
+        QCOMPARE(rig.balance.state(), LoopState::Holding);
+        QVERIFY2(QTest::qWaitFor([&] { return statusAfter.has_value(); }, zmp::test::kPatienceMs),
+                 "the robot never reported a hold after the link came back");
+        QVERIFY2(!(*statusAfter & link::StatusBit::CommandTimeout),
+                 "the robot held by its own watchdog, not because the console said so");
     }
 
     void aFallOrALossWhileStandingUpEndsTheWalk_data() {
