@@ -118,6 +118,12 @@ void refuseConstantHWithLaw(CliParser& parser) {
     parser.addExclusive({kConstantHOption, QStringLiteral("h-intercept")});
 }
 
+void refuseBaudWithoutPort(const CliParser& parser) {
+    if (parser.isSet(QStringLiteral("baud")) && !parser.isSet(QStringLiteral("port"))) {
+        throw UsageError("--baud goes with --port");
+    }
+}
+
 QStringList renameConstantH(QStringList arguments) {
     for (QString& a : arguments) {
         if (a == QLatin1String("--h")) {

@@ -91,6 +91,9 @@ QStringList renameConstantH(QStringList arguments);
 /// A constant H or the H law's line, not both: "--h" excludes "--h-slope" and "--h-intercept",
 /// which go together (a law needs both). One rule for every command that takes them.
 void refuseConstantHWithLaw(CliParser& parser);
+/// --baud is the serial port's: without --port it would be silently ignored, so it is refused
+/// (zmpctl walk and zmp-console alike). Call after parse().
+void refuseBaudWithoutPort(const CliParser& parser);
 /// "--NAME" as the user typed it (kConstantHOption is "--h").
 QString optionLabel(const QString& name);
 

@@ -95,9 +95,7 @@ std::optional<ConsoleOptions> parseConsoleOptions(const QStringList& arguments) 
             }
         }
     }
-    if (parser.isSet(name(baud)) && !parser.isSet(name(port))) {
-        throw cli::UsageError("--baud goes with --port");
-    }
+    cli::refuseBaudWithoutPort(parser);
     ConsoleOptions options;
     options.walkSteps = static_cast<int>(parser.integer(name(walk), 0, 1, 10000));
     options.watchdogMs = static_cast<int>(parser.integer(name(watchdog), 0, 1, 60000));

@@ -38,6 +38,9 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "zmp-console: %s\nRun 'zmp-console --help' for the options.\n",
                      e.what());
         return zmp::cli::BadInput;
+    } catch (const zmp::cli::IoFailure& e) { // a file named on the line cannot be read
+        std::fprintf(stderr, "zmp-console: %s\n", e.what());
+        return zmp::cli::IoError;
     }
     if (!options) {
         return zmp::cli::finishStandardOutput("zmp-console", zmp::cli::Ok); // --help

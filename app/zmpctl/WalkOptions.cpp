@@ -46,8 +46,32 @@ void addParameterOptions(CliParser& parser, const loop::ParameterModel& model) {
     }
 }
 
+namespace {
+
+// An H the operator typed is never dropped for the mode they also typed: --h with --h-mode law,
+// or the law's slope or intercept with --h-mode constant, is a contradiction, not a choice.
+void refuseHModeContradictions(const CliParser& parser) {
+    const QString mode = QString::fromLatin1(loop::param::kHMode);
+    if (!parser.isSet(mode)) {
+        return;
+    }
+    const QString chosen = parser.value(mode);
+    if (chosen == QLatin1String("law") && parser.isSet(kConstantHOption)) {
+        throw UsageError("--h sets a constant H and --h-mode law asks for the H law: give one");
+    }
+    for (const char* lawOption : {loop::param::kHSlope, loop::param::kHIntercept}) {
+        if (chosen == QLatin1String("constant") && parser.isSet(QString::fromLatin1(lawOption))) {
+            throw UsageError(std::string("--") + lawOption +
+                             " sets the H law and --h-mode constant does not use it: give one");
+        }
+    }
+}
+
+} // namespace
+
 loop::ParameterSet parametersFrom(const CliParser& parser,
                                   std::shared_ptr<const loop::ParameterModel> model) {
+    refuseHModeContradictions(parser);
     auto set = loop::ParameterSet::defaults(model);
     try {
         for (const auto& spec : model->specs()) {
@@ -76,6 +100,7 @@ app::ConnectionTarget targetFrom(const CliParser& parser) {
         throw UsageError(
             "say where the robot is: exactly one of --port DEV, --tcp HOST:PORT, --simulate");
     }
+    refuseBaudWithoutPort(parser);
     app::ConnectionTarget t;
     if (parser.isSet("port")) {
         t.kind = app::ConnectionTarget::Kind::Serial;
@@ -133,8 +158,9 @@ std::shared_ptr<control::SvrController> svrFrom(const CliParser& parser) {
         modelPath = app::defaultSvrModelPath();
     }
     if (!modelPath) {
-        throw UsageError("the SVR needs --model FILE: no default model in resources/control "
-                         "(scripts/train-default-svr makes it)");
+        throw UsageError("the SVR needs --model FILE: the default model is not installed "
+                         "(share/zmp-console/control/default-svr.model; `zmpctl svr train "
+                         "--from-session` trains one from PD walks)");
     }
     try {
         return app::loadSvrController(*modelPath, parser.isSet("scaling")

@@ -91,6 +91,13 @@ private slots:
                  qPrintable(r.err));
     }
 
+    // It aborted (exit 134): the key file's read failure was not caught.
+    void anUnreadableKeyFileExitsWithFiveNamingIt() {
+        const Run r = console({"--simulate", "--key", "/nonexistent-folder/robot.key"});
+        QCOMPARE(r.exitCode, 5);
+        QVERIFY2(r.err.contains("/nonexistent-folder/robot.key"), qPrintable(r.err));
+    }
+
     void anUnusableDataFolderIsSaidAndExitsWithFive() {
         // The data folder's place is taken by a file: the default recording cannot start
         // (whoever runs the test, root included).

@@ -66,6 +66,20 @@ private slots:
             << "--port and --tcp exclude each other";
         QTest::newRow("console: --baud without --port")
             << kConsole << QStringList{"--baud", "9600"} << "--baud goes with --port";
+        QTest::newRow("zmpctl walk: --baud without --port")
+            << kZmpctl << QStringList{"walk", "--simulate", "--baud", "9600"}
+            << "--baud goes with --port";
+        QTest::newRow("zmpctl walk: --h with --h-mode law")
+            << kZmpctl << QStringList{"walk", "--simulate", "--h", "0.5", "--h-mode", "law"}
+            << "--h sets a constant H and --h-mode law asks for the H law";
+        QTest::newRow("zmpctl walk: --h-slope with --h-mode constant")
+            << kZmpctl
+            << QStringList{"walk", "--simulate", "--h-slope", "-0.1", "--h-mode", "constant"}
+            << "--h-slope sets the H law and --h-mode constant does not use it";
+        QTest::newRow("zmpctl walk: --h-intercept with --h-mode constant")
+            << kZmpctl
+            << QStringList{"walk", "--simulate", "--h-intercept", "0.7", "--h-mode", "constant"}
+            << "--h-intercept sets the H law and --h-mode constant does not use it";
         QTest::newRow("robot-sim: --seed twice")
             << kRobotSim << QStringList{"--seed", "1", "--seed", "2"}
             << "--seed given more than once ('1', then '2')";
