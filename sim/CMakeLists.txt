@@ -13,6 +13,7 @@ zmp_add_library(zmp_sim
     ServoModel.cpp ServoModel.h
     SimulatedRobot.cpp SimulatedRobot.h
     RobotEndpoint.cpp RobotEndpoint.h
+    RobotCounters.cpp RobotCounters.h
     Disturbance.cpp Disturbance.h
     DisturbanceInbox.cpp DisturbanceInbox.h
     Simulator.cpp Simulator.h

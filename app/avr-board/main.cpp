@@ -11,10 +11,14 @@
 
 #include "robot/DescriptionLoader.h"
 #include "sim/PtyPort.h"
+#include "sim/RobotCounters.h"
 #include "sim/SimulatedRobot.h"
 #include "sim/avr/AvrBoardRig.h"
 #include "sim/avr/AvrMcu.h"
 #include "sim/avr/EepromImage.h"
+#include "sim/avr/FirmwareCounters.h"
+
+#include "zmp_avr_board.h"
 
 #include "core/Version.h"
 
@@ -46,9 +50,33 @@ void printSummary(const zmp::sim::avr::RigStats& s) {
         static_cast<unsigned long long>(s.bytesFromConsole));
 }
 
+/// The firmware's own counters, read from the AVR's RAM: what the board rejected, by reason.
+void printCounters(const zmp::sim::avr::FirmwareCounterReader& reader,
+                   const zmp::sim::avr::AvrMcu& mcu) {
+    const auto c = reader.read(mcu);
+    if (!c) {
+        std::fprintf(
+            stderr, "zmp-avr-board: the firmware publishes no counters (no " ZMP_AVR_COUNTERS_SYMBOL
+                    " in its ELF)\n");
+        return;
+    }
+    std::fprintf(stderr,
+                 "zmp-avr-board: the firmware counted: %s; %lu sensor frames, %lu commands "
+                 "applied, %lu ignored, %lu targets clamped, %lu errors sent (%lu beyond the "
+                 "budget)\n",
+                 zmp::sim::describeFromConsole(c->decoder, c->auth).c_str(),
+                 static_cast<unsigned long>(c->robot.sensor_frames),
+                 static_cast<unsigned long>(c->robot.commands_applied),
+                 static_cast<unsigned long>(c->robot.commands_ignored),
+                 static_cast<unsigned long>(c->robot.targets_clamped),
+                 static_cast<unsigned long>(c->robot.errors_sent),
+                 static_cast<unsigned long>(c->robot.errors_suppressed));
+}
+
 int serve(const zmp::avrboard::AvrBoardOptions& o, const std::atomic<bool>& stop) {
     const auto eeprom = zmp::sim::avr::eepromImage(o.key);
     zmp::sim::avr::AvrMcu mcu(o.firmware, eeprom);
+    const zmp::sim::avr::FirmwareCounterReader counters(o.firmware);
     zmp::sim::SimulatedRobot twin(zmp::robot::paperRobot(), o.twin);
     zmp::sim::PtyPort port(115200, o.link);
     std::printf("pty %s\n", port.address().c_str());
@@ -71,10 +99,12 @@ int serve(const zmp::avrboard::AvrBoardOptions& o, const std::atomic<bool>& stop
         rig.run(stop);
     } catch (const zmp::sim::avr::AvrError& e) {
         printSummary(rig.stats());
+        printCounters(counters, mcu);
         std::fprintf(stderr, "zmp-avr-board: %s\n", e.what());
         return zmp::cli::Failure;
     }
     printSummary(rig.stats());
+    printCounters(counters, mcu);
     return zmp::cli::Ok;
 }
 

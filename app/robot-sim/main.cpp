@@ -11,6 +11,7 @@
 #include "sim/MjcfWriter.h"
 #include "sim/MujocoModel.h"
 #include "sim/PtyPort.h"
+#include "sim/RobotCounters.h"
 #include "sim/SimServer.h"
 #include "sim/Simulator.h"
 #include "sim/TcpPort.h"
@@ -47,26 +48,22 @@ void printSummary(const zmp::sim::Simulator& sim, const zmp::sim::SimServer& ser
                   const zmp::sim::BytePort& port) {
     const auto& s = server.stats();
     const auto& e = sim.endpoint().stats();
-    const auto d = sim.endpoint().decoderStats();
-    const auto a = sim.endpoint().authStats();
     std::fprintf(
         stderr,
         "zmp-robot-sim: %.3f s simulated in %.3f s (x%.1f), %llu periods (%llu started more "
         "than a period late, at worst by %.1f ms; slowest period %.1f ms to simulate; %llu "
         "lock-step stalls), %llu sensor "
-        "frames, %llu commands applied, %llu ignored; from the console %u frames, %u "
-        "CRC failures, %u framing errors, %u sequence gaps, not authentic: %u bad tags, %u "
-        "replayed, %u stale, %u of another session, %u untagged, %u tagged without a key; to "
-        "the console %llu bytes sent, %llu lost with no console there, %llu beyond the line's "
-        "rate\n",
+        "frames, %llu commands applied, %llu ignored; %s; to the console %llu bytes sent, "
+        "%llu lost with no console there, %llu beyond the line's rate\n",
         sim.timeS(), s.wallS, s.wallS > 0 ? sim.timeS() / s.wallS : 0.0,
         static_cast<unsigned long long>(s.periods), static_cast<unsigned long long>(s.overruns),
         s.latestStartS * 1e3, s.slowestPeriodS * 1e3, static_cast<unsigned long long>(s.stalls),
         static_cast<unsigned long long>(e.sensorFrames),
         static_cast<unsigned long long>(e.commandsApplied),
-        static_cast<unsigned long long>(e.commandsIgnored), d.frames, d.crcFailures,
-        d.framingErrors, d.seqGaps, a.badMac, a.replayed, a.stale, a.otherSession, a.untagged,
-        a.noKey, static_cast<unsigned long long>(e.bytesSent),
+        static_cast<unsigned long long>(e.commandsIgnored),
+        zmp::sim::describeFromConsole(sim.endpoint().decoderStats(), sim.endpoint().authStats())
+            .c_str(),
+        static_cast<unsigned long long>(e.bytesSent),
         static_cast<unsigned long long>(port.bytesDropped()),
         static_cast<unsigned long long>(s.bytesOverflowed));
 }

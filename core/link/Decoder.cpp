@@ -10,7 +10,16 @@ Decoder::Decoder() {
 
 std::optional<Frame> Decoder::push(std::uint8_t byte) {
     zmp_message message;
-    if (zmp_decoder_feed(&state_, byte, &message) != ZMP_DECODE_MESSAGE) {
+    const enum zmp_decode_result result = zmp_decoder_feed(&state_, byte, &message);
+    if (result == ZMP_DECODE_REJECTED) {
+        // Rejected frames are unpacked before their tag is checked: the type is known.
+        if (state_.verdict == ZMP_AUTH_BAD_MAC && message.type == ZMP_MSG_HELLO &&
+            message.body.hello.role == ZMP_ROLE_ROBOT) {
+            ++robotHellosFailingTag_;
+        }
+        return std::nullopt;
+    }
+    if (result != ZMP_DECODE_MESSAGE) {
         return std::nullopt;
     }
     return wire::fromWire(message);

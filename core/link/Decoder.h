@@ -56,9 +56,13 @@ public:
     void attach(Authenticator& auth) { state_.auth = auth.raw(); }
 
     [[nodiscard]] DecoderStats stats() const;
+    /// Robot HELLOs whose tag failed (the authenticator counts them as bad_mac): before any
+    /// session, the sign of a console holding another key than the robot's.
+    [[nodiscard]] std::uint32_t robotHellosFailingTag() const { return robotHellosFailingTag_; }
 
 private:
     zmp_decoder state_{};
+    std::uint32_t robotHellosFailingTag_ = 0;
 };
 
 } // namespace zmp::link

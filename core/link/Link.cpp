@@ -204,7 +204,17 @@ void Link::onWatchdog() {
 void Link::onBytes(const QByteArray& bytes, qint64 arrivalNs) {
     const std::span<const std::uint8_t> view(reinterpret_cast<const std::uint8_t*>(bytes.data()),
                                              static_cast<std::size_t>(bytes.size()));
+    const std::uint32_t failingBefore = decoder_.robotHellosFailingTag();
     decoder_.feed(view, [this, arrivalNs](const Frame& frame) { handle(frame, arrivalNs); });
+    // A keyed console cannot tell a wrong key from a dead line by its own frames (the robot
+    // drops them unanswered); what it sees is the robot's HELLO failing its tag. Before any
+    // session that is the other key, not an attack on one: refuse, as for a key on one side
+    // only. The robot cannot read an ERROR tagged with this key: none is sent.
+    if (decoder_.robotHellosFailingTag() != failingBefore && state_ == State::Handshaking) {
+        refuse(tr("the robot's HELLO fails its tag: the key is not the robot's (give the "
+                  "console the robot's key, --key FILE)"),
+               std::nullopt);
+    }
 }
 
 void Link::handle(const Frame& frame, qint64 arrivalNs) {
@@ -247,6 +257,17 @@ QString Link::keyRefusal(bool robotTagged, ErrorReport& report) const {
                             "without --key for the bench");
 }
 
+void Link::refuse(const QString& refusal, const std::optional<ErrorReport>& report) {
+    window_.clear();
+    if (report && report->code == ErrorCode::VersionMismatch) {
+        write(encoder_.encodePlain(*report)); // readable by a peer of any version
+    } else if (report) {
+        send(*report);
+    }
+    helloTimer_.stop(); // asking again will not change its answer
+    emit robotRefused(refusal);
+}
+
 void Link::handleHello(const Hello& hello, std::uint16_t seq, bool tagged) {
     if (hello.role != Role::Robot) {
         return; // our own HELLO echoed by a loopback: not a robot
@@ -280,14 +301,7 @@ void Link::handleHello(const Hello& hello, std::uint16_t seq, bool tagged) {
         refusal = keyRefusal(tagged, report);
     }
     if (!refusal.isEmpty()) {
-        window_.clear();
-        if (report.code == ErrorCode::VersionMismatch) {
-            write(encoder_.encodePlain(report)); // readable by a peer of any version
-        } else {
-            send(report);
-        }
-        helloTimer_.stop(); // asking again will not change its answer
-        emit robotRefused(refusal);
+        refuse(refusal, report);
         return;
     }
     if (auth_.keyed()) {

@@ -93,6 +93,8 @@ private:
     void onBytes(const QByteArray& bytes, qint64 arrivalNs);
     void handle(const Frame& frame, qint64 arrivalNs);
     void handleHello(const Hello& hello, std::uint16_t seq, bool tagged);
+    /// The robot refused (robotRefused): the report, if any, tells the robot why.
+    void refuse(const QString& refusal, const std::optional<ErrorReport>& report);
     std::optional<std::uint16_t> write(const EncodedFrame& frame);
     [[nodiscard]] QString keyRefusal(bool robotTagged, ErrorReport& report) const;
     void handleSensorFrame(std::uint16_t seq, const SensorFrame& frame, qint64 arrivalNs);

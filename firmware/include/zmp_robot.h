@@ -119,6 +119,10 @@ void zmp_robot_receive(zmp_robot* robot, const uint8_t* bytes, size_t length);
 /* Once per period, on the board's timer: samples the board, reports a fall, runs the watchdog
  * and (once a console said HELLO) sends the SENSOR frame of this sample. */
 void zmp_robot_period(zmp_robot* robot);
+/* The same for a board that samples on its timer's interrupt and runs the protocol later
+ * (firmware/boards/avr): the board's `sample` call returns the sample taken at `sampled_ms` of
+ * its clock, the SENSOR frame's time stamp; the watchdog still counts the clock's now. */
+void zmp_robot_period_sampled(zmp_robot* robot, uint32_t sampled_ms);
 
 int zmp_robot_streaming(const zmp_robot* robot); /* a console completed the handshake */
 int zmp_robot_holding(const zmp_robot* robot);   /* HOLD_ACTIVE */

@@ -291,8 +291,19 @@ void zmp_robot_receive(zmp_robot* r, const uint8_t* bytes, size_t length) {
     zmp_message msg;
     size_t i;
     for (i = 0; i < length; ++i) {
-        if (zmp_decoder_feed(&r->decoder, bytes[i], &msg) == ZMP_DECODE_MESSAGE) {
+        const enum zmp_decode_result result = zmp_decoder_feed(&r->decoder, bytes[i], &msg);
+        if (result == ZMP_DECODE_MESSAGE) {
             handle(r, &msg);
+        } else if (result == ZMP_DECODE_REJECTED && r->decoder.verdict == ZMP_AUTH_BAD_MAC &&
+                   msg.type == ZMP_MSG_HELLO && msg.body.hello.role == ZMP_ROLE_CONSOLE &&
+                   ((r->flags & STREAMING) == 0 ||
+                    (uint32_t)(now_ms(r) - r->last_console_ms) >= r->config.command_timeout_ms)) {
+            /* A console's HELLO under another key (counted as bad_mac): say who we are, under
+             * our key, so that the console sees our HELLO fail its tag and can name the cause
+             * rather than wait for a robot that looks dead (docs/protocol.md, "Another key").
+             * Only with no console in session (none, or silent for the watchdog's time): a
+             * forged HELLO does not disturb one. */
+            zmp_robot_announce(r);
         }
     }
 }
@@ -317,6 +328,10 @@ static void report_fall(zmp_robot* r) {
 }
 
 void zmp_robot_period(zmp_robot* r) {
+    zmp_robot_period_sampled(r, now_ms(r));
+}
+
+void zmp_robot_period_sampled(zmp_robot* r, uint32_t sampled_ms) {
     zmp_message msg;
     const uint16_t board_status = r->board->status(r->board->context);
     const uint32_t now = now_ms(r);
@@ -338,7 +353,7 @@ void zmp_robot_period(zmp_robot* r) {
     memset(&msg, 0, sizeof msg);
     msg.type = ZMP_MSG_SENSOR;
     r->board->sample(r->board->context, msg.body.sensor.forces, msg.body.sensor.positions);
-    msg.body.sensor.time_us = now * 1000u;
+    msg.body.sensor.time_us = sampled_ms * 1000u; /* the sample's instant, not the send's */
     msg.body.sensor.status =
         (uint16_t)((board_status &
                     (ZMP_STATUS_FALLEN | ZMP_STATUS_SERVO_FAULT | ZMP_STATUS_SENSOR_FAULT)) |

@@ -39,7 +39,8 @@ struct RigStats {
     std::uint64_t servoFrames = 0; ///< complete 50 Hz pulse frames, applied to the twin
     std::uint64_t pulsesRefused = 0;
     /// Cycles with the busy pin high (the firmware at work on the protocol: received bytes, a
-    /// period with its sampling and its frame), in all and in the busiest period.
+    /// period's SENSOR frame; the sampling is the interrupts'), in all and in the busiest
+    /// period.
     std::uint64_t busyCycles = 0;
     std::uint64_t busiestPeriodCycles = 0;
     double busiestPeriodAtS = 0; ///< the AVR's time at that period's start

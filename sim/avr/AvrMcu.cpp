@@ -180,6 +180,15 @@ void AvrMcu::setAdcCounts(int channel, std::uint16_t counts) {
     avr_raise_irq(avr_io_getirq(avr_, AVR_IOCTL_ADC_GETIRQ, ADC_IRQ_ADC0 + channel), millivolts);
 }
 
+std::vector<std::uint8_t> AvrMcu::readData(std::uint32_t address, std::size_t length) const {
+    const std::uint64_t end = std::uint64_t{address} + length;
+    if (end > std::uint64_t{avr_->ramend} + 1u) {
+        throw AvrError("the data address " + std::to_string(address) + " (+" +
+                       std::to_string(length) + ") is beyond the AVR's RAM");
+    }
+    return {avr_->data + address, avr_->data + end};
+}
+
 void AvrMcu::every(Cycle periodCycles, OnTimer onTimer) {
     timers_.push_back(std::make_unique<Timer>(Timer{this, periodCycles, std::move(onTimer)}));
     avr_cycle_timer_register(

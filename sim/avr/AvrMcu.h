@@ -65,6 +65,10 @@ public:
     /// against its AVCC reference.
     void setAdcCounts(int channel, std::uint16_t counts);
 
+    /// `length` bytes of the AVR's data space from `address` (its RAM as the CPU addresses
+    /// it). Throws AvrError beyond the RAM's end.
+    std::vector<std::uint8_t> readData(std::uint32_t address, std::size_t length) const;
+
     /// Calls `onTimer` every `periodCycles`, the first time `periodCycles` from now.
     void every(Cycle periodCycles, OnTimer onTimer);
 

@@ -1,6 +1,7 @@
 # sim/avr/: the AVR board in simavr wired to the MuJoCo twin (docs/avr.md): the MCU running the
 # firmware's ELF (AvrMcu), the servo pulses read as targets (ServoPulses), the EEPROM as
-# programmed (EepromImage) and the lock-step run loop (AvrBoardRig). Plain C++20 and POSIX
+# programmed (EepromImage), the lock-step run loop (AvrBoardRig) and the firmware's counters read
+# from its RAM by symbol (FirmwareCounters, ElfSymbol). Plain C++20 and POSIX
 # against libsimavr (Debian: simavr, libsimavr-dev), no Qt.
 find_path(SIMAVR_INCLUDE_DIR simavr/sim_avr.h)
 find_library(SIMAVR_LIBRARY simavr)
@@ -15,6 +16,8 @@ zmp_add_library(zmp_sim_avr
     ServoPulses.cpp ServoPulses.h
     EepromImage.cpp EepromImage.h
     AvrBoardRig.cpp AvrBoardRig.h
+    ElfSymbol.cpp ElfSymbol.h
+    FirmwareCounters.cpp FirmwareCounters.h
   PUBLIC_LIBS zmp_sim)
 # simavr's headers (included as <simavr/...>, beside the board's own) are C and not
 # warning-clean under -Wpedantic: a system include.

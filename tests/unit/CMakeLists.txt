@@ -58,5 +58,6 @@ zmp_add_test(tst_latency_window SOURCES loop/tst_LatencyWindow.cpp LABEL unit LI
 zmp_add_test(tst_open_fault SOURCES link/tst_OpenFault.cpp LABEL unit LIBS zmp_link)
 if(TARGET zmp_sim_avr)
   zmp_add_test(tst_avr_servo_pulses SOURCES sim/tst_AvrServoPulses.cpp LABEL unit LIBS zmp_sim_avr)
+  zmp_add_test(tst_avr_elf_symbol SOURCES sim/tst_AvrElfSymbol.cpp LABEL unit LIBS zmp_sim_avr)
 endif()
 zmp_add_test(tst_sweep_grid SOURCES experiment/tst_SweepGrid.cpp LABEL unit LIBS zmp_experiment)

@@ -61,7 +61,9 @@ target_include_directories(zmp-avr-firmware PRIVATE "${firmware}/include" "${fir
   "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}")
 target_compile_definitions(zmp-avr-firmware PRIVATE F_CPU=16000000UL)
 target_compile_options(zmp-avr-firmware PRIVATE -mmcu=atmega2560 ${common_flags})
-target_link_options(zmp-avr-firmware PRIVATE -mmcu=atmega2560 -Wl,--gc-sections)
+# zmp_avr_counters: read from outside only (main.c), kept through --gc-sections.
+target_link_options(zmp-avr-firmware PRIVATE -mmcu=atmega2560 -Wl,--gc-sections
+  -Wl,--undefined=zmp_avr_counters)
 set_target_properties(zmp-avr-firmware PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
 
 # The protocol side alone for an ATmega328P (32 KB flash, 2 KB RAM): its code and static data,

@@ -1,5 +1,7 @@
 #include "board_clock.h"
 
+#include "board_forces.h"
+
 #include "zmp_avr_board.h"
 
 #include <avr/interrupt.h>
@@ -7,16 +9,16 @@
 #include <util/atomic.h>
 
 static volatile uint32_t ms;
-static volatile uint8_t ticks;
 
 ISR(TIMER0_COMPA_vect) {
     ++ms;
 }
 
+/* Timer0 runs a few cycles ahead of Timer3 (started first, same prescaler, 16,000 against
+ * 160,000 cycles) and its vector comes first when both are pending: the tick reads the
+ * millisecond it falls on, every tick 10 ms after the last. */
 ISR(TIMER3_COMPA_vect) {
-    if (ticks != 0xFFu) {
-        ++ticks;
-    }
+    zmp_avr_forces_start(ms); /* an ISR: ms does not change under it */
 }
 
 void zmp_avr_clock_init(void) {
@@ -38,17 +40,4 @@ uint32_t zmp_avr_clock_ms(void) {
         now = ms;
     }
     return now;
-}
-
-uint8_t zmp_avr_clock_take_ticks(void) {
-    uint8_t n;
-    ATOMIC_BLOCK(ATOMIC_RESTORESTATE) {
-        n = ticks;
-        ticks = 0;
-    }
-    return n;
-}
-
-uint8_t zmp_avr_clock_ticked(void) {
-    return ticks != 0u;
 }

@@ -1,8 +1,9 @@
 /*
  * The robot's firmware on an ATmega2560 at 16 MHz (docs/avr.md): firmware/'s protocol side
  * (zmp_robot.h: the codec, the rules, the authenticated link) on the board's peripherals.
- * The UART's bytes go to the rules as they come; Timer3's 100 Hz tick runs the period, which
- * samples the 8 force channels and sends the SENSOR frame; the servo targets become pulses.
+ * Timer3's 100 Hz tick samples the 8 force channels on its interrupt (board_forces.h), so the
+ * sample's instant is the tick's; the main loop then gives the UART's bytes to the rules and runs
+ * the period on that sample (the SENSOR frame, its MAC); the servo targets become pulses.
  * Between events the CPU sleeps (idle mode: timers and UART run on).
  */
 #include "board_clock.h"
@@ -26,6 +27,17 @@ static const int16_t min_targets[ZMP_JOINT_COUNT] = ZMP_AVR_MIN_TARGETS;
 static const int16_t max_targets[ZMP_JOINT_COUNT] = ZMP_AVR_MAX_TARGETS;
 
 static zmp_robot robot;
+static zmp_avr_sample sample; /* the last tick's, from board_forces */
+
+/* Where the robot's counters live, for a debugger on the board or the harness in simavr: the RAM
+ * addresses of robot.auth.stats, robot.decoder.stats and robot.stats (zmp_avr_board.h,
+ * ZMP_AVR_COUNTERS_SYMBOL). Read, not sent: the link carries only the protocol, and reading
+ * costs the AVR nothing. Nothing here reads it: the link keeps it (-Wl,--undefined). */
+const struct {
+    const zmp_auth_stats* auth;
+    const zmp_decoder_stats* decoder;
+    const zmp_robot_stats* robot;
+} zmp_avr_counters = {&robot.auth.stats, &robot.decoder.stats, &robot.stats};
 
 static uint16_t board_status(void* context) {
     (void)context;
@@ -35,8 +47,11 @@ static uint16_t board_status(void* context) {
 static void board_sample(void* context, uint16_t forces[ZMP_SENSOR_COUNT],
                          int16_t positions[ZMP_JOINT_COUNT]) {
     (void)context;
+    uint8_t i;
     (void)positions; /* hobby servos report no position */
-    zmp_avr_forces_sample(forces);
+    for (i = 0; i < ZMP_SENSOR_COUNT; ++i) {
+        forces[i] = sample.counts[i];
+    }
 }
 
 static void board_set_targets(void* context, const int16_t targets[ZMP_JOINT_COUNT]) {
@@ -140,17 +155,17 @@ int main(void) {
         const uint8_t per_period = (uint8_t)(zmp_robot_period_us(&robot) / ZMP_AVR_TICK_US);
         uint8_t bytes[32];
         size_t n;
-        pending_ticks = (uint8_t)(pending_ticks + zmp_avr_clock_take_ticks());
+        pending_ticks = (uint8_t)(pending_ticks + zmp_avr_forces_take(&sample));
         if (zmp_avr_uart_received() || pending_ticks >= per_period) {
             set_pin(&PORTB, ZMP_AVR_BUSY_PIN, 1);
             while ((n = zmp_avr_uart_read(bytes, sizeof bytes)) > 0) {
                 zmp_robot_receive(&robot, bytes, n);
             }
             if (pending_ticks >= per_period) {
-                /* One period per tick count; a late one does not run twice (the robot samples
-                 * now, not in the past). */
+                /* One period per tick count, on the last tick's sample and with its instant as
+                 * the time stamp; a late one does not run twice (a past sample is stale). */
                 pending_ticks = 0;
-                zmp_robot_period(&robot);
+                zmp_robot_period_sampled(&robot, sample.at_ms);
             }
             set_pin(&PORTB, ZMP_AVR_BUSY_PIN, 0);
         }
@@ -161,7 +176,7 @@ int main(void) {
         set_pin(&PORTB, ZMP_AVR_WAIT_PIN,
                 (uint8_t)(zmp_robot_awaiting_answer(&robot) && zmp_avr_uart_sent() &&
                           !zmp_avr_uart_received()));
-        if (!zmp_avr_uart_received() && !zmp_avr_clock_ticked()) {
+        if (!zmp_avr_uart_received() && !zmp_avr_forces_ready()) {
             sleep_enable();
             sei(); /* the instruction after SEI runs before any interrupt: no wake-up is lost */
             sleep_cpu();

@@ -51,6 +51,13 @@
 #define ZMP_AVR_EEPROM_SIZE 32
 #define ZMP_AVR_EEPROM_MAGIC "ZMPK"
 
+/* The firmware's counters, for whoever reads the AVR's RAM (a debugger, zmp-avr-board at its
+ * end): the object of this name holds three 16-bit little-endian RAM addresses, of the robot's
+ * zmp_auth_stats (frames rejected by reason), zmp_decoder_stats and zmp_robot_stats, each of
+ * 32-bit little-endian counters in their headers' order. */
+#define ZMP_AVR_COUNTERS_SYMBOL "zmp_avr_counters"
+#define ZMP_AVR_COUNTERS_ADDRESSES 3
+
 /* The robot id in the board's HELLO: "ZMPA". */
 #define ZMP_AVR_ROBOT_ID 0x5A4D5041UL
 

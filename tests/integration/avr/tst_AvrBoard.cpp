@@ -17,10 +17,12 @@
 
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QRegularExpression>
 #include <QSerialPort>
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <array>
 #include <cmath>
 #include <optional>
 #include <vector>
@@ -32,6 +34,13 @@ namespace {
 const link::LinkKey kKey{0x10, 0x21, 0x32, 0x43, 0x54, 0x65, 0x76, 0x87,
                          0x98, 0xA9, 0xBA, 0xCB, 0xDC, 0xED, 0xFE, 0x0F};
 const link::LinkKey kOtherKey{1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 2};
+
+/// The robot's key and another, as key files in a folder of their own.
+struct KeyFiles {
+    QTemporaryDir dir;
+    QString robot = test::writeKeyFile(dir, QStringLiteral("robot.key"), kKey);
+    QString other = test::writeKeyFile(dir, QStringLiteral("other.key"), kOtherKey);
+};
 
 QStringList boardArguments(const QString& keyFile = {}) {
     QStringList a{"--firmware", QStringLiteral(ZMP_AVR_FIRMWARE_PATH)};
@@ -58,12 +67,61 @@ QJsonObject summaryOf(const test::ProgramRun& run) {
     return QJsonDocument::fromJson(run.out).object();
 }
 
-/// The console's end of the pseudo-terminal, decoded by core/link.
+/// The console's end of the pseudo-terminal, decoded by core/link; with a key, authenticated
+/// by core/link's Authenticator (docs/protocol.md, "Authentication").
 class Console {
 public:
-    explicit Console(const QString& pty) {
+    explicit Console(const QString& pty, const std::optional<link::LinkKey>& key = std::nullopt)
+        : auth(link::Role::Console, key) {
+        encoder.attach(auth);
+        decoder.attach(auth);
         port.setPortName(pty);
         opened = port.open(QIODevice::ReadWrite);
+    }
+
+    /// As a console does (docs/protocol.md, "Handshake"): HELLO (keyed: each one a new
+    /// session nonce), again every 500 ms until the robot's HELLO comes.
+    std::optional<link::Hello> handshake() {
+        link::Hello hello;
+        hello.role = link::Role::Console;
+        QElapsedTimer patience;
+        patience.start();
+        while (patience.elapsed() < test::kPatienceMs) {
+            if (auth.keyed()) {
+                auth.begin(link::freshNonce());
+            }
+            send(hello);
+            QElapsedTimer retry;
+            retry.start();
+            while (retry.elapsed() < 500) {
+                const auto f = next(100);
+                const auto* h = f ? std::get_if<link::Hello>(&f->message) : nullptr;
+                if (h != nullptr && h->role == link::Role::Robot) {
+                    if (auth.keyed()) {
+                        auth.adopt(auth.consoleNonce(), h->nonce, f->seq);
+                    }
+                    return *h;
+                }
+            }
+        }
+        return std::nullopt;
+    }
+
+    /// Lock-step: `count` SENSOR frames, each answered with `posture`.
+    std::vector<link::SensorFrame> lockStep(std::size_t count,
+                                            const std::array<double, robot::kJointCount>& posture) {
+        std::vector<link::SensorFrame> frames;
+        while (frames.size() < count) {
+            const auto f = next();
+            if (!f) {
+                break;
+            }
+            if (const auto* s = std::get_if<link::SensorFrame>(&f->message)) {
+                frames.push_back(*s);
+                send(link::JointCommand{f->seq, posture});
+            }
+        }
+        return frames;
     }
 
     void send(const link::Message& m) {
@@ -92,12 +150,26 @@ public:
         return f;
     }
 
+    link::Authenticator auth; ///< before the encoder and decoder, which point into it
     QSerialPort port;
     bool opened = false;
     link::Encoder encoder;
     link::Decoder decoder;
     std::vector<link::Frame> pending;
 };
+
+/// The counter of `what` ("bad tags", "commands applied", ...) in the line zmp-avr-board
+/// prints from the firmware's counters (docs/avr.md, "Counters"); -1 without that line.
+int boardCount(const QByteArray& err, const QString& what) {
+    const QString text = QString::fromUtf8(err);
+    const qsizetype line = text.indexOf(QStringLiteral("the firmware counted: "));
+    if (line < 0) {
+        return -1;
+    }
+    const QRegularExpression re(QStringLiteral("(\\d+) ") + QRegularExpression::escape(what));
+    const auto m = re.match(text.mid(line, text.indexOf(QLatin1Char('\n'), line) - line));
+    return m.hasMatch() ? m.captured(1).toInt() : -1;
+}
 
 double calibratedSum(const link::SensorFrame& s, const robot::RobotDescription& d) {
     double sum = 0;
@@ -119,26 +191,7 @@ private slots:
         QVERIFY2(!pty.isEmpty(), board.err.constData());
         Console console(pty);
         QVERIFY(console.opened);
-        // As a console does (docs/protocol.md, "Handshake"): HELLO, again every 500 ms until
-        // the robot's HELLO comes.
-        link::Hello hello;
-        hello.role = link::Role::Console;
-        std::optional<link::Hello> answer;
-        QElapsedTimer patience;
-        patience.start();
-        while (!answer && patience.elapsed() < test::kPatienceMs) {
-            console.send(hello);
-            QElapsedTimer retry;
-            retry.start();
-            while (!answer && retry.elapsed() < 500) {
-                const auto f = console.next(100);
-                if (f) {
-                    if (const auto* h = std::get_if<link::Hello>(&f->message)) {
-                        answer = *h;
-                    }
-                }
-            }
-        }
+        const auto answer = console.handshake();
         QVERIFY2(answer.has_value(), board.err.constData());
         QCOMPARE(answer->role, link::Role::Robot);
         QCOMPARE(answer->robotId, std::uint32_t{0x5A4D5041}); // "ZMPA"
@@ -148,15 +201,8 @@ private slots:
         // into servo pulses and the twin stands on.
         const auto d = robot::paperRobot();
         const double weightN = d.totalMassKg() * 9.81;
-        std::vector<link::SensorFrame> frames;
-        while (frames.size() < 120) {
-            const auto f = console.next();
-            QVERIFY2(f.has_value(), board.err.constData());
-            if (const auto* s = std::get_if<link::SensorFrame>(&f->message)) {
-                frames.push_back(*s);
-                console.send(link::JointCommand{f->seq, d.homePosture()});
-            }
-        }
+        const auto frames = console.lockStep(120, d.homePosture());
+        QVERIFY2(frames.size() == 120, board.err.constData());
         for (std::size_t i = 1; i < frames.size(); ++i) {
             // One frame per period of the AVR's own 100 Hz timer.
             QCOMPARE(frames[i].robotTimeUs - frames[i - 1].robotTimeUs, std::uint32_t{10000});
@@ -171,6 +217,29 @@ private slots:
         QCOMPARE(board.stop(), 0);
         QVERIFY2(board.err.contains("0 pulses refused"), board.err.constData());
         QVERIFY2(!board.err.contains(" 0 servo frames"), board.err.constData());
+    }
+
+    void aKeyedBoardSamplesEvery10msToTheMicrosecond() {
+        // Keyed, the period's MACs (its SENSOR frame sealed, the command checked) fill much of
+        // the 10 ms; the sample and its time stamp are taken on the timer's interrupt all the
+        // same (docs/avr.md, "Cycle counts"), so its frames are exactly 10 ms apart.
+        const KeyFiles keys;
+        test::RobotSimProcess board(QStringLiteral(ZMP_AVR_BOARD_PATH), boardArguments(keys.robot));
+        const QString pty = board.line(QStringLiteral("pty"));
+        QVERIFY2(!pty.isEmpty(), board.err.constData());
+        Console console(pty, kKey);
+        QVERIFY(console.opened);
+        const auto answer = console.handshake();
+        QVERIFY2(answer.has_value(), board.err.constData());
+        const auto frames = console.lockStep(120, robot::paperRobot().homePosture());
+        QVERIFY2(frames.size() == 120, board.err.constData());
+        for (std::size_t i = 1; i < frames.size(); ++i) {
+            QCOMPARE(frames[i].robotTimeUs - frames[i - 1].robotTimeUs, std::uint32_t{10000});
+        }
+        QCOMPARE(console.auth.stats().badMac, std::uint32_t{0});
+        QCOMPARE(board.stop(), 0);
+        // Every command the console sent was authentic to the board.
+        QVERIFY2(board.err.contains(" 0 bad tags"), board.err.constData());
     }
 
     void zmpctlWalksTheTwinThroughTheAvrFirmware_data() {
@@ -196,9 +265,8 @@ private slots:
     }
 
     void aKeyedBoardWalksWithItsKeyAndRefusesOtherConsoles() {
-        QTemporaryDir dir;
-        const QString keyFile = test::writeKeyFile(dir, QStringLiteral("robot.key"), kKey);
-        const QString otherFile = test::writeKeyFile(dir, QStringLiteral("other.key"), kOtherKey);
+        const KeyFiles keys;
+        const QString& keyFile = keys.robot;
         test::RobotSimProcess board(QStringLiteral(ZMP_AVR_BOARD_PATH), boardArguments(keyFile));
         const QString pty = board.line(QStringLiteral("pty"));
         QVERIFY2(!pty.isEmpty(), board.err.constData());
@@ -216,17 +284,45 @@ private slots:
         QVERIFY2(l.value("bad_mac").toInt(-1) == 0,
                  qPrintable(QString::fromUtf8(QJsonDocument(l).toJson()) + board.err));
 
+        // A console with another key, the keyed console gone (the board still in its
+        // session, holding): the board drops the console's frames as bad tags and answers its
+        // HELLO with its own, whose tag fails at the console: refused in words, exit 9.
+        const auto other = walk(pty, {"--key", keys.other});
+        const QString otherText = other.err + other.outText();
+        QVERIFY2(other.exitCode == 9, qPrintable(otherText + board.err));
+        QCOMPARE(summaryOf(other).value("ended").toString(), QStringLiteral("refused"));
+        QVERIFY2(otherText.contains(QStringLiteral("the robot's HELLO fails its tag: the key is "
+                                                   "not the robot's")),
+                 qPrintable(otherText));
+        QVERIFY(summaryOf(other).value("link").toObject().value("bad_mac").toInt() >= 1);
+
         // A console without the key: refused in words, exit 9.
         const auto unkeyed = walk(pty, {});
         QVERIFY2(unkeyed.exitCode == 9, qPrintable(unkeyed.err + unkeyed.outText()));
         QCOMPARE(summaryOf(unkeyed).value("ended").toString(), QStringLiteral("refused"));
 
-        // A console with another key: the board drops its frames (bad tags) and never answers,
-        // and the console's check of the board's HELLO fails as well: it does not walk.
-        const auto other = walk(pty, {"--key", otherFile});
-        QVERIFY2(other.exitCode != 0, qPrintable(other.err + other.outText()));
-        QVERIFY(summaryOf(other).value("ended").toString() != QStringLiteral("walked"));
+        // The board's own counters, read from the AVR's RAM at its end: the other key's HELLOs
+        // failed their tags there (the unkeyed console's HELLO goes to the rules, refused in
+        // words, not counted as a bad tag).
         QCOMPARE(board.stop(), 0);
+        const auto counted = boardCount(board.err, QStringLiteral("bad tags"));
+        QVERIFY2(counted >= 1, board.err.constData());
+    }
+
+    void aConsoleWithAnotherKeyIsRefusedByAFreshBoard() {
+        // No console has been in session: the first HELLO under another key is answered.
+        const KeyFiles keys;
+        test::RobotSimProcess board(QStringLiteral(ZMP_AVR_BOARD_PATH), boardArguments(keys.robot));
+        const QString pty = board.line(QStringLiteral("pty"));
+        QVERIFY2(!pty.isEmpty(), board.err.constData());
+        const auto other = walk(pty, {"--key", keys.other});
+        QVERIFY2(other.exitCode == 9, qPrintable(other.err + other.outText() + board.err));
+        QCOMPARE(summaryOf(other).value("ended").toString(), QStringLiteral("refused"));
+        QCOMPARE(board.stop(), 0);
+        // Each of the console's HELLOs failed its tag on the board; the board took no command.
+        QVERIFY2(boardCount(board.err, QStringLiteral("bad tags")) >= 1, board.err.constData());
+        QVERIFY2(boardCount(board.err, QStringLiteral("commands applied")) == 0,
+                 board.err.constData());
     }
 };
 

@@ -344,6 +344,25 @@ private slots:
             QVERIFY(sim.waitForError(QStringLiteral("the console has a key")));
             QCOMPARE(established.count(), 0);
         }
+        {
+            // Another key: neither can read the other's tags; the console sees the robot's
+            // HELLO fail its check and names the likely cause rather than wait (protocol.md,
+            // "Another key").
+            RobotSimProcess sim(QStringLiteral(ZMP_ROBOT_SIM_PATH), simArguments(keyFile));
+            const quint16 port = tcpPortOf(sim);
+            QVERIFY(port != 0);
+            auto console = consoleLink(port, kOtherKey);
+            QSignalSpy refused(console.get(), &link::Link::robotRefused);
+            QSignalSpy established(console.get(), &link::Link::established);
+            console->open();
+            QVERIFY(refused.wait(20000));
+            QVERIFY2(refused.at(0).at(0).toString().contains(
+                         QStringLiteral("the robot's HELLO fails its tag: the key is not the "
+                                        "robot's")),
+                     qPrintable(refused.at(0).at(0).toString()));
+            QCOMPARE(established.count(), 0);
+            QVERIFY(console->statistics().unauthentic.badMac >= 1);
+        }
     }
 
     void aKeyedWalkEndToEnd() {
@@ -386,7 +405,20 @@ private slots:
                          .toString()
                          .contains(QStringLiteral("has no key")),
                  qPrintable(unkeyed.err + QString::fromUtf8(unkeyed.out)));
+
+        // A console with another key: refused too, exit 9, the cause named.
+        const QString otherFile = test::writeKeyFile(dir, QStringLiteral("other.key"), kOtherKey);
+        const auto other = test::runProgram(QStringLiteral(ZMPCTL_PATH),
+                                            {"walk", "--tcp", address, "--key", otherFile,
+                                             "--steps", "2", "--loop-priority", "0", "--json"},
+                                            options);
+        QCOMPARE(other.exitCode, 9);
+        QCOMPARE(QJsonDocument::fromJson(other.out).object().value("ended").toString(),
+                 QStringLiteral("refused"));
+        QVERIFY2((other.err + other.outText()).contains(QStringLiteral("fails its tag")),
+                 qPrintable(other.err + other.outText()));
         QCOMPARE(sim.stop(), 0);
+        QVERIFY(robotCount(sim.err, QStringLiteral("bad tags")) >= 1);
     }
 };
 
