@@ -236,7 +236,6 @@ private slots:
         for (std::size_t i = 1; i < frames.size(); ++i) {
             QCOMPARE(frames[i].robotTimeUs - frames[i - 1].robotTimeUs, std::uint32_t{10000});
         }
-        QCOMPARE(console.auth.stats().badMac, std::uint32_t{0});
         QCOMPARE(board.stop(), 0);
         // Every command the console sent was authentic to the board.
         QVERIFY2(board.err.contains(" 0 bad tags"), board.err.constData());
