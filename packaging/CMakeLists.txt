@@ -12,6 +12,36 @@ set(ZMP_APPSTREAM_ID "org.zmpconsole.ZmpConsole")
 set(doc_dir "share/doc/zmp-console")
 set(gen "${CMAKE_CURRENT_BINARY_DIR}")
 
+# The programs the package carries: the three always, zmp-avr-board (the AVR firmware in
+# simavr, docs/avr.md) when this build has it (avr-gcc and libsimavr found). One list for the
+# man pages, the metainfo's <provides> and what scripts/package builds.
+set(packaged_programs zmp-console zmpctl zmp-robot-sim)
+set(man_entries
+  "zmp-console|operator console for the ZMP balance of a biped robot"
+  "zmpctl|ZMP Console's core on the command line: references, estimation, SVR, walks, sessions"
+  "zmp-robot-sim|the simulated biped robot on a pseudo-terminal or a TCP port")
+if(TARGET zmp-avr-board)
+  list(APPEND packaged_programs zmp-avr-board)
+  list(APPEND man_entries
+    "zmp-avr-board|the robot's AVR firmware in simavr with the simulated robot, on a pseudo-terminal")
+endif()
+set(metainfo_binaries "")
+set(see_also "")
+foreach(program IN LISTS packaged_programs)
+  list(APPEND metainfo_binaries "<binary>${program}</binary>")
+  list(APPEND see_also ".BR ${program} (1)")
+endforeach()
+list(JOIN metainfo_binaries "\n    " ZMP_METAINFO_BINARIES)
+list(JOIN see_also ",\n" ZMP_MAN_SEE_ALSO)
+string(APPEND ZMP_MAN_SEE_ALSO ".")
+# The AVR firmware's line in the man pages' FILES, only where the package carries it.
+set(ZMP_MAN_AVR_FILES "")
+if(TARGET zmp_avr_firmware)
+  set(ZMP_MAN_AVR_FILES ".TP\n.I /usr/share/zmp-console/avr/zmp-avr-firmware.elf\n\
+The robot's firmware built for its AVR (ATmega), which zmp-avr-board runs in simavr.\n")
+endif()
+configure_file(man/common.h2m.in "${gen}/man/common.h2m" @ONLY)
+
 # Desktop entry, icon, AppStream metainfo.
 install(FILES zmp-console.desktop DESTINATION share/applications)
 install(FILES "${PROJECT_SOURCE_DIR}/resources/icons/zmp-console.svg"
@@ -33,6 +63,12 @@ install(FILES "${PROJECT_SOURCE_DIR}/resources/gait/human-like-cycle.csv"
 install(FILES "${PROJECT_SOURCE_DIR}/docs/user-guide.md" DESTINATION share/zmp-console/doc)
 install(DIRECTORY "${PROJECT_SOURCE_DIR}/docs/images/" DESTINATION share/zmp-console/doc/images
   FILES_MATCHING PATTERN "*.png")
+
+# lintian's tags on the AVR firmware's ELF, overridden with why (the file says), only where the
+# package carries the firmware (firmware/CMakeLists.txt installs it).
+if(TARGET zmp_avr_firmware)
+  install(FILES lintian-overrides DESTINATION share/lintian/overrides RENAME zmp-console)
+endif()
 
 # Debian's copyright and changelog (gzip -9n: no name, no time stamp, as lintian wants).
 install(FILES copyright DESTINATION "${doc_dir}")
@@ -64,10 +100,7 @@ endif()
 find_program(ZMP_HELP2MAN help2man)
 if(ZMP_HELP2MAN)
   set(man_pages "")
-  foreach(entry
-      "zmp-console|operator console for the ZMP balance of a biped robot"
-      "zmpctl|ZMP Console's core on the command line: references, estimation, SVR, walks, sessions"
-      "zmp-robot-sim|the simulated biped robot on a pseudo-terminal or a TCP port")
+  foreach(entry ${man_entries})
     string(REPLACE "|" ";" entry "${entry}")
     list(GET entry 0 program)
     list(GET entry 1 summary)
@@ -76,10 +109,10 @@ if(ZMP_HELP2MAN)
       COMMAND "${CMAKE_COMMAND}" -E make_directory "${gen}/man"
       COMMAND "${CMAKE_COMMAND}" -E env QT_QPA_PLATFORM=offscreen
         "${ZMP_HELP2MAN}" --no-info --section=1 "--name=${summary}"
-        "--include=${CMAKE_CURRENT_SOURCE_DIR}/man/common.h2m" "--output=${page}"
+        "--include=${gen}/man/common.h2m" "--output=${page}"
         "$<TARGET_FILE:${program}>"
       COMMAND gzip -9nf "${page}"
-      DEPENDS ${program} man/common.h2m
+      DEPENDS ${program} "${gen}/man/common.h2m"
       COMMENT "Man page of ${program} from its --help"
       VERBATIM)
     list(APPEND man_pages "${page}.gz")
@@ -104,6 +137,18 @@ if(NOT qwt_file MATCHES "^/usr/lib/")
   endif()
   install(FILES "${qwt_file}" DESTINATION "${ZMP_PRIVATE_LIBDIR}" RENAME "${CMAKE_MATCH_1}")
   get_filename_component(qwt_private_dirs "${qwt_file}" DIRECTORY)
+endif()
+
+# Everything the package's install rules copy, for scripts/package to build and no more (the
+# tests are CI's business): the programs, the AVR firmware when there is one, the man pages
+# and the changelog.
+add_custom_target(zmp_package_contents)
+add_dependencies(zmp_package_contents ${packaged_programs} zmp_package_changelog)
+if(TARGET zmp_man_pages)
+  add_dependencies(zmp_package_contents zmp_man_pages)
+endif()
+if(TARGET zmp_avr_firmware)
+  add_dependencies(zmp_package_contents zmp_avr_firmware)
 endif()
 
 # The package itself.

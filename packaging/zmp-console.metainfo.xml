@@ -31,9 +31,7 @@
     <keyword>balance</keyword>
   </keywords>
   <provides>
-    <binary>zmp-console</binary>
-    <binary>zmpctl</binary>
-    <binary>zmp-robot-sim</binary>
+    @ZMP_METAINFO_BINARIES@
   </provides>
   <content_rating type="oars-1.1"/>
   <releases>
