@@ -15,8 +15,9 @@
 namespace {
 
 void printUsage(std::FILE* out) {
-    std::fprintf(out, "Usage: zmpctl <command> [options]\n       zmpctl --version | --help\n"
-                      "       zmpctl <command> --help\n\nCommands:\n");
+    // The "or:" lines are the GNU form that help2man reads as the man page's SYNOPSIS.
+    std::fprintf(out, "Usage: zmpctl <command> [options]\n  or:  zmpctl --version | --help\n"
+                      "  or:  zmpctl <command> --help\n\nCommands:\n");
     for (const auto& command : zmp::cli::commands()) {
         std::fprintf(out, "  %-12s %s\n", command.name, command.summary);
     }
