@@ -71,12 +71,19 @@ ReplayWindow::ReplayWindow(const QString& path, const robot::RobotDescription& r
 
     const auto& reader = player_->reader();
     for (const std::string& warning : reader.warnings()) {
-        events_->addText(QStringLiteral("replay"), QString::fromStdString(warning));
+        notes_ << QString::fromStdString(warning);
     }
     if (!reader.limitations().empty()) {
-        events_->addText(QStringLiteral("replay"), QString::fromStdString(reader.limitations()));
+        notes_ << QString::fromStdString(reader.limitations());
     }
-    statusBar()->showMessage(tr("Replay: %1 s recorded").arg(player_->timeline().end_s, 0, 'f', 2));
+    // Which clock the replay runs on: the robot's, or arrival time for a recording without it.
+    const auto& clock = player_->cursor().clock();
+    notes_ << QString::fromStdString(clock.explanation());
+    statusBar()->showMessage(
+        tr("Replay: %1 s recorded, on %2")
+            .arg(player_->timeline().end_s - player_->timeline().start_s, 0, 'f', 2)
+            .arg(clock.kind() == session::ReplayClock::Kind::Robot ? tr("the robot's clock")
+                                                                   : tr("arrival time")));
 
     connect(player_.get(), &session::ReplayPlayer::samplesPlayed, this, &ReplayWindow::played);
     connect(player_.get(), &session::ReplayPlayer::eventsPlayed, this,
@@ -117,6 +124,9 @@ void ReplayWindow::rebuild(double t_s) {
         history_.append(s);
     }
     events_->clear();
+    for (const QString& note : notes_) {
+        events_->addText(QStringLiteral("replay"), note);
+    }
     for (const session::SessionEvent& e : player_->eventsUpTo(t_s)) {
         events_->addEvent(e);
     }

@@ -4,6 +4,7 @@
 #include "widgets/SampleHistory.h"
 
 #include <QMainWindow>
+#include <QStringList>
 
 #include <memory>
 #include <optional>
@@ -56,6 +57,9 @@ private:
     std::optional<session::PerformanceAccumulator> metrics_;
     /// After a jump the step in progress is partly unseen: its indexes are not shown.
     std::optional<int> partialStep_;
+    /// What the reader and the clock say of the file (warnings, limitations, the clock): shown
+    /// above the events again after each jump.
+    QStringList notes_;
 };
 
 } // namespace zmp::app

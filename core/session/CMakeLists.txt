@@ -24,6 +24,7 @@ zmp_add_library(zmp_session
     SessionEstimate.cpp SessionEstimate.h
     SessionEstimates.cpp SessionEstimates.h
     EstimatedParameters.cpp EstimatedParameters.h
+    ReplayClock.cpp ReplayClock.h
     ReplayCursor.cpp ReplayCursor.h
     SessionTimeline.cpp SessionTimeline.h
     ReplayPlayer.cpp ReplayPlayer.h

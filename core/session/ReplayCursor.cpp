@@ -11,24 +11,13 @@ namespace zmp::session {
 ReplayCursor::ReplayCursor(SessionReader& reader, std::size_t pageSamples)
     : reader_(reader)
     , pageSamples_(std::max<std::size_t>(pageSamples, 16))
-    , origin_ns_(reader.timeOrigin_ns())
+    , clock_(reader)
     , span_(reader.sampleSpan()) {
     if (span_) {
-        start_s_ = sessionTime(span_->first.arrival_ns);
-        end_s_ = sessionTime(span_->second.arrival_ns);
         page_ = reader_.samplesAfter(std::nullopt, pageSamples_);
         index_ = 0;
-        position_s_ = start_s_;
+        position_s_ = start_s();
     }
-}
-
-double ReplayCursor::sessionTime(std::int64_t arrival_ns) const {
-    return static_cast<double>(arrival_ns - origin_ns_) / 1e9;
-}
-
-std::int64_t ReplayCursor::arrivalAt(double t_s) const {
-    // Never past the last sample: t_s is clamped to the session before this.
-    return origin_ns_ + static_cast<std::int64_t>(std::llround(t_s * 1e9));
 }
 
 const LoopSample* ReplayCursor::current() const {
@@ -55,18 +44,25 @@ void ReplayCursor::seek(double t_s) {
     if (!span_ || !std::isfinite(t_s)) {
         return;
     }
-    position_s_ = std::clamp(t_s, start_s_, end_s_);
-    const std::int64_t ns = arrivalAt(position_s_);
-    // Within the page in hand: no query.
-    if (!page_.empty() && page_.front().key.arrival_ns <= ns && ns < page_.back().key.arrival_ns) {
+    position_s_ = std::clamp(t_s, start_s(), end_s());
+    const auto placeInPage = [this] {
         const auto after = std::upper_bound(
-            page_.begin(), page_.end(), ns,
-            [](std::int64_t v, const KeyedSample& k) { return v < k.key.arrival_ns; });
-        index_ = (after - page_.begin()) - 1; // >= 0: page_.front() is at or before ns
+            page_.begin(), page_.end(), position_s_,
+            [this](double v, const KeyedSample& k) { return v < clock_.timeOf(k); });
+        index_ = (after - page_.begin()) - 1; // -1: before page_.front()
+    };
+    // Within the page in hand: no query.
+    if (!page_.empty() && timeAt(0) <= position_s_ && position_s_ < timeAt(page_.size() - 1)) {
+        placeInPage();
         return;
     }
-    if (const auto at = reader_.sampleAtOrBefore(ns)) {
+    if (const auto at = clock_.sampleAtOrBefore(position_s_)) {
         loadAround(*at);
+        // Samples of one arrival time are ordered by recording, not by stamp: the page settles it.
+        placeInPage();
+        if (index_ < 0) {
+            index_ = 0;
+        }
     } else { // before the first sample (cannot be after clamping, but a file may change)
         page_ = reader_.samplesAfter(std::nullopt, pageSamples_);
         index_ = -1;
@@ -118,9 +114,8 @@ void ReplayCursor::advanceTo(double t_s, const std::function<void(const LoopSamp
     if (!span_ || !std::isfinite(t_s) || t_s < position_s_) {
         return;
     }
-    position_s_ = std::min(t_s, end_s_);
-    const std::int64_t ns = arrivalAt(position_s_);
-    while (ensureNext() && page_[static_cast<std::size_t>(index_ + 1)].key.arrival_ns <= ns) {
+    position_s_ = std::min(t_s, end_s());
+    while (ensureNext() && timeAt(static_cast<std::size_t>(index_ + 1)) <= position_s_) {
         ++index_;
         f(page_[static_cast<std::size_t>(index_)].sample);
     }
@@ -131,7 +126,7 @@ bool ReplayCursor::stepForward() {
         return false;
     }
     ++index_;
-    position_s_ = sessionTime(page_[static_cast<std::size_t>(index_)].key.arrival_ns);
+    position_s_ = timeAt(static_cast<std::size_t>(index_));
     return true;
 }
 
@@ -140,7 +135,7 @@ bool ReplayCursor::stepBack() {
         return false;
     }
     --index_;
-    position_s_ = sessionTime(page_[static_cast<std::size_t>(index_)].key.arrival_ns);
+    position_s_ = timeAt(static_cast<std::size_t>(index_));
     return true;
 }
 
@@ -150,13 +145,12 @@ std::vector<LoopSample> ReplayCursor::history(double window_s, std::size_t limit
     if (!now || limit == 0) {
         return out;
     }
-    const std::int64_t from =
-        now->arrival_ns - static_cast<std::int64_t>(std::llround(std::max(window_s, 0.0) * 1e9));
+    const double from = timeAt(static_cast<std::size_t>(index_)) - std::max(window_s, 0.0);
     const SampleKey key = page_[static_cast<std::size_t>(index_)].key;
     std::vector<KeyedSample> before = reader_.samplesBefore(key, limit - 1);
     out.reserve(before.size() + 1);
     for (KeyedSample& k : before) {
-        if (k.key.arrival_ns >= from) {
+        if (clock_.timeOf(k) >= from) {
             out.push_back(std::move(k.sample));
         }
     }

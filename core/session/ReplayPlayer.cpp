@@ -13,12 +13,17 @@ ReplayPlayer::ReplayPlayer(std::unique_ptr<SessionReader> reader, QObject* paren
     : QObject(parent)
     , reader_(std::move(reader))
     , cursor_(*reader_)
-    , timeline_(readTimeline(*reader_)) {
-    reader_->forEachEvent([this](const SessionEvent& e) {
-        if (events_.size() < kMaxTimelineMarks) {
-            events_.push_back(e);
+    , timeline_(readTimeline(*reader_, cursor_.clock())) {
+    std::vector<SessionEvent> events;
+    reader_->forEachEvent([&events](const SessionEvent& e) {
+        if (events.size() < kMaxTimelineMarks) {
+            events.push_back(e);
         }
     });
+    for (SessionEvent& e : events) { // the clock reads samples: not inside the events' query
+        const double t = cursor_.timeOfArrival(e.time_ns);
+        events_.emplace_back(t, std::move(e));
+    }
     timer_.setTimerType(Qt::PreciseTimer);
     timer_.setInterval(kTick_ms);
     connect(&timer_, &QTimer::timeout, this, &ReplayPlayer::tick);
@@ -32,8 +37,8 @@ std::vector<LoopSample> ReplayPlayer::history(double window_s, std::size_t limit
 
 std::vector<SessionEvent> ReplayPlayer::eventsUpTo(double t_s) const {
     std::vector<SessionEvent> out;
-    for (const SessionEvent& e : events_) {
-        if (cursor_.sessionTime(e.time_ns) > t_s) {
+    for (const auto& [t, e] : events_) {
+        if (t > t_s) {
             break;
         }
         out.push_back(e);
@@ -95,8 +100,7 @@ void ReplayPlayer::moveTo(double t_s) {
 
 void ReplayPlayer::emitEventsBetween(double from_s, double to_s) {
     std::vector<SessionEvent> passed;
-    for (const SessionEvent& e : events_) {
-        const double t = cursor_.sessionTime(e.time_ns);
+    for (const auto& [t, e] : events_) {
         if (t > from_s && t <= to_s) {
             passed.push_back(e);
         }

@@ -10,15 +10,16 @@
 #include <QTimer>
 
 #include <memory>
+#include <utility>
 #include <vector>
 
 namespace zmp::session {
 
 /// Plays a recorded session in time (issue 14): play/pause, a speed of 0.1x to 100x of the
-/// recorded time, seek, one control period forward or back. Time-based: each tick moves the
-/// cursor by the wall time since the last one times the speed, whatever the tick rate, and
-/// hands over every sample and event passed, so a replayed walk feeds the live view's widgets
-/// as the loop did. GUI thread (a QTimer); owns its reader and cursor.
+/// recorded time (the robot's clock, ReplayClock), seek, one control period forward or back.
+/// Time-based: each tick moves the cursor by the wall time since the last one times the speed,
+/// whatever the tick rate, and hands over every sample and event passed, so a replayed walk feeds
+/// the live view's widgets as the loop did. GUI thread (a QTimer); owns its reader and cursor.
 class ReplayPlayer : public QObject {
     Q_OBJECT
 public:
@@ -72,7 +73,8 @@ private:
     std::unique_ptr<SessionReader> reader_;
     ReplayCursor cursor_;
     SessionTimeline timeline_;
-    std::vector<SessionEvent> events_; ///< in order, at most kMaxTimelineMarks
+    /// In order, at most kMaxTimelineMarks, each with its time on the cursor's clock.
+    std::vector<std::pair<double, SessionEvent>> events_;
     QTimer timer_;
     QElapsedTimer clock_;
     double speed_ = 1.0;

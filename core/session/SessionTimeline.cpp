@@ -1,5 +1,6 @@
 #include "session/SessionTimeline.h"
 
+#include "session/ReplayClock.h"
 #include "session/SessionReader.h"
 
 #include <algorithm>
@@ -26,16 +27,10 @@ TimelineMark::Kind timelineKindOf(const SessionEvent& event) {
     }
 }
 
-SessionTimeline readTimeline(SessionReader& reader) {
+SessionTimeline readTimeline(SessionReader& reader, const ReplayClock& clock) {
     SessionTimeline timeline;
-    const std::int64_t origin = reader.timeOrigin_ns();
-    const auto sessionTime = [origin](std::int64_t ns) {
-        return static_cast<double>(ns - origin) / 1e9;
-    };
-    if (const auto span = reader.sampleSpan()) {
-        timeline.start_s = sessionTime(span->first.arrival_ns);
-        timeline.end_s = sessionTime(span->second.arrival_ns);
-    }
+    timeline.start_s = clock.start_s();
+    timeline.end_s = clock.end_s();
     const auto add = [&timeline](TimelineMark mark) {
         if (timeline.marks.size() >= kMaxTimelineMarks) {
             timeline.truncated = true;
@@ -44,14 +39,23 @@ SessionTimeline readTimeline(SessionReader& reader) {
         timeline.marks.push_back(std::move(mark));
     };
     for (const StepStart& s : reader.stepStarts()) {
-        add({TimelineMark::Kind::Step, sessionTime(s.arrival_ns),
+        add({TimelineMark::Kind::Step, clock.timeOfArrival(s.arrival_ns),
              "step " + std::to_string(s.step)});
     }
+    // Events first, then placed: the clock reads samples, not inside the events' query.
+    std::vector<SessionEvent> events;
     reader.forEachEvent([&](const SessionEvent& e) {
-        add({timelineKindOf(e), sessionTime(e.time_ns), e.text});
+        if (events.size() < kMaxTimelineMarks) {
+            events.push_back(e);
+        } else {
+            timeline.truncated = true;
+        }
     });
+    for (const SessionEvent& e : events) {
+        add({timelineKindOf(e), clock.timeOfArrival(e.time_ns), e.text});
+    }
     for (const SessionMarker& m : reader.markers()) {
-        add({TimelineMark::Kind::Marker, m.time_s, m.text});
+        add({TimelineMark::Kind::Marker, clock.timeOfSessionTime(m.time_s), m.text});
     }
     std::stable_sort(timeline.marks.begin(), timeline.marks.end(),
                      [](const TimelineMark& a, const TimelineMark& b) { return a.t_s < b.t_s; });

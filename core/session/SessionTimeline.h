@@ -8,9 +8,11 @@
 
 namespace zmp::session {
 
+class ReplayClock;
 class SessionReader;
 
-/// What the replay's timeline marks on a recorded session, each at its session time.
+/// What the replay's timeline marks on a recorded session, each at its time on the replay's
+/// clock (ReplayClock: the robot's, or arrival time for a recording without it).
 struct TimelineMark {
     enum class Kind {
         Step,      ///< a step of a walk began
@@ -28,7 +30,7 @@ struct TimelineMark {
 
 /// The marks of a session in time order, and its span.
 struct SessionTimeline {
-    double start_s = 0; ///< first sample's session time
+    double start_s = 0; ///< first sample's time
     double end_s = 0;   ///< last sample's
     std::vector<TimelineMark> marks;
     /// True when there were more than kMaxTimelineMarks and the rest were left out.
@@ -42,8 +44,8 @@ inline constexpr std::size_t kMaxTimelineMarks = 100000;
 /// the robot fell", core/loop's LoopStateMachine; "the robot reports a fall").
 TimelineMark::Kind timelineKindOf(const SessionEvent& event);
 
-/// Reads the steps (SessionReader::stepStarts), events and markers of `reader`'s session.
-/// Throws SessionError as the reader does.
-SessionTimeline readTimeline(SessionReader& reader);
+/// Reads the steps (SessionReader::stepStarts), events and markers of `reader`'s session, placed
+/// on `clock` (over the same reader). Throws SessionError as the reader does.
+SessionTimeline readTimeline(SessionReader& reader, const ReplayClock& clock);
 
 } // namespace zmp::session

@@ -1,5 +1,7 @@
 // The replay cursor against issue 14's target (docs/performance.md, "Replay"): a seek in a
-// one-hour session (360,000 samples at 100 Hz) takes <= 20 ms. The session is written once by
+// one-hour session (360,000 samples at 100 Hz) takes <= 20 ms. The samples carry robot time
+// stamps, so the seek is the replay's: on the robot's clock (ReplayClock, a search by halves
+// over the arrival index), not on arrival time. The session is written once by
 // SessionWriter (a real file), then each iteration seeks to the next of a fixed list of times
 // spread over the hour (pseudo-random, far apart: no seek is served from the page in hand), and
 // BM_StepBackAcrossPage steps back over a page boundary (the query of the page before, half a
@@ -36,6 +38,7 @@ struct HourSession {
             LoopSample s;
             s.period = static_cast<std::uint64_t>(i);
             s.arrival_ns = 1'000'000'000 + i * kPeriod_ns;
+            s.robotTime_s = 0.01 * i;
             s.state = LoopState::Walking;
             s.step = 1 + i / 200;
             s.xZmp_m = 0.001 * (i % 47);
@@ -59,7 +62,7 @@ void BM_SeekInAnHour(benchmark::State& state) {
     SessionReader reader(hour().path);
     ReplayCursor cursor(reader);
     std::mt19937 random(14);
-    std::uniform_real_distribution<double> anywhere(0.0, cursor.end_s());
+    std::uniform_real_distribution<double> anywhere(cursor.start_s(), cursor.end_s());
     std::vector<double> times(256);
     for (double& t : times) {
         t = anywhere(random);

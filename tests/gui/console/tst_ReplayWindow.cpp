@@ -128,13 +128,16 @@ private slots:
         const double t = timeline->timeAt(x);
         QTest::mouseClick(timeline, Qt::LeftButton, {}, QPoint(x, timeline->height() / 2));
         QCOMPARE(window.player().position_s(), t);
-        const int expected = static_cast<int>(std::floor(t / 0.01 + 1e-9));
+        // The replay runs on the robot's clock: sample i is stamped 3 + 0.01 i s.
+        const int expected = static_cast<int>(std::floor((t - 3.0) / 0.01 + 1e-9));
         QCOMPARE(indexOf(*window.player().cursor().current()), expected);
         // The plots show what led up to it, ending there.
         QCOMPARE(indexOf(window.history().at(window.history().size() - 1)), expected);
         QVERIFY(window.history().size() > 100);
-        // The event log holds what happened before t only: the fall comes at 9.5 s.
-        QCOMPARE(window.eventLog()->toPlainText().contains("the robot fell"), t >= 9.5);
+        // The event log holds what happened before t only: the fall comes at 12.5 s (robot
+        // time); what the window says of its clock stays after the jump.
+        QCOMPARE(window.eventLog()->toPlainText().contains("the robot fell"), t >= 12.5);
+        QVERIFY(window.eventLog()->toPlainText().contains("robot's clock"));
 
         QTest::mouseClick(button(window, "replayStepForward"), Qt::LeftButton);
         QCOMPARE(indexOf(*window.player().cursor().current()), expected + 1);
@@ -144,7 +147,7 @@ private slots:
         QCOMPARE(indexOf(*window.player().cursor().current()), expected - 1);
         QCOMPARE(indexOf(window.history().at(window.history().size() - 1)), expected - 1);
         QCOMPARE(window.findChild<QLabel*>("replayPosition")->text(),
-                 QStringLiteral("%1 / 9.99 s").arg((expected - 1) * 0.01, 0, 'f', 2));
+                 QStringLiteral("%1 / 12.99 s").arg(3.0 + (expected - 1) * 0.01, 0, 'f', 2));
     }
 
     void recentSessionsRemembersWhatWasOpened() {

@@ -233,8 +233,8 @@ private slots:
         app::ReplayWindow replay(path, robot::paperRobot());
         replay.show();
         QVERIFY(QTest::qWaitForWindowExposed(&replay));
-        replay.player().seek(40.0);
-        // The plots show [t - window, t] on the robot's clock (1 + session time).
+        replay.player().seek(41.0); // the replay's clock is the robot's: 1 + session time
+        // The plots show [t - window, t] on the robot's clock.
         const double window = replay.plots()->timeWindow();
         QwtPlot* plot = replay.plots()->zmpPlot();
         QTRY_VERIFY_WITH_TIMEOUT(

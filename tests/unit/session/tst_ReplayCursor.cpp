@@ -2,8 +2,9 @@
 // SessionWriter: a seek lands on the last sample at or before the time asked, playing forward
 // hands every sample exactly once and in order, stepping moves one control period either way,
 // across the cursor's page boundaries (a small page), and the player's speed stays within
-// 0.1x..100x. Oracle: sample i arrives at kFirstArrival_ns + i * kPeriod_ns (testdata), so the
-// sample at session time t is floor(t / period), computed here.
+// 0.1x..100x. The replay runs on the robot's clock: sample i is stamped 12.5 + 0.01 i s of robot
+// time (testdata), the time timeOf(i) computes here; a recording without robot time stamps
+// replays on arrival time (sample i arrives at kFirstArrival_ns + i * kPeriod_ns) and says so.
 #include "session/ReplayCursor.h"
 #include "session/ReplayPlayer.h"
 #include "session/SessionTimeline.h"
@@ -29,9 +30,9 @@ namespace {
 constexpr int kSamples = 1000;
 constexpr double kPeriod_s = td::kPeriod_ns / 1e9;
 
-// Session time of sample i (the origin is sample 0's arrival; no event is earlier).
+// Robot time of sample i: the replay's time.
 double timeOf(int i) {
-    return static_cast<double>(i * td::kPeriod_ns) / 1e9;
+    return td::sample(i).robotTime_s;
 }
 
 int indexOf(const LoopSample& s) {
@@ -80,7 +81,8 @@ private slots:
     void spansTheSamples() {
         SessionReader reader(path_.toStdString());
         ReplayCursor cursor(reader, 16);
-        QCOMPARE(cursor.start_s(), 0.0);
+        QCOMPARE(cursor.clock().kind(), ReplayClock::Kind::Robot);
+        QCOMPARE(cursor.start_s(), timeOf(0));
         QCOMPARE(cursor.end_s(), timeOf(kSamples - 1));
         QVERIFY(cursor.current());
         QCOMPARE(indexOf(*cursor.current()), 0);
@@ -89,7 +91,7 @@ private slots:
     void seekLandsOnTheLastSampleAtOrBeforeTheTime_data() {
         QTest::addColumn<double>("t");
         QTest::addColumn<int>("expected");
-        QTest::newRow("start") << 0.0 << 0;
+        QTest::newRow("start") << timeOf(0) << 0;
         QTest::newRow("between") << timeOf(417) + 0.4 * kPeriod_s << 417;
         QTest::newRow("exactly") << timeOf(733) << 733;
         QTest::newRow("before the start: clamped") << -5.0 << 0;
@@ -141,7 +143,7 @@ private slots:
             QVERIFY(cursor.stepBack());
             QCOMPARE(indexOf(*cursor.current()), i);
         }
-        cursor.seek(0);
+        cursor.seek(timeOf(0));
         QVERIFY(!cursor.stepBack());
         cursor.seek(timeOf(kSamples - 1));
         QVERIFY(!cursor.stepForward());
@@ -161,7 +163,7 @@ private slots:
 
     void theTimelineMarksStepsFallsAndParameterChanges() {
         SessionReader reader(path_.toStdString());
-        const SessionTimeline t = readTimeline(reader);
+        const SessionTimeline t = readTimeline(reader, ReplayClock(reader));
         int steps = 0;
         bool fall = false;
         bool parameter = false;
@@ -176,6 +178,30 @@ private slots:
         QCOMPARE(steps, 10);
         QVERIFY(fall);
         QVERIFY(parameter);
+    }
+
+    // No robot time stamps (0 throughout): the replay runs on arrival time, and says so.
+    void withoutRobotTimeItReplaysOnArrivalTime() {
+        const QString path = dir_.filePath("no-robot-time.db");
+        {
+            SessionWriter writer(path.toStdString(), {});
+            std::vector<LoopSample> samples;
+            for (int i = 0; i < 100; ++i) {
+                LoopSample s = td::sample(i);
+                s.robotTime_s = 0;
+                samples.push_back(s);
+            }
+            writer.write(samples, {});
+            writer.close("walked");
+        }
+        SessionReader reader(path.toStdString());
+        ReplayCursor cursor(reader, 16);
+        QCOMPARE(cursor.clock().kind(), ReplayClock::Kind::Arrival);
+        QVERIFY(QString::fromStdString(cursor.clock().explanation()).contains("arrival time"));
+        QCOMPARE(cursor.start_s(), 0.0);
+        QCOMPARE(cursor.end_s(), 99 * kPeriod_s);
+        cursor.seek(42 * kPeriod_s + 0.3 * kPeriod_s);
+        QCOMPARE(indexOf(*cursor.current()), 42);
     }
 
     void thePlayerPlaysToTheEndAndKeepsItsSpeedInRange() {
