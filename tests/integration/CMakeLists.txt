@@ -18,6 +18,9 @@ zmp_add_test(tst_session_recorder SOURCES session/tst_SessionRecorder.cpp LABEL 
 zmp_add_test(tst_session_recorder_cli SOURCES zmpctl/tst_SessionRecorderCli.cpp LABEL integration
   LIBS zmp_session SQLite::SQLite3)
 target_compile_definitions(tst_session_recorder_cli PRIVATE ZMPCTL_PATH="$<TARGET_FILE:zmpctl>")
+# Replay on the robot's clock (issue 14): a lock-step simulator walk replays over its robot time.
+zmp_add_test(tst_replay_robot_clock SOURCES session/tst_ReplayRobotClock.cpp LABEL integration
+  LIBS zmp_balance zmp_sim_transport TIMEOUT 300)
 # The console's background export writes what zmpctl session export writes (issue 14).
 zmp_add_test(tst_session_export_job SOURCES session/tst_SessionExportJob.cpp LABEL integration
   LIBS zmp_session)
