@@ -31,6 +31,7 @@ zmp_add_library(zmp_widgets
     ReplayTimeline.cpp ReplayTimeline.h
     ReplayBar.cpp ReplayBar.h
     SupportShading.cpp SupportShading.h
+    SvrTrainingRun.cpp SvrTrainingRun.h SvrTrainingCharts.cpp SvrTrainingCharts.h SvrTrainingDialog.cpp SvrTrainingDialog.h
     SessionAnalysisDialog.cpp SessionAnalysisDialog.h
     SessionEstimateText.cpp SessionEstimateText.h
     Notice.h

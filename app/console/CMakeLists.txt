@@ -15,6 +15,7 @@ zmp_add_library(zmp_console_app
     RecentSessions.cpp RecentSessions.h
     RerunWiring.cpp RerunWiring.h
     SessionWiring.cpp SessionWiring.h
+    TrainingWiring.cpp TrainingWiring.h
     UserGuideLocation.cpp UserGuideLocation.h
     WindowMenus.cpp WindowMenus.h
   PUBLIC_LIBS zmp_widgets zmp_balance zmp_app_common zmp_cli zmp_session zmp_resources Qt6::Widgets zmp_version)

@@ -8,6 +8,7 @@
 #include "RecentSessions.h"
 #include "RerunWiring.h"
 #include "SessionWiring.h"
+#include "TrainingWiring.h"
 #include "UserGuideLocation.h"
 #include "WindowMenus.h"
 
@@ -110,6 +111,8 @@ MainWindow::MainWindow(ConsoleSession& session, QWidget* parent)
     SessionWiring::connect(session_, panels_, *letGo_);
     auto* analysis = new AnalysisWiring(*this, *menus_->sessions(), *panels_.parameters);
     analysis->setSelection([b = browser_->browser()] { return b->selectedPaths(); });
+    new TrainingWiring(*this, *menus_->sessions(), *panels_.parameters->controllerPanel(),
+                       [b = browser_->browser()] { return b->selectedPaths(); }); // issue 14
     showRecordingState();
     fitToScreen();
     widgets::SettingsStore::restoreWindow(*this); // the operator's layout, when there is one

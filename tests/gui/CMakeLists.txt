@@ -42,3 +42,7 @@ zmp_add_test(tst_analysis_wiring SOURCES console/tst_AnalysisWiring.cpp LABEL gu
 # reference, both walks overlaid and their indexes side by side.
 zmp_add_test(tst_rerun_window SOURCES console/tst_RerunWindow.cpp LABEL gui
   LIBS zmp_console_app zmp_sim_transport TIMEOUT 300)
+# The console's SVR training (issue 14): trained from recorded PD walks of the simulator, a
+# second training cancelled.
+zmp_add_test(tst_svr_training SOURCES console/tst_SvrTraining.cpp LABEL gui
+  LIBS zmp_console_app zmp_sim_transport TIMEOUT 600)
