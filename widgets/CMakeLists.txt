@@ -9,6 +9,8 @@ zmp_add_library(zmp_widgets
     DockScroll.cpp DockScroll.h
     EmergencyStopKeys.cpp EmergencyStopKeys.h
     EstimateDialog.cpp EstimateDialog.h
+    ExperimentDialog.cpp ExperimentDialog.h
+    ExperimentWindow.cpp ExperimentWindow.h
     EventLog.cpp EventLog.h
     GaitSelector.cpp GaitSelector.h
     HLawEditor.cpp HLawEditor.h
@@ -46,6 +48,7 @@ zmp_add_library(zmp_widgets
 zmp_add_library(zmp_plot_files
   SOURCES
     PlotExport.cpp PlotExport.h
+    ExperimentFiles.cpp ExperimentFiles.h
     FigurePlot.cpp FigurePlot.h
     SweepHeatMap.cpp SweepHeatMap.h
   PUBLIC_LIBS Qt6::Widgets Qt6::Svg Qwt::Qwt zmp_experiment)

@@ -8,6 +8,7 @@ zmp_add_library(zmp_console_app
     ConsoleOptions.cpp ConsoleOptions.h
     ConnectionDocks.cpp ConnectionDocks.h
     ConsoleSession.cpp ConsoleSession.h
+    ExperimentsWiring.cpp ExperimentsWiring.h
     LetGoGuard.cpp LetGoGuard.h
     MainWindow.cpp MainWindow.h
     ScriptedWalk.cpp ScriptedWalk.h

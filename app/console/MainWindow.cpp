@@ -4,6 +4,7 @@
 #include "BrowserWiring.h"
 #include "ConnectionDocks.h"
 #include "ConsoleSession.h"
+#include "ExperimentsWiring.h"
 #include "LetGoGuard.h"
 #include "RecentSessions.h"
 #include "RerunWiring.h"
@@ -71,6 +72,7 @@ MainWindow::MainWindow(ConsoleSession& session, QWidget* parent)
     file->addMenu(recent_->menu());
     RerunWiring::addToSessionsMenu(menus_->sessions(), this, session_.robot()); // issue 14
     browser_ = new BrowserWiring(*this, session_, *recent_); // issue 14: the browser, export
+    new ExperimentsWiring(*this, *menus_->experiments(), *browser_->browser()); // issue 15
     file->addSeparator();
     file->addAction(plots_->exporter()->action());
     connect(plots_->exporter(), &widgets::PlotExport::exported, this, [this](const QString& path) {

@@ -19,6 +19,8 @@ WindowMenus::WindowMenus(QMainWindow& window)
     robot_->setObjectName("robotMenu");
     sessions_ = bar->addMenu(tr("&Sessions"));
     sessions_->setObjectName("sessionsMenu");
+    experiments_ = bar->addMenu(tr("E&xperiments"));
+    experiments_->setObjectName("experimentsMenu");
     view_ = bar->addMenu(tr("&View"));
     view_->setObjectName("viewMenu");
     panels_ = view_->addMenu(tr("&Panels"));

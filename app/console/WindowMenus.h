@@ -9,7 +9,8 @@ class QMenu;
 namespace zmp::app {
 
 /// The window's menu bar: File, Robot (the commands with their keys), Sessions (what is done
-/// with recordings: re-run, estimate, the H law, training), View (every dock's toggle under Panels,
+/// with recordings: re-run, estimate, the H law, training), Experiments (the paper's, on the
+/// twin), View (every dock's toggle under Panels,
 /// the colour scheme), Help. Panels add their own entries to these.
 class WindowMenus : public QObject {
     Q_OBJECT
@@ -19,6 +20,7 @@ public:
     QMenu* file() const { return file_; }
     QMenu* robot() const { return robot_; }
     QMenu* sessions() const { return sessions_; }
+    QMenu* experiments() const { return experiments_; }
     QMenu* view() const { return view_; }
     /// View ▸ Panels: one toggle per dock (MainWindow::addDock puts them there).
     QMenu* panels() const { return panels_; }
@@ -30,6 +32,7 @@ private:
     QMenu* file_ = nullptr;
     QMenu* robot_ = nullptr;
     QMenu* sessions_ = nullptr;
+    QMenu* experiments_ = nullptr;
     QMenu* view_ = nullptr;
     QMenu* panels_ = nullptr;
     QMenu* help_ = nullptr;

@@ -6,9 +6,9 @@
 
 #include "experiment/ExperimentError.h"
 #include "robot/DescriptionLoader.h"
+#include "widgets/ExperimentFiles.h"
 
 #include <QJsonDocument>
-#include <QThread>
 
 #include <cstdio>
 
@@ -45,13 +45,18 @@ experiment::ExperimentSetup setupFrom(const CliParser& parser, const ExperimentC
     setup.name = command.name.toStdString();
     setup.robot = robot::paperRobot();
     setup.seeds.clear();
-    const auto seeds = parser.integer("seeds", 1, 1, 1000);
+    using namespace experiment;
+    const auto limit = [&parser](const NumberLimit& l, long long fallback) {
+        return parser.integer(QString::fromLatin1(l.option), fallback,
+                              static_cast<long long>(l.min), static_cast<long long>(l.max));
+    };
+    const auto seeds = limit(kSeedsLimit, static_cast<long long>(kSeedsLimit.fallback));
     for (long long s = 1; s <= seeds; ++s) {
         setup.seeds.push_back(static_cast<std::uint64_t>(s));
     }
-    setup.steps = static_cast<int>(parser.integer("steps", 4, 1, 100));
-    setup.workers = static_cast<int>(
-        parser.integer("workers", std::max(1, QThread::idealThreadCount()), 1, 64));
+    setup.steps =
+        static_cast<int>(limit(kStepsLimit, static_cast<long long>(kStepsLimit.fallback)));
+    setup.workers = static_cast<int>(limit(kWorkersLimit, workersDefault()));
     // The designed gait by default: the human one (the paper's robot's) falls at 0.12 m / 2.9 s
     // on the simulated robot with every controller (docs/results.md).
     setup.gait = gaitFrom(parser, setup.robot, command.stepLengths(parser));
@@ -69,8 +74,13 @@ experiment::ExperimentSetup setupFrom(const CliParser& parser, const ExperimentC
 
 } // namespace
 
+double numberOf(const CliParser& parser, const experiment::NumberLimit& l) {
+    return parser.number(QString::fromLatin1(l.option), l.fallback, l.min, l.max);
+}
+
 QString controllerFrom(const CliParser& parser) {
-    return parser.choice("controller", QStringLiteral("svr"), {"svr", "pd", "none"});
+    return parser.choice("controller", experiment::kControllerNames.front(),
+                         experiment::kControllerNames);
 }
 
 int runExperimentCommand(const QStringList& arguments, const ExperimentCommand& command) {
@@ -92,13 +102,14 @@ int runExperimentCommand(const QStringList& arguments, const ExperimentCommand& 
             std::fprintf(stderr, "%s%s\n", prefix.c_str(), experiment::progressText(p).c_str());
             std::fflush(stderr);
         });
-        const ExperimentOutput out = run(experiment);
+        ExperimentOutput out = run(experiment);
+        if (experiment.keepsSessions()) {
+            widgets::writeExperimentFiles(out, QString::fromStdString(experiment.folder()));
+        }
         if (parser.isSet("json")) {
-            QJsonObject o = experiment.header();
-            for (auto it = out.json.begin(); it != out.json.end(); ++it) {
-                o.insert(it.key(), it.value());
-            }
-            std::printf("%s\n", QJsonDocument(o).toJson(QJsonDocument::Compact).constData());
+            std::printf("%s\n", QJsonDocument(experiment.withHeader(out.json))
+                                    .toJson(QJsonDocument::Compact)
+                                    .constData());
         } else {
             std::printf("%s", qPrintable(out.table.render()));
             if (experiment.keepsSessions()) {

@@ -7,7 +7,8 @@
 #include "CliOptions.h"
 
 #include "experiment/Experiment.h"
-#include "experiment/TextTable.h"
+#include "experiment/ExperimentLimits.h"
+#include "experiment/ExperimentReport.h"
 
 #include <QJsonObject>
 
@@ -17,14 +18,8 @@
 
 namespace zmp::cli {
 
-/// What an experiment's run gives back to print.
-struct ExperimentOutput {
-    QJsonObject json; ///< the experiment's members, after the header's
-    experiment::TextTable table;
-    /// A file the run could not write (a figure, the heat map): said on stderr after the
-    /// table, exit 5 unless a walk's status comes first.
-    std::string fileError;
-};
+/// What an experiment's run gives back to print (core's, the console's too).
+using ExperimentOutput = experiment::ExperimentReport;
 
 struct ExperimentCommand {
     QString name; ///< "table1"
@@ -32,18 +27,21 @@ struct ExperimentCommand {
     /// Adds the command's own options.
     std::function<void(CliParser&)> addOptions;
     /// Reads them (UsageError before anything walks or is made) and returns the run.
-    std::function<std::function<ExperimentOutput(experiment::Experiment&)>(const CliParser&)>
-        prepare;
+    std::function<experiment::ExperimentBody(const CliParser&)> prepare;
     /// The step lengths the gait is checked against.
     std::function<std::vector<double>(const CliParser&)> stepLengths;
     /// Whether the SVR model is loaded (the default one or --model).
     std::function<bool(const CliParser&)> needsSvr;
 };
 
-/// Parses `arguments` (the subcommand first), runs the experiment, prints it; the exit status
-/// (Experiment::status(): 0, the first failed walk's code, 130 interrupted). Throws UsageError
-/// and IoFailure for main() to report.
+/// Parses `arguments` (the subcommand first), runs the experiment, writes its files (the heat
+/// map, the figures: widgets::writeExperimentFiles) into the sessions' folder when kept, prints it;
+/// the exit status (Experiment::status(): 0, the first failed walk's code, 130 interrupted). Throws
+/// UsageError and IoFailure for main() to report.
 int runExperimentCommand(const QStringList& arguments, const ExperimentCommand& command);
+
+/// The option of `limit` as a number in its range; its default when not given.
+double numberOf(const CliParser& parser, const experiment::NumberLimit& limit);
 
 /// --controller svr|pd|none (default svr), the same words for every experiment.
 QString controllerFrom(const CliParser& parser);

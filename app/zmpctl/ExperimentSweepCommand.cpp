@@ -4,10 +4,6 @@
 #include "ExperimentOptions.h"
 
 #include "experiment/Sweep.h"
-#include "widgets/SweepHeatMap.h"
-
-#include <QDir>
-#include <QJsonArray>
 
 namespace zmp::cli {
 
@@ -18,10 +14,11 @@ experiment::SweepSpec specFrom(const CliParser& parser) {
     if (!parser.isSet("alpha") || !parser.isSet(kConstantHOption)) {
         throw UsageError("--alpha FROM:TO:N and --h FROM:TO:N are both needed");
     }
-    spec.alpha = experiment::parseGridAxis(parser.value("alpha"), "--alpha", -1, 1);
-    spec.h = experiment::parseGridAxis(parser.value(kConstantHOption), "--h", 0, 1);
-    spec.stepLength_m = parser.number("step-length", 0.07, 0.001, 0.15);
-    spec.swingTime_s = parser.number("swing-time", 2.0, 0.5, 10);
+    using namespace experiment;
+    spec.alpha = parseGridOf(parser.value("alpha"), kAlphaGridLimit);
+    spec.h = parseGridOf(parser.value(kConstantHOption), kHGridLimit);
+    spec.stepLength_m = numberOf(parser, kStepLengthLimit);
+    spec.swingTime_s = numberOf(parser, kSwingTimeLimit);
     spec.controller = controllerFrom(parser).toStdString();
     return spec;
 }
@@ -49,29 +46,14 @@ int runExperimentSweep(const QStringList& arguments) {
         parser.addOption({"controller", "svr (default, the paper's), pd or none.", "name"});
     };
     command.stepLengths = [](const CliParser& parser) {
-        return std::vector<double>{parser.number("step-length", 0.07, 0.001, 0.15)};
+        return std::vector<double>{numberOf(parser, experiment::kStepLengthLimit)};
     };
     command.needsSvr = [](const CliParser& parser) {
         return controllerFrom(parser) == "svr";
     };
     command.prepare = [](const CliParser& parser) {
         const experiment::SweepSpec spec = specFrom(parser);
-        return [spec](experiment::Experiment& e) {
-            const auto result = experiment::runSweep(e, spec);
-            ExperimentOutput out{result.toJson({}), result.table(), {}};
-            if (e.keepsSessions()) {
-                const QString base = QDir(QString::fromStdString(e.folder()))
-                                         .filePath(QStringLiteral("sweep-heatmap"));
-                QString error;
-                if (widgets::writeSweepHeatMap(result, base, &error)) {
-                    out.json.insert("heat_map", QJsonArray{base + ".png", base + ".svg"});
-                    out.table.notes << QStringLiteral("heat map: %1.png, %1.svg").arg(base);
-                } else {
-                    out.fileError = "sweep: the heat map: " + error.toStdString();
-                }
-            }
-            return out;
-        };
+        return experiment::sweepBody(spec); // the heat map: writeExperimentFiles
     };
     return runExperimentCommand(arguments, command);
 }

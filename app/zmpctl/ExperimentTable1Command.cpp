@@ -10,25 +10,12 @@ namespace zmp::cli {
 namespace {
 
 std::vector<double> swingTimesFrom(const CliParser& parser) {
-    if (!parser.isSet("swing-times")) {
-        return experiment::Table1Spec{}.swingTimes;
-    }
-    std::vector<double> times;
-    for (const QString& item : parser.value("swing-times").split(',')) {
-        bool ok = false;
-        const double t = item.trimmed().toDouble(&ok);
-        if (!ok) {
-            throw UsageError("--swing-times: '" + item.left(40).toStdString() +
-                             "' is not a swing time in [0.5, 10] s");
-        }
-        times.push_back(t);
-    }
-    experiment::checkSwingTimes(times); // the range is the experiment's rule
-    return times;
+    return parser.isSet("swing-times") ? experiment::parseSwingTimes(parser.value("swing-times"))
+                                       : experiment::Table1Spec{}.swingTimes;
 }
 
 double stepLengthFrom(const CliParser& parser) {
-    return parser.number("step-length", 0.07, 0.001, 0.15);
+    return numberOf(parser, experiment::kStepLengthLimit);
 }
 
 } // namespace
@@ -63,13 +50,10 @@ int runExperimentTable1(const QStringList& arguments) {
         spec.stepLength_m = stepLengthFrom(parser);
         spec.controller = controllerFrom(parser).toStdString();
         spec.reference = parser
-                             .choice("reference", QStringLiteral("fixed"),
-                                     {"fixed", "kurt", "shifted", "proposed"})
+                             .choice("reference", experiment::kTable1ReferenceNames.front(),
+                                     experiment::kTable1ReferenceNames)
                              .toStdString();
-        return [spec](experiment::Experiment& e) {
-            const auto result = experiment::runTable1(e, spec);
-            return ExperimentOutput{result.toJson({}), result.table(), {}};
-        };
+        return experiment::table1Body(spec);
     };
     return runExperimentCommand(arguments, command);
 }

@@ -41,10 +41,7 @@ int runExperimentTable2(const QStringList& arguments) {
         experiment::Table2Spec spec;
         spec.controllers = controllersFrom(parser);
         experiment::checkControllers(spec.controllers); // before anything is made
-        return [spec](experiment::Experiment& e) {
-            const auto result = experiment::runTable2(e, spec);
-            return ExperimentOutput{result.toJson({}), result.table(), {}};
-        };
+        return experiment::table2Body(spec);
     };
     return runExperimentCommand(arguments, command);
 }

@@ -1,5 +1,5 @@
 # core/experiment: the paper's experiments on the twin (the simulated robot, lock-step) as one
-# code path for zmpctl experiment (and, to come, the console's Experiments menu): the walks of an
+# code path for zmpctl experiment and the console's Experiments menu: the walks of an
 # experiment on a pool of workers, their cells, the table1/table2/sweep definitions, the paper's
 # values (docs/results.md).
 zmp_add_library(zmp_experiment
@@ -7,7 +7,11 @@ zmp_add_library(zmp_experiment
     CancelToken.cpp CancelToken.h
     Experiment.cpp Experiment.h
     ExperimentError.h
+    ExperimentLimits.cpp ExperimentLimits.h
+    ExperimentReport.cpp ExperimentReport.h
+    BackgroundExperiment.cpp BackgroundExperiment.h
     ExperimentSetup.h
+    FigureRun.cpp FigureRun.h
     Figures.cpp Figures.h
     GridAxis.cpp GridAxis.h
     PaperValues.h

@@ -99,6 +99,9 @@ std::vector<WalkRecord> Experiment::run(const std::vector<WalkJob>& jobs) {
     }
     std::vector<WalkRecord> records(jobs.size());
     total_ += static_cast<int>(jobs.size());
+    if (planned_) {
+        planned_(total_);
+    }
     std::atomic<std::size_t> next{0};
     std::mutex failureMutex;
     std::exception_ptr failure;
@@ -214,6 +217,14 @@ QJsonObject Experiment::header() const {
         {"sessions", keepsSessions() ? QJsonValue(QString::fromStdString(folder_)) : QJsonValue()},
         {"interrupted", interrupted()},
     };
+}
+
+QJsonObject Experiment::withHeader(const QJsonObject& members) const {
+    QJsonObject o = header();
+    for (auto it = members.begin(); it != members.end(); ++it) {
+        o.insert(it.key(), it.value());
+    }
+    return o;
 }
 
 } // namespace zmp::experiment

@@ -59,6 +59,8 @@ public:
 
     /// Called on the thread that called run(), once per walk as it ends.
     void onProgress(std::function<void(const WalkProgress&)> f) { progress_ = std::move(f); }
+    /// Called on the thread that calls run(), before its walks start: walks in all so far.
+    void onPlanned(std::function<void(int total)> f) { planned_ = std::move(f); }
     /// Ask it to stop (from any thread).
     CancelToken& cancel() { return cancel_; }
 
@@ -82,6 +84,8 @@ public:
     /// Members of every experiment's JSON object: its name, the software's version, the seeds,
     /// the steps, the gait, the sessions' folder, whether it was interrupted.
     QJsonObject header() const;
+    /// header() with `members` after it: the one JSON object of `zmpctl experiment --json`.
+    QJsonObject withHeader(const QJsonObject& members) const;
     /// The session of `label` as JSON: its path when kept, else null.
     QJsonValue sessionJson(const std::string& label) const;
     /// A walk of a table's cell as JSON: {seed, ended, steps_done, xn_rms, nm_rms_deg, session}.
@@ -95,6 +99,7 @@ private:
     std::string folder_;
     CancelToken cancel_;
     std::function<void(const WalkProgress&)> progress_;
+    std::function<void(int)> planned_;
     int total_ = 0;
     int done_ = 0;
     int status_ = 0;

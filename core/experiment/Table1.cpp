@@ -1,6 +1,7 @@
 #include "Table1.h"
 
 #include "ExperimentError.h"
+#include "ExperimentLimits.h"
 #include "PaperValues.h"
 
 #include "estimation/HLawFit.h"
@@ -31,12 +32,30 @@ estimation::SwingEstimate swingEstimateOf(const std::string& sessionPath, double
 } // namespace
 
 void checkSwingTimes(const std::vector<double>& swingTimes) {
+    const NumberLimit& limit = kSwingTimeLimit;
     for (double t : swingTimes) {
-        if (!std::isfinite(t) || t < 0.5 || t > 10) {
+        if (!std::isfinite(t) || t < limit.min || t > limit.max) {
             throw ExperimentUsageError("--swing-times: '" + labelNumber(t) +
-                                       "' is not a swing time in [0.5, 10] s");
+                                       "' is not a swing time in [" + labelNumber(limit.min) +
+                                       ", " + labelNumber(limit.max) + "] s");
         }
     }
+}
+
+std::vector<double> parseSwingTimes(const QString& text) {
+    std::vector<double> times;
+    for (const QString& item : text.split(',')) {
+        bool ok = false;
+        const double t = item.trimmed().toDouble(&ok);
+        if (!ok) {
+            throw ExperimentUsageError(
+                "--swing-times: '" + item.left(40).toStdString() + "' is not a swing time in [" +
+                labelNumber(kSwingTimeLimit.min) + ", " + labelNumber(kSwingTimeLimit.max) + "] s");
+        }
+        times.push_back(t);
+    }
+    checkSwingTimes(times); // the range is the experiment's rule
+    return times;
 }
 
 Table1Result runTable1(Experiment& experiment, const Table1Spec& spec) {

@@ -45,8 +45,11 @@ struct Table1Result {
     TextTable table() const;
 };
 
-/// Throws ExperimentUsageError naming a swing time outside [0.5, 10] s.
+/// Throws ExperimentUsageError naming a swing time outside kSwingTimeLimit ([0.5, 10] s).
 void checkSwingTimes(const std::vector<double>& swingTimes);
+/// "1.8,2.4" (--swing-times, the console's field) as swing times, checked; throws
+/// ExperimentUsageError naming the item that is no swing time.
+std::vector<double> parseSwingTimes(const QString& text);
 /// Throws as checkSwingTimes(), ExperimentIoError as Experiment::run().
 Table1Result runTable1(Experiment& experiment, const Table1Spec& spec);
 

@@ -1,6 +1,7 @@
 #include "Table2.h"
 
 #include "ExperimentError.h"
+#include "ExperimentLimits.h"
 #include "PaperValues.h"
 
 #include "loop/BalanceParameters.h"
@@ -47,7 +48,7 @@ std::vector<double> table2StepLengths() {
 
 void checkControllers(const QStringList& controllers) {
     for (const QString& c : controllers) {
-        if (c != "svr" && c != "pd" && c != "none") {
+        if (!kControllerNames.contains(c)) {
             throw ExperimentUsageError("--controllers: '" + c.left(40).toStdString() +
                                        "' is none of svr, pd, none");
         }

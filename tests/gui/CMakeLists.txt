@@ -42,3 +42,9 @@ zmp_add_test(tst_analysis_wiring SOURCES console/tst_AnalysisWiring.cpp LABEL gu
 # reference, both walks overlaid and their indexes side by side.
 zmp_add_test(tst_rerun_window SOURCES console/tst_RerunWindow.cpp LABEL gui
   LIBS zmp_console_app zmp_sim_transport TIMEOUT 300)
+# The Experiments menu (issue 15): a short Table 2 from the menu against zmpctl experiment --json
+# (a process), Cancel of a sweep, the sessions' folder in the browser.
+zmp_add_test(tst_experiments SOURCES console/tst_Experiments.cpp LABEL gui LIBS zmp_console_app
+  TIMEOUT 900)
+target_compile_definitions(tst_experiments PRIVATE ZMPCTL_PATH="$<TARGET_FILE:zmpctl>")
+add_dependencies(tst_experiments zmpctl)
