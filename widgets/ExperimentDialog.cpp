@@ -63,7 +63,8 @@ ExperimentDialog::ExperimentDialog(Kind kind, const QString& folder, QWidget* pa
     , kind_(kind) {
     setObjectName(QStringLiteral("experimentDialog"));
     setWindowTitle(title(kind));
-    setModal(false); // the live window's emergency stop stays within reach
+    setModal(false);      // the live window's emergency stop stays within reach
+    setMinimumWidth(560); // the note in a few lines, the folder's path readable
     auto* layout = new QVBoxLayout(this);
     auto* twin = new QLabel(
         tr("<b>The walks run on the twin</b> (the built-in simulated robot, lock-step, the "
