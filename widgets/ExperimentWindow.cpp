@@ -138,6 +138,9 @@ void ExperimentWindow::showReport(const experiment::ExperimentReport& report, bo
     for (const auto& figure : report.figures) {
         tabs_->addTab(makeFigurePlot(figure, tabs_), figure.file);
     }
+    if (!report.figures.empty()) {
+        tabs_->setCurrentIndex(1); // the first figure: the table only lists the files
+    }
 }
 
 } // namespace zmp::widgets
