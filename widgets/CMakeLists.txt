@@ -12,6 +12,7 @@ zmp_add_library(zmp_widgets
     ExperimentDialog.cpp ExperimentDialog.h
     ExperimentWindow.cpp ExperimentWindow.h
     EventLog.cpp EventLog.h
+    FileChooser.cpp FileChooser.h
     GaitSelector.cpp GaitSelector.h
     HLawEditor.cpp HLawEditor.h
     LinkStatusPanel.cpp LinkStatusPanel.h

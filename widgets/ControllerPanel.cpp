@@ -1,4 +1,5 @@
 #include "widgets/ControllerPanel.h"
+#include "widgets/FileChooser.h"
 
 #include <QFileDialog>
 #include <QFileInfo>
@@ -87,13 +88,11 @@ bool ControllerPanel::loadModel(const QString& path) {
 }
 
 void ControllerPanel::chooseFile() {
-    const QString path = QFileDialog::getOpenFileName(this, tr("SVR model"), folder_,
-                                                      tr("SVR models (*.model);;All files (*)"));
-    if (path.isEmpty()) {
-        return;
-    }
-    folder_ = QFileInfo(path).absolutePath();
-    loadModel(path);
+    widgets::chooseFile(this, {tr("SVR model"), folder_, tr("SVR models (*.model);;All files (*)")},
+                        [this](const QString& path) {
+                            folder_ = QFileInfo(path).absolutePath();
+                            loadModel(path);
+                        });
 }
 
 void ControllerPanel::pendingApplied() {

@@ -1,4 +1,5 @@
 #include "widgets/GaitSelector.h"
+#include "widgets/FileChooser.h"
 
 #include <QFileDialog>
 #include <QFileInfo>
@@ -49,13 +50,12 @@ void GaitSelector::setState(session::LoopState state) {
 }
 
 void GaitSelector::chooseFile() {
-    const QString path = QFileDialog::getOpenFileName(this, tr("Gait from file"), folder_,
-                                                      tr("Gait cycles (*.csv);;All files (*)"));
-    if (path.isEmpty()) {
-        return;
-    }
-    folder_ = QFileInfo(path).absolutePath();
-    emit fileRequested(path);
+    widgets::chooseFile(this,
+                        {tr("Gait from file"), folder_, tr("Gait cycles (*.csv);;All files (*)")},
+                        [this](const QString& path) {
+                            folder_ = QFileInfo(path).absolutePath();
+                            emit fileRequested(path);
+                        });
 }
 
 } // namespace zmp::widgets

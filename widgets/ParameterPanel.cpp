@@ -1,4 +1,5 @@
 #include "widgets/ParameterPanel.h"
+#include "widgets/FileChooser.h"
 
 #include "loop/BalanceParameters.h"
 #include "loop/ParameterPreset.h"
@@ -333,21 +334,23 @@ bool ParameterPanel::loadPreset(const QString& path) {
 }
 
 void ParameterPanel::savePresetAs() {
-    const QString path = QFileDialog::getSaveFileName(this, tr("Save parameter preset"),
-                                                      presetFolder_, tr("Presets (*.json)"));
-    if (!path.isEmpty()) {
+    FileChoice choice{tr("Save parameter preset"), presetFolder_, tr("Presets (*.json)")};
+    choice.accept = QFileDialog::AcceptSave;
+    choice.mode = QFileDialog::AnyFile;
+    choice.defaultSuffix = QStringLiteral("json");
+    chooseFile(this, choice, [this](const QString& path) {
         presetFolder_ = QFileInfo(path).absolutePath();
         savePreset(path);
-    }
+    });
 }
 
 void ParameterPanel::loadPresetFrom() {
-    const QString path = QFileDialog::getOpenFileName(
-        this, tr("Load parameter preset"), presetFolder_, tr("Presets (*.json);;All files (*)"));
-    if (!path.isEmpty()) {
-        presetFolder_ = QFileInfo(path).absolutePath();
-        loadPreset(path);
-    }
+    chooseFile(this,
+               {tr("Load parameter preset"), presetFolder_, tr("Presets (*.json);;All files (*)")},
+               [this](const QString& path) {
+                   presetFolder_ = QFileInfo(path).absolutePath();
+                   loadPreset(path);
+               });
 }
 
 void ParameterPanel::showPendingValues() {

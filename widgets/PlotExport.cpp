@@ -95,7 +95,10 @@ void PlotExport::chooseFile() {
         else
             emit failed(path, why);
     });
-    dialog->open(); // window-modal, returns at once: the emergency stop stays reachable
+    // Not modal (open() would be window-modal and keep the emergency stop's button out of reach;
+    // widgets/FileChooser.h): this one reads its name filter when a file is chosen.
+    dialog->setWindowModality(Qt::NonModal);
+    dialog->show();
 }
 
 } // namespace zmp::widgets

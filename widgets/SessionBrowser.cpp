@@ -2,6 +2,7 @@
 
 #include "session/SessionAnnotator.h"
 #include "session/SessionError.h"
+#include "widgets/FileChooser.h"
 #include "widgets/SessionSortProxy.h"
 #include "widgets/SessionTableModel.h"
 
@@ -452,13 +453,10 @@ void SessionBrowser::deleteForGood(const QStringList& paths) {
 }
 
 void SessionBrowser::chooseFolder() {
-    auto* dialog = new QFileDialog(this, tr("Open session folder"));
-    dialog->setObjectName("sessionFolderDialog");
-    dialog->setFileMode(QFileDialog::Directory);
-    dialog->setOption(QFileDialog::ShowDirsOnly);
-    dialog->setAttribute(Qt::WA_DeleteOnClose);
-    connect(dialog, &QFileDialog::fileSelected, this, &SessionBrowser::addFolder);
-    dialog->open();
+    FileChoice choice{tr("Open session folder")};
+    choice.mode = QFileDialog::Directory;
+    choice.objectName = QStringLiteral("sessionFolderDialog");
+    chooseFile(this, choice, [this](const QString& folder) { addFolder(folder); });
 }
 
 } // namespace zmp::widgets

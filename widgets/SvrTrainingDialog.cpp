@@ -1,4 +1,5 @@
 #include "widgets/SvrTrainingDialog.h"
+#include "widgets/FileChooser.h"
 
 #include "control/Errors.h"
 #include "control/SvrFiles.h"
@@ -289,21 +290,22 @@ void SvrTrainingDialog::onFinished() {
 }
 
 void SvrTrainingDialog::addFiles() {
-    const QStringList files = QFileDialog::getOpenFileNames(
-        this, tr("Sessions to train on"), folder_, tr("Sessions (*.db);;All files (*)"));
-    if (!files.isEmpty()) {
+    FileChoice choice{tr("Sessions to train on"), folder_, tr("Sessions (*.db);;All files (*)")};
+    choice.mode = QFileDialog::ExistingFiles;
+    chooseFiles(this, choice, [this](const QStringList& files) {
         folder_ = QFileInfo(files.first()).absolutePath();
         setSessions(sessions() + files);
-    }
+    });
 }
 
 void SvrTrainingDialog::chooseSaveFile() {
-    const QString path = QFileDialog::getSaveFileName(this, tr("Save the SVR model"), folder_,
-                                                      tr("SVR models (*.svr);;All files (*)"));
-    if (!path.isEmpty()) {
+    FileChoice choice{tr("Save the SVR model"), folder_, tr("SVR models (*.svr);;All files (*)")};
+    choice.accept = QFileDialog::AcceptSave;
+    choice.mode = QFileDialog::AnyFile;
+    chooseFile(this, choice, [this](const QString& path) {
         folder_ = QFileInfo(path).absolutePath();
         saveTo(path);
-    }
+    });
 }
 
 bool SvrTrainingDialog::saveTo(const QString& path) {

@@ -3,6 +3,7 @@
 #include "ReplayWindow.h"
 
 #include "widgets/EstimateDialog.h"
+#include "widgets/FileChooser.h"
 #include "widgets/HLawEditor.h"
 
 #include <QAction>
@@ -32,12 +33,7 @@ AnalysisWiring::AnalysisWiring(QMainWindow& window, QMenu& sessions,
         widgets::SessionAnalysisDialog* dialog = entry.first;
         int* generation = entry.second;
         connect(dialog, &widgets::SessionAnalysisDialog::chooseSessions, this,
-                [this, dialog, generation] {
-                    if (const QStringList paths = askForSessions(dialog->windowTitle());
-                        !paths.isEmpty()) {
-                        read(*dialog, paths, *generation);
-                    }
-                });
+                [this, dialog, generation] { askForSessions(*dialog, *generation); });
     }
 }
 
@@ -77,18 +73,21 @@ void AnalysisWiring::fitFrom(const QStringList& paths) {
 }
 
 void AnalysisWiring::openOn(widgets::SessionAnalysisDialog& dialog, int& generation) {
-    QStringList paths = sessionsToUse();
-    if (paths.isEmpty()) {
-        paths = askForSessions(dialog.windowTitle());
-    }
+    const QStringList paths = sessionsToUse();
     if (!paths.isEmpty()) {
         read(dialog, paths, generation);
+    } else {
+        askForSessions(dialog, generation);
     }
 }
 
-QStringList AnalysisWiring::askForSessions(const QString& title) const {
-    return QFileDialog::getOpenFileNames(&window_, title, QString(),
-                                         tr("Sessions (*.db);;All files (*)"));
+void AnalysisWiring::askForSessions(widgets::SessionAnalysisDialog& dialog, int& generation) {
+    widgets::FileChoice choice{dialog.windowTitle(), QString(),
+                               tr("Sessions (*.db);;All files (*)")};
+    choice.mode = QFileDialog::ExistingFiles;
+    widgets::chooseFiles(&window_, choice, [this, &dialog, &generation](const QStringList& chosen) {
+        read(dialog, chosen, generation);
+    });
 }
 
 void AnalysisWiring::read(widgets::SessionAnalysisDialog& dialog, const QStringList& paths,

@@ -51,7 +51,9 @@ public slots:
 private:
     /// `dialog` on sessionsToUse(), else on files asked for.
     void openOn(widgets::SessionAnalysisDialog& dialog, int& generation);
-    QStringList askForSessions(const QString& title) const;
+    /// Asks for session files (a dialog that does not block the window) and reads them into
+    /// `dialog`.
+    void askForSessions(widgets::SessionAnalysisDialog& dialog, int& generation);
     /// Shows `dialog`, reads `paths` on a worker thread and gives the estimates to `dialog` on
     /// this thread; a reading overtaken by a newer one for the same `generation` is dropped.
     void read(widgets::SessionAnalysisDialog& dialog, const QStringList& paths, int& generation);

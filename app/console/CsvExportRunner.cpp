@@ -1,5 +1,7 @@
 #include "CsvExportRunner.h"
 
+#include "widgets/FileChooser.h"
+
 #include <QDir>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -46,16 +48,16 @@ void CsvExportRunner::ask(const QString& session, const session::SampleRange& ra
     const QString name = info.completeBaseName() +
                          (label.isEmpty() ? QString() : QStringLiteral("-") + label) +
                          QStringLiteral(".csv");
-    auto* dialog = new QFileDialog(window_, tr("Export samples as CSV"), info.absolutePath(),
-                                   tr("CSV (*.csv);;All files (*)"));
-    dialog->setObjectName("exportCsvDialog");
-    dialog->setAcceptMode(QFileDialog::AcceptSave);
-    dialog->setDefaultSuffix(QStringLiteral("csv"));
-    dialog->selectFile(name);
-    dialog->setAttribute(Qt::WA_DeleteOnClose);
-    connect(dialog, &QFileDialog::fileSelected, this,
-            [this, session, range](const QString& output) { start(session, output, range); });
-    dialog->open();
+    widgets::FileChoice choice{tr("Export samples as CSV"), info.absolutePath(),
+                               tr("CSV (*.csv);;All files (*)")};
+    choice.mode = QFileDialog::AnyFile;
+    choice.accept = QFileDialog::AcceptSave;
+    choice.defaultSuffix = QStringLiteral("csv");
+    choice.selected = name;
+    choice.objectName = QStringLiteral("exportCsvDialog");
+    widgets::chooseFile(window_, choice, [this, session, range](const QString& output) {
+        start(session, output, range);
+    });
 }
 
 bool CsvExportRunner::start(const QString& session, const QString& output,

@@ -3,6 +3,7 @@
 #include "ReplayWindow.h"
 
 #include "session/SessionError.h"
+#include "widgets/FileChooser.h"
 #include "widgets/Notice.h"
 
 #include <QAction>
@@ -53,11 +54,9 @@ void RecentSessions::refill() {
 }
 
 void RecentSessions::openDialog() {
-    const QString path = QFileDialog::getOpenFileName(window_, tr("Open session"), QString(),
-                                                      tr("Sessions (*.db);;All files (*)"));
-    if (!path.isEmpty()) {
-        open(path);
-    }
+    widgets::chooseFile(window_,
+                        {tr("Open session"), QString(), tr("Sessions (*.db);;All files (*)")},
+                        [this](const QString& path) { open(path); });
 }
 
 bool RecentSessions::open(const QString& path) {

@@ -7,6 +7,7 @@
 #include "loop/BalanceParameters.h"
 #include "session/SessionError.h"
 #include "session/SessionReader.h"
+#include "widgets/FileChooser.h"
 #include "widgets/Notice.h"
 #include "widgets/RerunDialog.h"
 
@@ -66,11 +67,9 @@ QAction* RerunWiring::addToSessionsMenu(QMenu* menu, QWidget* window,
     auto* action = menu->addAction(tr("&Re-run with other parameters…"));
     action->setObjectName("actionRerunSession");
     QObject::connect(action, &QAction::triggered, window, [window, robot] {
-        const QString path = QFileDialog::getOpenFileName(window, tr("Re-run a session"), QString(),
-                                                          tr("Sessions (*.db);;All files (*)"));
-        if (!path.isEmpty()) {
-            open(window, path, robot);
-        }
+        widgets::chooseFile(
+            window, {tr("Re-run a session"), QString(), tr("Sessions (*.db);;All files (*)")},
+            [window, robot](const QString& path) { open(window, path, robot); });
     });
     return action;
 }

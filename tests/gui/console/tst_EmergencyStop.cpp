@@ -17,6 +17,7 @@
 #include <QSemaphore>
 #include <QSpinBox>
 #include <QStandardPaths>
+#include <QTimer>
 #include <QtTest>
 
 #include <atomic>
@@ -117,6 +118,42 @@ private slots:
         press(&dialog, Qt::Key_Escape);
         QVERIFY(holds(c));
         QVERIFY(dialog.isVisible());
+    }
+
+    // The console's file choosers leave the window live: a static QFileDialog function is
+    // application-modal and open() window-modal, and either kept the emergency stop's button out
+    // of reach (Esc still stopped the robot). The probe looks while the chooser is up, whether
+    // trigger() returns at once or runs the dialog's own event loop, and then closes it.
+    void theFileChoosersLeaveTheStopButtonWithinReach_data() {
+        QTest::addColumn<QString>("action");
+        for (const char* name : {"actionOpenSession", "actionRerunSession", "actionHLaw",
+                                 "actionEstimateAlphaH"}) {
+            QTest::newRow(name) << QString::fromLatin1(name);
+        }
+    }
+    void theFileChoosersLeaveTheStopButtonWithinReach() {
+        QFETCH(QString, action);
+        test::StandingConsole c;
+        QVERIFY(c.stand());
+        auto* a = c.window.findChild<QAction*>(action);
+        QVERIFY(a);
+        std::optional<bool> blocked;
+        QTimer probe;
+        probe.setInterval(20);
+        connect(&probe, &QTimer::timeout, [&] {
+            for (QWidget* w : QApplication::topLevelWidgets()) {
+                auto* d = qobject_cast<QFileDialog*>(w);
+                if (d && d->isVisible() && !blocked) {
+                    blocked = QApplication::activeModalWidget() != nullptr;
+                    d->reject();
+                }
+            }
+        });
+        probe.start();
+        a->trigger();
+        QTRY_VERIFY_WITH_TIMEOUT(blocked.has_value(), test::kPatienceMs);
+        QCOMPARE(*blocked, false);
+        QVERIFY(button(c.window, "emergencyButton")->isEnabled());
     }
 
     // The stop overtakes work queued to the loop before it, and asking for it never waits on
