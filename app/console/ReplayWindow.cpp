@@ -85,6 +85,9 @@ ReplayWindow::ReplayWindow(const QString& path, const robot::RobotDescription& r
             .arg(clock.kind() == session::ReplayClock::Kind::Robot ? tr("the robot's clock")
                                                                    : tr("arrival time")));
 
+    // Events at their recorded time on the replay's clock, not at the time they are shown.
+    events_->showRecordedTimes(
+        [this](std::int64_t ns) { return player_->cursor().clock().timeOfArrival(ns); });
     connect(player_.get(), &session::ReplayPlayer::samplesPlayed, this, &ReplayWindow::played);
     connect(player_.get(), &session::ReplayPlayer::eventsPlayed, this,
             [this](const std::vector<session::SessionEvent>& events) {

@@ -113,6 +113,10 @@ private slots:
         QCOMPARE(indexOf(window.history().at(window.history().size() - 1)), kSamples - 1);
         const QString log = window.eventLog()->toPlainText();
         QVERIFY2(log.contains("the robot fell"), qPrintable(log));
+        // Stamped with its recorded time on the replay's clock (sample 950's robot time,
+        // 3 + 9.5 s), not with the time it was shown at.
+        QVERIFY2(log.contains("12.500 s  state      walking -> holding: the robot fell"),
+                 qPrintable(log));
         for (int step = 1; step <= 4; ++step) // steps 1..4 end while playing; 5 runs to the end
             QVERIFY2(log.contains(QStringLiteral("step %1: XN_RMS").arg(step)), qPrintable(log));
     }
