@@ -126,8 +126,8 @@ private slots:
     // trigger() returns at once or runs the dialog's own event loop, and then closes it.
     void theFileChoosersLeaveTheStopButtonWithinReach_data() {
         QTest::addColumn<QString>("action");
-        for (const char* name : {"actionOpenSession", "actionRerunSession", "actionHLaw",
-                                 "actionEstimateAlphaH"}) {
+        for (const char* name :
+             {"actionOpenSession", "actionRerunSession", "actionHLaw", "actionEstimateAlphaH"}) {
             QTest::newRow(name) << QString::fromLatin1(name);
         }
     }
