@@ -45,14 +45,18 @@ void SessionWiring::connect(ConsoleSession& session, const ConsolePanels& p, Let
 void SessionWiring::connectLoop(ConsoleSession& session, const ConsolePanels& p) {
     loop::BalanceLoop* loop = session.loop();
     QObject::connect(loop, &loop::BalanceLoop::stateChanged, p.controls,
-                     [p](session::LoopState, session::LoopState to, const QString& reason) {
+                     [p](session::LoopState from, session::LoopState to, const QString& reason) {
                          p.controls->setState(to, reason);
                          p.gait->setState(to);
                          p.linkState->setText(QString::fromLatin1(loop::toString(to)));
+                         const QString holding = QObject::tr("Holding: ");
                          if (to == session::LoopState::Holding) {
                              // Whose hold and why (the operator's, a fall, the robot's own
                              // watchdog).
-                             p.status->showMessage(QObject::tr("Holding: %1").arg(reason));
+                             p.status->showMessage(holding + reason);
+                         } else if (from == session::LoopState::Holding &&
+                                    p.status->currentMessage().startsWith(holding)) {
+                             p.status->clearMessage(); // the hold is over: never left saying so
                          }
                      });
     QObject::connect(loop, &loop::BalanceLoop::eventOccurred, p.events,

@@ -17,6 +17,7 @@
 #include <QSemaphore>
 #include <QSpinBox>
 #include <QStandardPaths>
+#include <QStatusBar>
 #include <QTimer>
 #include <QtTest>
 
@@ -186,6 +187,21 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(probed.load(), test::kPatienceMs);
         QCOMPARE(*seen, session::LoopState::Holding);
         QVERIFY(holds(c));
+    }
+
+    // The status bar says whose hold it is, and stops saying it once the hold is over (it kept
+    // "Holding: emergency stop" while the robot walked again; found by a tester).
+    void theHoldMessageGoesWhenTheHoldEnds() {
+        test::StandingConsole c;
+        QVERIFY(c.stand());
+        press(&c.window, Qt::Key_Escape);
+        QVERIFY(holds(c));
+        QTRY_VERIFY(c.window.statusBar()->currentMessage().startsWith(QStringLiteral("Holding: ")));
+        QTest::mouseClick(button(c.window, "resumeButton"), Qt::LeftButton);
+        QTRY_VERIFY_WITH_TIMEOUT(stateText(c.window) != QStringLiteral("Holding"),
+                                 test::kPatienceMs);
+        QVERIFY2(!c.window.statusBar()->currentMessage().startsWith(QStringLiteral("Holding")),
+                 qPrintable(c.window.statusBar()->currentMessage()));
     }
 
     // Grey when it cannot act, red when it can.
