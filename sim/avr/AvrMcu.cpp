@@ -2,6 +2,7 @@
 
 #include "zmp_avr_board.h"
 
+#include <cstdlib>
 #include <simavr/avr_adc.h>
 #include <simavr/avr_eeprom.h>
 #include <simavr/avr_ioport.h>
@@ -58,6 +59,12 @@ AvrMcu::AvrMcu(const std::filesystem::path& elf, std::span<const std::uint8_t> e
     }
     avr_init(avr_);
     avr_load_firmware(avr_, &firmware);
+    // simavr copied the flash image into the MCU; the image and its symbol table are the
+    // caller's to free (the symbols once the MCU is gone: a tracing build points at them).
+    std::free(firmware.flash);
+    firmware.flash = nullptr;
+    symbols_ = firmware.symbol;
+    symbolCount_ = firmware.symbolcount;
     avr_->frequency = ZMP_AVR_F_CPU;
     avr_->vcc = avr_->avcc = avr_->aref = ZMP_AVR_ADC_REFERENCE_MV;
     avr_->sleep = &noRealTimeSleep;
@@ -108,6 +115,10 @@ AvrMcu::~AvrMcu() {
     if (avr_ != nullptr) {
         avr_terminate(avr_);
     }
+    for (std::uint32_t i = 0; i < symbolCount_; ++i) {
+        std::free(symbols_[i]);
+    }
+    std::free(symbols_);
 }
 
 AvrMcu::Cycle AvrMcu::cycle() const {

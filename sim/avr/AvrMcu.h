@@ -15,6 +15,7 @@
 #include <vector>
 
 struct avr_t;
+struct avr_symbol_t;
 
 namespace zmp::sim::avr {
 
@@ -85,6 +86,8 @@ private:
     static std::uint64_t feedByte(avr_t* avr, std::uint64_t when, void* param);
 
     avr_t* avr_ = nullptr;
+    avr_symbol_t** symbols_ = nullptr; ///< the ELF's symbols, simavr's malloc'd copies
+    std::uint32_t symbolCount_ = 0;
     bool stopRequested_ = false;
     OnByte onTransmit_;
     std::deque<std::uint8_t> rxQueue_;
