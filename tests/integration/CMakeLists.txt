@@ -111,3 +111,8 @@ add_dependencies(tst_session_rerun_cli zmpctl)
 zmp_add_test(tst_svr_from_session SOURCES zmpctl/tst_SvrFromSession.cpp LABEL integration TIMEOUT 600)
 target_compile_definitions(tst_svr_from_session PRIVATE ZMPCTL_PATH="$<TARGET_FILE:zmpctl>")
 add_dependencies(tst_svr_from_session zmpctl)
+
+# How the balance correction reaches the measured ZMP on the simulated robot (issue 15,
+# docs/controller.md): step responses, the sway mode, the filter's lag.
+zmp_add_test(tst_correction_step_response SOURCES control/tst_CorrectionStepResponse.cpp
+  LABEL integration LIBS zmp_sim zmp_control zmp_gait zmp_signal)
