@@ -41,6 +41,7 @@ enum class Share { Both, TorsoOnly, AnkleOnly };
 struct Response {
     std::vector<double> raw_m;      ///< CoP of the pads' true forces less its baseline
     std::vector<double> filtered_m; ///< CoP of the filtered ADC readings less its baseline
+    std::vector<double> com_m;      ///< the whole robot's CoM (MuJoCo's) less its baseline
 };
 
 /// The step response, sample k read (k + 1) periods after the correction was written: the
@@ -92,6 +93,7 @@ Response stepResponse(Stance stance, double correction_rad, double seconds,
     const int after = static_cast<int>(std::lround(seconds / kPeriod_s));
     std::vector<double> raw;
     std::vector<double> filtered;
+    std::vector<double> com;
     bool primed = false;
     for (int k = -before; k < after; ++k) {
         const control::JointCorrection split =
@@ -129,6 +131,7 @@ Response stepResponse(Stance stance, double correction_rad, double seconds,
         std::copy(truth.begin(), truth.end(), pads.begin());
         raw.push_back(copX(pads));
         filtered.push_back(copX(newtons));
+        com.push_back(robot.centreOfMass().x());
     }
     const auto less = [before](std::vector<double> v) {
         double base = 0;
@@ -142,7 +145,7 @@ Response stepResponse(Stance stance, double correction_rad, double seconds,
         }
         return v;
     };
-    return {less(raw), less(filtered)};
+    return {less(raw), less(filtered), less(com)};
 }
 
 /// Mean of the last `n` samples over the step: the settled gain in m/rad.
@@ -288,6 +291,27 @@ private slots:
         QVERIFY(m.peakGain > 4 * staticGain);
         QVERIFY(m.crossoverHz > 1.2 && m.crossoverHz < 2.6);
         QVERIFY(m.maxKp_rad_m > 0.7 && m.maxKp_rad_m < 1.5);
+    }
+
+    void theCentreOfMassSwaysLess_data() { aSwayModeBoundsTheGain_data(); }
+    // The same correction seen in the CoM rather than the ZMP: the linear inverted pendulum's
+    // ZMP is the CoM less its acceleration over ω_n² (docs/equations.md, symbols), so the
+    // sway's acceleration, not the CoM's motion, makes the ZMP's resonance. A loop on the CoM
+    // can have several times the ZMP loop's gain.
+    void theCentreOfMassSwaysLess() {
+        QFETCH(int, stance);
+        const Response r = stepResponse(static_cast<Stance>(stance), kStep_rad, 6.0);
+        const double comStatic = -settledGain(r.com_m, 100, kStep_rad);
+        const Margin com = margin(r.com_m);
+        const Margin zmp = margin(r.filtered_m);
+        qInfo("CoM: static %.3f m/rad, peak %.3f m/rad at %.2f Hz (%.1f times static); phase "
+              "-180 deg at %.2f Hz, largest stable K %.1f rad/m (ZMP: %.2f rad/m)",
+              comStatic, com.peakGain, com.peakHz, com.peakGain / comStatic, com.crossoverHz,
+              com.maxKp_rad_m, zmp.maxKp_rad_m);
+        QVERIFY2(comStatic > 0.08 && comStatic < 0.16, qPrintable(QString::number(comStatic)));
+        QVERIFY(com.peakGain < 3 * comStatic);
+        QVERIFY(com.crossoverHz > zmp.crossoverHz);
+        QVERIFY(com.maxKp_rad_m > 5 * zmp.maxKp_rad_m);
     }
 
     // The loop's 2nd-order, 5 Hz Butterworth at 100 Hz against the analog filter's phase
