@@ -106,7 +106,8 @@ SvrTrainingDialog::SvrTrainingDialog(std::function<QStringList()> selected, QWid
     auto* gridBox = new QGroupBox(tr("Grid"), this);
     auto* form = new QFormLayout(gridBox);
     const control::GridSettings defaults;
-    c_ = listField(defaults.c, "svrGridC", gridBox);
+    c_ = listField(defaults.cFactor, "svrGridC", gridBox);
+    c_->setToolTip(tr("Factors of the teacher's corrections' standard deviation."));
     epsilon_ = listField(defaults.epsilonFactor, "svrGridEpsilon", gridBox);
     epsilon_->setToolTip(tr("Factors of the teacher's corrections' standard deviation."));
     gamma_ = listField(defaults.gamma, "svrGridGamma", gridBox);
@@ -118,7 +119,7 @@ SvrTrainingDialog::SvrTrainingDialog(std::function<QStringList()> selected, QWid
     workers_->setObjectName("svrWorkers");
     workers_->setRange(1, 64);
     workers_->setValue(std::max(1, QThread::idealThreadCount()));
-    form->addRow(tr("C"), c_);
+    form->addRow(tr("C × std"), c_);
     form->addRow(tr("ε × std"), epsilon_);
     form->addRow(tr("γ"), gamma_);
     form->addRow(tr("Folds"), folds_);

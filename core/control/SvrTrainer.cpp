@@ -185,7 +185,10 @@ double targetSpread(const ControlSamples& samples) {
 
 TrainingGrid gridFor(const ControlSamples& samples, const GridSettings& settings) {
     const double base = targetSpread(samples);
-    TrainingGrid grid{settings.c, {}, settings.gamma};
+    TrainingGrid grid{{}, {}, settings.gamma};
+    for (const double factor : settings.cFactor) {
+        grid.c.push_back(factor * base);
+    }
     for (const double factor : settings.epsilonFactor) {
         grid.epsilon.push_back(factor * base);
     }

@@ -28,18 +28,24 @@ struct TrainingGrid {
 
 /// A grid as the operator gives it, before the data are known: epsilon as factors of the
 /// targets' standard deviation (targetSpread). The defaults are the default grid's.
+/// C and epsilon are factors of the targets' standard deviation s: an epsilon-SVR on targets y
+/// with (C, epsilon) is the same problem as on y / s with (C / s, epsilon / s), its solution
+/// scaled by s. So a factor means the same on corrections of centiradians as on targets of
+/// order 1, where libsvm's usual grids (C 0.1-100) are well posed; C in radians (0.1-100 on
+/// corrections whose s is about 3e-3 rad) was C 30-30,000 on unit targets, where libsvm's solver
+/// hits its iteration limit and a 2,000-row grid took many minutes.
 struct GridSettings {
-    std::vector<double> c{0.1, 1.0, 10.0, 100.0};
+    std::vector<double> cFactor{0.1, 1.0, 10.0, 100.0};
     std::vector<double> epsilonFactor{0.01, 0.1};
     std::vector<double> gamma{0.1, 0.5, 2.0, 8.0};
 };
 
-/// The grid of `settings` for these samples (epsilon = factor x targetSpread(samples)).
+/// The grid of `settings` for these samples (C and epsilon = factor x targetSpread(samples)).
 TrainingGrid gridFor(const ControlSamples& samples, const GridSettings& settings);
 
-/// The default grid: C in {0.1, 1, 10, 100}; gamma in {0.1, 0.5, 2, 8} (features scaled to
-/// [-1, 1]); epsilon in {0.01, 0.1} times the targets' standard deviation (1e-3 rad if they do
-/// not vary): gridFor(samples, GridSettings{}).
+/// The default grid: C in {0.1, 1, 10, 100} and epsilon in {0.01, 0.1} times the targets'
+/// standard deviation (1e-3 rad if they do not vary); gamma in {0.1, 0.5, 2, 8} (features
+/// scaled to [-1, 1]): gridFor(samples, GridSettings{}).
 TrainingGrid defaultGrid(const ControlSamples& samples);
 
 struct TrainerOptions {

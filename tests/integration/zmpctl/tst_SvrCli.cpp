@@ -11,6 +11,8 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 
@@ -180,7 +182,8 @@ private slots:
     }
 
     void gridSearchReportsEveryPoint() {
-        write(at("small.csv"), csv(samples(90, 3), true));
+        const std::vector<Sample> rows = samples(90, 3);
+        write(at("small.csv"), csv(rows, true));
         const Run train = zmpctl({"svr", "train", "--input", at("small.csv"), "--output",
                                   at("grid.svr"), "--grid", "--folds", "3", "--json"});
         QVERIFY2(train.exitCode == 0, qPrintable(train.err));
@@ -188,7 +191,21 @@ private slots:
         QCOMPARE(train.err.count(QStringLiteral("cv mse")), 32);
         const QJsonObject summary = QJsonDocument::fromJson(train.out.toUtf8()).object();
         QVERIFY(summary.contains("cv_mse_rad2"));
-        QVERIFY(QList<double>({0.1, 1.0, 10.0, 100.0}).contains(summary.value("c").toDouble()));
+        // C's factors are of the targets' standard deviation (docs/controller.md), computed
+        // here from the rows written.
+        double mean = 0.0, squares = 0.0;
+        for (const Sample& r : rows) {
+            mean += teacher(r.e, r.de) / static_cast<double>(rows.size());
+        }
+        for (const Sample& r : rows) {
+            squares += std::pow(teacher(r.e, r.de) - mean, 2);
+        }
+        const double spread = std::sqrt(squares / static_cast<double>(rows.size() - 1));
+        const double c = summary.value("c").toDouble();
+        constexpr std::array<double, 4> factors{0.1, 1.0, 10.0, 100.0};
+        QVERIFY2(std::any_of(factors.begin(), factors.end(),
+                             [&](double f) { return std::abs(c - f * spread) <= 1e-9 * c; }),
+                 qPrintable(QStringLiteral("C %1, targets' spread %2").arg(c).arg(spread)));
         const QByteArray meta = read(at("grid.svr.meta"));
         QVERIFY(meta.contains("selection=cross-validation\n"));
         QVERIFY(meta.contains("cv.folds=3\n"));

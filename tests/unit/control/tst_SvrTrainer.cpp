@@ -306,11 +306,46 @@ private slots:
 
     void defaultGridFollowsTheTargetsSpread() {
         ControlSamples s = teacherSamples(3, 9);
-        s.targets_rad << 1.0, 2.0, 3.0; // standard deviation 1
+        s.targets_rad << 2.0, 4.0, 6.0; // standard deviation 2
         const TrainingGrid g = defaultGrid(s);
-        QCOMPARE(g.c, (std::vector<double>{0.1, 1.0, 10.0, 100.0}));
+        QCOMPARE(g.c, (std::vector<double>{0.2, 2.0, 20.0, 200.0}));
         QCOMPARE(g.gamma, (std::vector<double>{0.1, 0.5, 2.0, 8.0}));
-        QCOMPARE(g.epsilon, (std::vector<double>{0.01, 0.1}));
+        QCOMPARE(g.epsilon, (std::vector<double>{0.02, 0.2}));
+    }
+
+    // An epsilon-SVR on y with (C, epsilon) is the one on k y with (k C, k epsilon), its
+    // solution scaled by k (substitute w = k w', xi = k xi' in the primal). With k a power of two
+    // every product libsvm forms scales exactly, so the grid of the same factors chooses the same
+    // point and its errors and predictions scale by k^2 and k to rounding.
+    void aGridFactorMeansTheSameWhateverTheTargetsScale() {
+        const ControlSamples s = teacherSamples(200, 12);
+        ControlSamples scaled = s;
+        constexpr double k = 1.0 / 256.0;
+        scaled.targets_rad *= k;
+        const GridSettings settings{{1.0, 100.0}, {0.05}, {0.5, 2.0}};
+        TrainerOptions options;
+        options.folds = 4;
+        options.workers = 1;
+        options.grid = gridFor(s, settings);
+        const TrainingResult one = trainSvr(s, options);
+        options.grid = gridFor(scaled, settings);
+        const TrainingResult other = trainSvr(scaled, options);
+        QCOMPARE(other.chosen.c, k * one.chosen.c);
+        QCOMPARE(other.chosen.epsilon, k * one.chosen.epsilon);
+        QCOMPARE(other.chosen.gamma, one.chosen.gamma);
+        QCOMPARE(other.grid.size(), one.grid.size());
+        for (std::size_t i = 0; i < one.grid.size(); ++i) {
+            QVERIFY(std::abs(other.grid[i].cvMse_rad2 - k * k * one.grid[i].cvMse_rad2) <=
+                    1e-9 * k * k * one.grid[i].cvMse_rad2);
+        }
+        SvrController a(one.model, one.scaling);
+        SvrController b(other.model, other.scaling);
+        const ControlSamples test = teacherSamples(50, 13);
+        for (Eigen::Index i = 0; i < test.features.rows(); ++i) {
+            const ControlInput in{test.features(i, 0), test.features(i, 1), kPeriod};
+            const double expected = k * a.correction(in);
+            QVERIFY(std::abs(b.correction(in) - expected) <= 1e-9 * std::abs(expected) + 1e-15);
+        }
     }
 
     void savedFilesLoadBackAndNameTheirData() {
