@@ -2,6 +2,7 @@
 
 #include "session/SessionAnnotator.h"
 #include "session/SessionError.h"
+#include "session/SessionTrash.h"
 #include "widgets/FileChooser.h"
 #include "widgets/SessionSortProxy.h"
 #include "widgets/SessionTableModel.h"
@@ -24,7 +25,10 @@
 #include <QTimer>
 #include <QVBoxLayout>
 
+#include <map>
 #include <set>
+#include <string>
+#include <vector>
 
 namespace zmp::widgets {
 
@@ -155,7 +159,7 @@ SessionBrowser::SessionBrowser(QWidget* parent)
     });
     changed_->setSingleShot(true);
     changed_->setInterval(kChangeGather_ms);
-    connect(changed_, &QTimer::timeout, this, &SessionBrowser::refresh);
+    connect(changed_, &QTimer::timeout, this, &SessionBrowser::checkFolders);
     connect(watcher_, &QFileSystemWatcher::directoryChanged, changed_,
             static_cast<void (QTimer::*)()>(&QTimer::start));
     updateActions();
@@ -199,10 +203,21 @@ void SessionBrowser::watch() {
     }
 }
 
-SessionBrowser::Listing SessionBrowser::list(const QStringList& folders) {
+std::vector<std::string> SessionBrowser::nativeFolders() const {
+    std::vector<std::string> folders;
+    for (const QString& f : folders_) {
+        folders.push_back(QFile::encodeName(f).toStdString());
+    }
+    return folders;
+}
+
+SessionBrowser::Listing SessionBrowser::list(const QStringList& folders,
+                                             const std::vector<std::string>& native) {
     QElapsedTimer clock;
     clock.start();
     Listing listing;
+    // Before the files are read: a change while they are, is a change from this state.
+    listing.state = session::SessionFolderState::of(native);
     for (const QString& folder : folders) {
         try {
             auto entries = session::listSessions(QFile::encodeName(folder).toStdString());
@@ -217,6 +232,18 @@ SessionBrowser::Listing SessionBrowser::list(const QStringList& folders) {
     return listing;
 }
 
+void SessionBrowser::checkFolders() {
+    if (listing_) {
+        checkAgain_ = true; // looked at once the listing under way is shown
+        return;
+    }
+    const bool changed = !listed_ || session::SessionFolderState::of(nativeFolders()) != shown_;
+    emit foldersChecked(changed);
+    if (changed) {
+        refresh();
+    }
+}
+
 void SessionBrowser::refresh() {
     if (listing_) {
         again_ = true; // what changed meanwhile is listed next
@@ -226,9 +253,11 @@ void SessionBrowser::refresh() {
         lister_.join(); // the last listing's thread, already past its result
     }
     listing_ = true;
+    ++listings_;
+    emit listingStarted();
     status_->setText(tr("Listing…"));
-    lister_ = std::thread([this, folders = folders_] {
-        Listing result = list(folders);
+    lister_ = std::thread([this, folders = folders_, native = nativeFolders()] {
+        Listing result = list(folders, native);
         // Delivered in the window's thread; dropped with the browser if it is gone by then.
         QMetaObject::invokeMethod(
             this, [this, r = std::move(result)]() mutable { showListing(std::move(r)); },
@@ -238,6 +267,8 @@ void SessionBrowser::refresh() {
 
 void SessionBrowser::showListing(Listing listing) {
     listing_ = false; // here, in the window's thread: a refresh asked meanwhile starts below
+    shown_ = std::move(listing.state);
+    listed_ = true;
     const QStringList selected = selectedPaths();
     const QString current = currentPath();
     const int count = static_cast<int>(listing.entries.size());
@@ -273,7 +304,11 @@ void SessionBrowser::showListing(Listing listing) {
     emit listed(count);
     if (again_) {
         again_ = false;
+        checkAgain_ = false;
         refresh();
+    } else if (checkAgain_) {
+        checkAgain_ = false;
+        checkFolders();
     }
 }
 
@@ -356,7 +391,7 @@ void SessionBrowser::editNote() {
     dialog->open();
 }
 
-bool SessionBrowser::moveToTrash(const QString& path, QString* why) {
+bool SessionBrowser::moveToTrash(const QString& path, QString* why, QString* where) {
     auto refuse = [why](const QString& text) {
         if (why) {
             *why = text;
@@ -366,13 +401,21 @@ bool SessionBrowser::moveToTrash(const QString& path, QString* why) {
     if (isRecording(path)) {
         return refuse(tr("%1 is being recorded now: it is not deleted").arg(path));
     }
-    // The companions first: a database trashed without its -wal would lose what it holds.
+    // The companions first: a database trashed without its -wal would lose what it holds (and
+    // SessionTrash puts every file back when one cannot go).
     const QStringList files = filesOf(path);
+    std::vector<std::string> order;
     for (auto it = files.crbegin(); it != files.crend(); ++it) {
-        QFile file(*it);
-        if (!file.moveToTrash()) {
-            return refuse(tr("%1: no trash can take it here (%2)").arg(*it, file.errorString()));
+        order.push_back(QFile::encodeName(*it).toStdString());
+    }
+    try {
+        const session::SessionTrash trash;
+        const session::TrashFolder folder = trash.moveToTrash(order);
+        if (where) {
+            *where = QFile::decodeName(trash.shownAs(folder).c_str());
         }
+    } catch (const session::SessionError& e) {
+        return refuse(QString::fromUtf8(e.what()));
     }
     return true;
 }
@@ -409,29 +452,36 @@ void SessionBrowser::deleteSelected() {
             if (answer != QMessageBox::Yes) {
                 return;
             }
-            QStringList trashed;
+            // Each trash it went to, with the files that went there (one, mostly).
+            std::map<QString, QStringList> trashed;
             QStringList noTrash;
+            QStringList whyNot;
             for (const QString& p : paths) {
-                if (QString why; moveToTrash(p, &why)) {
-                    trashed << p;
+                if (QString why, where; moveToTrash(p, &why, &where)) {
+                    trashed[where] << p;
                 } else {
                     noTrash << p;
+                    whyNot << why;
                 }
             }
-            if (!trashed.isEmpty()) {
-                say(tr("Moved to the trash: %1").arg(names(trashed)));
+            QStringList said;
+            for (const auto& [where, files] : trashed) {
+                said << tr("Moved to the trash (%1): %2").arg(where, names(files));
+            }
+            if (!said.isEmpty()) {
+                say(said.join(QStringLiteral("; ")));
             }
             if (!noTrash.isEmpty()) {
-                deleteForGood(noTrash);
+                deleteForGood(noTrash, whyNot);
             }
             refresh();
         });
 }
 
-void SessionBrowser::deleteForGood(const QStringList& paths) {
+void SessionBrowser::deleteForGood(const QStringList& paths, const QStringList& why) {
     ask(this, QMessageBox::Warning, tr("Delete sessions for good"),
-        tr("There is no trash for %1 here. Delete for good? This cannot be undone.")
-            .arg(names(paths)),
+        tr("There is no trash for %1 here:\n%2\nDelete for good? This cannot be undone.")
+            .arg(names(paths), why.join(QStringLiteral("\n"))),
         "deleteForGoodConfirm", [this, paths](int answer) {
             if (answer != QMessageBox::Yes) {
                 say(tr("Not deleted: %1").arg(names(paths)));

@@ -6,6 +6,7 @@ zmp_add_library(zmp_session
   SOURCES
     LoopSample.h SessionEvent.h SessionMetadata.h SessionError.h StoredValue.h
     PerformanceIndexes.cpp PerformanceIndexes.h
+    PercentEncoding.cpp PercentEncoding.h
     SqliteDatabase.cpp SqliteDatabase.h
     SessionSchema.cpp SessionSchema.h
     SessionCopy.cpp SessionCopy.h
@@ -13,6 +14,8 @@ zmp_add_library(zmp_session
     RecordingSummary.cpp RecordingSummary.h
     RecordingTally.cpp RecordingTally.h
     SessionCatalog.cpp SessionCatalog.h
+    SessionTrash.cpp SessionTrash.h
+    SessionFolderState.cpp SessionFolderState.h
     ParameterSetRecord.h SessionMarker.h
     SessionWriter.cpp SessionWriter.h
     SessionReader.cpp SessionReader.h

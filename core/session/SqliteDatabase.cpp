@@ -1,8 +1,9 @@
 #include "session/SqliteDatabase.h"
 
+#include "session/PercentEncoding.h"
+
 #include <sqlite3.h>
 
-#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -30,22 +31,10 @@ SessionError::Kind kindOf(int code) {
 // few kilobytes fits many times over; a crafted file cannot make us allocate gigabytes.
 constexpr int kMaxValueBytes = 64 * 1024 * 1024;
 
-// The file: URI of `path` (sqlite.org/uri.html): every byte but the unreserved ones and '/'
-// percent-encoded, so that a name with '?', '#' or '%' still names the file.
+// The file: URI of `path` (sqlite.org/uri.html), percent-encoded so that a name with '?', '#'
+// or '%' still names the file.
 std::string fileUri(const std::string& path, bool immutable) {
-    static constexpr char kHex[] = "0123456789ABCDEF";
-    std::string uri = "file:";
-    for (const char c : path) {
-        const auto u = static_cast<unsigned char>(c);
-        if (std::isalnum(u) || c == '/' || c == '-' || c == '_' || c == '.' || c == '~') {
-            uri += c;
-        } else {
-            uri += '%';
-            uri += kHex[u >> 4];
-            uri += kHex[u & 0xf];
-        }
-    }
-    return uri + (immutable ? "?mode=ro&immutable=1" : "?mode=ro");
+    return "file:" + percentEncodedPath(path) + (immutable ? "?mode=ro&immutable=1" : "?mode=ro");
 }
 
 } // namespace

@@ -34,6 +34,7 @@ zmp_add_test(tst_recorded_inputs SOURCES session/tst_RecordedInputs.cpp LABEL un
 zmp_add_test(tst_session_file SOURCES session/tst_SessionFile.cpp LABEL unit
   LIBS zmp_session zmp_version SQLite::SQLite3)
 zmp_add_test(tst_replay_cursor SOURCES session/tst_ReplayCursor.cpp LABEL unit LIBS zmp_session)
+zmp_add_test(tst_session_trash SOURCES session/tst_SessionTrash.cpp LABEL unit LIBS zmp_session)
 zmp_add_test(tst_estimated_parameters SOURCES session/tst_EstimatedParameters.cpp LABEL unit LIBS zmp_session)
 zmp_add_test(tst_sim_robot SOURCES sim/tst_SimulatedRobot.cpp LABEL unit LIBS zmp_sim)
 zmp_add_test(tst_sim_sensor_model SOURCES sim/tst_SimSensorModel.cpp LABEL unit LIBS zmp_sim)

@@ -3,8 +3,10 @@
 // 1..20, not 1, 10, 11 ...) with the unknown last either way; the filter keeps the rows with its
 // text; a new file in the folder is listed without asking; the note is written into the file
 // (read back with SessionReader) and refused on a recording still open; delete asks first, then
-// moves the file to the trash; the file being recorded is never deleted; the selection is
-// what selectedPaths() and selectionChanged() give. Oracle: the sessions are written here
+// moves the file to the trash and says which; without a trash it asks to delete for good and
+// makes no folder; the file being recorded is never deleted; the selection is what
+// selectedPaths() and selectionChanged() give; a recording in the folder is not listed again
+// for its own writes, only what changes the sessions is. Oracle: the sessions are written here
 // (tests/support/tst_SessionFolder.h): session k walks k steps, with reference fixed, kurt or
 // proposed by k mod 3.
 #include "session/SessionReader.h"
@@ -22,10 +24,14 @@
 #include <QLineEdit>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QScopeGuard>
 #include <QSignalSpy>
 #include <QTableView>
 #include <QTemporaryDir>
 #include <QtTest>
+
+#include <fcntl.h>
+#include <sys/stat.h>
 
 using namespace zmp;
 using widgets::SessionBrowser;
@@ -239,10 +245,56 @@ private slots:
         select(*browser_, {nameOf(9)});
         browser_->findChild<QPushButton*>("deleteSession")->click();
         QTRY_VERIFY((box = test::visibleDialog<QMessageBox>("deleteConfirm")) != nullptr);
+        QSignalSpy said(browser_.get(), &SessionBrowser::message);
         box->button(QMessageBox::Yes)->click();
         QVERIFY(!QFile::exists(path(nameOf(9))));
         QVERIFY2(QFile::exists(trash_ + "/files/" + nameOf(9)), qPrintable(trash_));
+        QVERIFY(QFile::exists(trash_ + "/info/" + nameOf(9) + ".trashinfo"));
+        // Where it went, said: the trash the desktop shows.
+        QVERIFY(!said.isEmpty());
+        QCOMPARE(said.last().at(0).toString(),
+                 QStringLiteral("Moved to the trash (%1): %2").arg(trash_, nameOf(9)));
         QTRY_COMPARE_WITH_TIMEOUT(rowOf(*browser_, nameOf(9)), -1, 20000);
+    }
+
+    void withoutATrashAsksToDeleteForGoodAndMakesNoFolder() {
+        // No home trash: HOME unset, XDG_DATA_HOME relative (ignored). QFile::moveToTrash then
+        // made its files/ and info/ (or rel/Trash) in the current folder and said it had
+        // trashed the session.
+        listAgain();
+        const QByteArray home = qgetenv("HOME");
+        const QByteArray data = qgetenv("XDG_DATA_HOME");
+        const QString cwd = QDir::currentPath();
+        QTemporaryDir here;
+        QVERIFY(QDir(here.path()).mkdir("rel"));
+        QVERIFY(QDir::setCurrent(here.path()));
+        qunsetenv("HOME");
+        qputenv("XDG_DATA_HOME", "rel");
+        const auto restore = qScopeGuard([&] {
+            qputenv("HOME", home);
+            qputenv("XDG_DATA_HOME", data);
+            QDir::setCurrent(cwd);
+        });
+        select(*browser_, {nameOf(11)});
+        browser_->findChild<QPushButton*>("deleteSession")->click();
+        QMessageBox* box = nullptr;
+        QTRY_VERIFY((box = test::visibleDialog<QMessageBox>("deleteConfirm")) != nullptr);
+        box->button(QMessageBox::Yes)->click();
+        QMessageBox* forGood = nullptr;
+        QTRY_VERIFY((forGood = test::visibleDialog<QMessageBox>("deleteForGoodConfirm")) !=
+                    nullptr);
+        QVERIFY2(forGood->text().contains(nameOf(11)), qPrintable(forGood->text()));
+        QVERIFY2(forGood->text().contains("HOME is not set"), qPrintable(forGood->text()));
+        QCOMPARE(forGood->windowModality(), Qt::NonModal);
+        QVERIFY(QFile::exists(path(nameOf(11))));
+        const auto everything = QDir::AllEntries | QDir::Hidden | QDir::NoDotAndDotDot;
+        QCOMPARE(QDir(here.path()).entryList(everything), QStringList{"rel"});
+        QCOMPARE(QDir(here.filePath("rel")).entryList(everything), QStringList());
+        QSignalSpy said(browser_.get(), &SessionBrowser::message);
+        forGood->button(QMessageBox::Cancel)->click();
+        QVERIFY(QFile::exists(path(nameOf(11))));
+        QVERIFY(!said.isEmpty());
+        QCOMPARE(said.last().at(0).toString(), QStringLiteral("Not deleted: %1").arg(nameOf(11)));
     }
 
     void neverDeletesTheRecording() {
@@ -261,6 +313,82 @@ private slots:
         QVERIFY(!browser_->moveToTrash(path(nameOf(10)), &why));
         QVERIFY(QFile::exists(path(nameOf(10))));
         browser_->setRecordingPath({});
+    }
+
+    void aRecordingInTheFolderListsOnlyWhatChanges() {
+        // A real recording in the watched folder, batch after batch, and what makes the
+        // folder's watcher report its companions each time: a reader opening its log (as root,
+        // SQLite hands the log's owner over, a change of the file's attributes) and the -wal's
+        // and -shm's times set. The browser looks every time (foldersChecked) and lists only
+        // for what changed the sessions: the recording's file when it appears, a session
+        // moved in, the recording when it closes.
+        constexpr int kBatches = 20;
+        QTemporaryDir folder;
+        QTemporaryDir elsewhere;
+        for (int k = 1; k <= 3; ++k) {
+            test::SessionSpec s;
+            s.steps = k;
+            test::writeSession(folder.filePath(nameOf(k)), s);
+        }
+        SessionBrowser browser;
+        QSignalSpy listed(&browser, &SessionBrowser::listed);
+        browser.setFolders({folder.path()});
+        QVERIFY(listed.wait(20000));
+        const QString recording = folder.filePath("recording.db");
+        session::SessionMetadata m;
+        m.robotId = "sim";
+        session::SessionWriter writer(recording.toStdString(), m);
+        browser.setRecordingPath(recording);
+        QTRY_COMPARE_WITH_TIMEOUT(browser.proxy()->rowCount(), 4, 20000);
+        QTRY_VERIFY_WITH_TIMEOUT(!browser.listing(), 20000);
+        const int listings = browser.listings();
+
+        QSignalSpy checked(&browser, &SessionBrowser::foldersChecked);
+        std::vector<session::LoopSample> batch(10);
+        for (int b = 0; b < kBatches; ++b) {
+            for (std::size_t i = 0; i < batch.size(); ++i) {
+                batch[i].period = static_cast<std::uint64_t>(b) * batch.size() + i;
+                batch[i].arrival_ns = static_cast<std::int64_t>(batch[i].period) * 10'000'000;
+            }
+            writer.write(batch, {});
+            if (b % 5 == 4) {
+                writer.checkpoint();
+            }
+            {
+                const session::SessionReader reader(recording.toStdString(),
+                                                    session::SessionReader::Depth::Metadata);
+            }
+            for (const char* companion : {"-wal", "-shm"}) {
+                QCOMPARE(::utimensat(AT_FDCWD, QFile::encodeName(recording + companion).constData(),
+                                     nullptr, 0),
+                         0);
+            }
+            QVERIFY2(checked.wait(20000), qPrintable(QStringLiteral("batch %1").arg(b)));
+        }
+        QCOMPARE(browser.listings(), listings);
+        for (const QList<QVariant>& c : checked) {
+            QCOMPARE(c.at(0).toBool(), false);
+        }
+
+        // A session moved in whole: listed, once.
+        test::SessionSpec s;
+        s.steps = 7;
+        test::writeSession(elsewhere.filePath("moved.db"), s);
+        QVERIFY(QFile::rename(elsewhere.filePath("moved.db"), folder.filePath("moved.db")));
+        QTRY_COMPARE_WITH_TIMEOUT(browser.proxy()->rowCount(), 5, 20000);
+        QTRY_VERIFY_WITH_TIMEOUT(!browser.listing(), 20000);
+        QCOMPARE(browser.listings(), listings + 1);
+
+        // The recording closes (its -wal goes): listed again, with its summary.
+        writer.close("walked");
+        browser.setRecordingPath({});
+        QTRY_COMPARE_WITH_TIMEOUT(
+            browser.proxy()
+                ->index(rowOf(browser, "recording.db"), SessionTableModel::Ended)
+                .data()
+                .toString(),
+            QStringLiteral("walked"), 20000);
+        QCOMPARE(browser.listings(), listings + 2);
     }
 
 public:
