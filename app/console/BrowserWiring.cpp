@@ -30,15 +30,23 @@ namespace zmp::app {
 
 namespace {
 
+// The plots' axis bounds are sums in doubles (LivePlots: the first sample's time + the window
+// - the window), so a bound can miss the sample drawn on it by a rounding: 0.01 + 20 - 20 is
+// 0.010000000000001563, and the walk's first sample, at robot time 0.01 s, fell outside its own
+// plot's range (finding 9b). A microsecond is far above such a rounding and far below a period.
+constexpr double kAxisRounding_s = 1e-6;
+
 // The samples the replay's plots show now, as a session-time range: the plots' time axis is the
 // history's (robot time), so the range is that of the arrivals of the samples on it.
 std::optional<session::SampleRange> shownRange(ReplayWindow& replay) {
     const widgets::SampleHistory& history = replay.history();
     const QwtScaleDiv& axis = replay.plots()->zmpPlot()->axisScaleDiv(QwtPlot::xBottom);
+    const double from = axis.lowerBound() - kAxisRounding_s;
+    const double to = axis.upperBound() + kAxisRounding_s;
     std::int64_t first = std::numeric_limits<std::int64_t>::max();
     std::int64_t last = std::numeric_limits<std::int64_t>::min();
     for (std::size_t i = 0; i < history.size(); ++i) {
-        if (history.time(i) >= axis.lowerBound() && history.time(i) <= axis.upperBound()) {
+        if (history.time(i) >= from && history.time(i) <= to) {
             first = std::min(first, history.at(i).arrival_ns);
             last = std::max(last, history.at(i).arrival_ns);
         }

@@ -133,7 +133,9 @@ bool ConsoleSession::finish(QString* error) {
     }
     thread_
         .reset(); // the loop stops (its last events recorded) and joins before the recorder closes
-    const bool ok = recorder_.close();
+    // How it ended and the gait walked last, as zmpctl walk's recordings say (the browser's
+    // Ended and Gait columns); gaitWalked_ is safe to read now that the loop's thread is joined.
+    const bool ok = recorder_.close(loop::WalkRecording::ending(run_.get()), gaitWalked_);
     if (!ok && error) {
         *error = QString::fromStdString(recorder_.errorString());
     }
@@ -183,7 +185,11 @@ void ConsoleSession::chooseGait(const QString& path) {
 }
 
 void ConsoleSession::useGait(const loop::GaitFile& file) {
-    thread_->invoke([file](loop::BalanceLoop& l) { l.setGait(file); });
+    thread_->invoke([this, file](loop::BalanceLoop& l) {
+        if (l.setGait(file)) {
+            gaitWalked_ = loop::WalkRecording::gaitName(file); // the loop's thread's, see finish()
+        }
+    });
 }
 
 QString ConsoleSession::dataFolder() {
@@ -204,11 +210,8 @@ void ConsoleSession::startRecording() {
                          : folder + QStringLiteral("/session-%1.db")
                                         .arg(QDateTime::currentDateTimeUtc().toString(
                                             QStringLiteral("yyyyMMdd-HHmmss-zzz")));
-    session::SessionMetadata metadata;
-    metadata.robotId = robot_.name;
-    metadata.values[session::metadata_key::kSensorX_m] = std::to_string(robot_.normalisation.xZmpM);
-    metadata.values["target"] = options_.target.describe().toStdString();
-    metadata.values["parameters"] = exchange_->latest()->toJson();
+    const session::SessionMetadata metadata = loop::WalkRecording::metadata(
+        robot_, *exchange_->latest(), options_.target.describe().toStdString(), {});
     try {
         recorder_.open(recordingPath_.toStdString(), metadata);
         sink_ = std::make_unique<loop::RecorderSink>(recorder_);

@@ -7,6 +7,7 @@
 #include "loop/GaitFile.h"
 #include "loop/LoopThread.h"
 #include "loop/RecorderSink.h"
+#include "loop/WalkRecording.h"
 #include "loop/WalkRun.h"
 #include "session/Recorder.h"
 #include "widgets/SampleHistory.h"
@@ -15,6 +16,7 @@
 #include <QTimer>
 
 #include <memory>
+#include <string>
 #include <utility>
 
 namespace zmp::app {
@@ -147,6 +149,9 @@ private:
     QTimer drainTimer_;
     std::string scheduling_;
     std::shared_ptr<loop::WalkRun> run_; ///< the walk in progress or the last one
+    /// The gait the loop took last (WalkRecording::gaitName), for the recording's summary:
+    /// written on the loop's thread, read once it is joined (finish()).
+    std::string gaitWalked_ = loop::WalkRecording::gaitName({});
     std::shared_ptr<const control::LoadedSvr> svrFiles_;
     bool connected_ = false;                   ///< the loop's link is up (connectionChanged)
     QMetaObject::Connection switchAfterClose_; ///< connectTo() waiting for the link to close

@@ -16,6 +16,7 @@
 #include "loop/GaitFile.h"
 #include "loop/LoopThread.h"
 #include "loop/RecorderSink.h"
+#include "loop/WalkRecording.h"
 #include "loop/WalkRun.h"
 #include "robot/DescriptionLoader.h"
 #include "session/Recorder.h"
@@ -109,16 +110,9 @@ int runWalk(const QStringList& arguments) {
     session::Recorder recorder;
     std::unique_ptr<loop::RecorderSink> sink;
     if (parser.isSet("record")) {
-        session::SessionMetadata metadata;
-        metadata.robotId = robot.name;
-        metadata.values[session::metadata_key::kSensorX_m] =
-            std::to_string(robot.normalisation.xZmpM);
-        metadata.values["parameters"] = parameters.toJson();
-        metadata.values["target"] = target.describe().toStdString();
+        session::SessionMetadata metadata = loop::WalkRecording::metadata(
+            robot, parameters, target.describe().toStdString(), gaitFile);
         metadata.values["steps"] = std::to_string(steps);
-        metadata.values["gait"] = gaitFile.cycle
-                                      ? (gaitFile.human ? "human: " : "") + gaitFile.label()
-                                      : std::string("designed");
         try {
             recorder.open(parser.value("record").toStdString(), metadata);
         } catch (const std::exception& e) {
@@ -133,6 +127,7 @@ int runWalk(const QStringList& arguments) {
     settings.connectTimeout = std::chrono::milliseconds(std::llround(connectTimeout_s * 1000));
     settings.timeout = std::chrono::milliseconds(std::llround(timeout_s * 1000));
     std::optional<loop::WalkResult> result;
+    std::string ended; // into the recording's summary
     std::string scheduling;
     {
         loop::LoopThread thread(robot, exchange, loopPriority);
@@ -157,11 +152,11 @@ int runWalk(const QStringList& arguments) {
         }
         thread.invokeAndWait([](loop::BalanceLoop& l) { l.setSink(nullptr); });
         result = run.result();
+        ended = loop::WalkRecording::ending(&run);
     }
     const loop::WalkResult& report = *result;
     const bool recorded = recorder.isOpen();
-    const bool recordOk =
-        recorder.close(loop::machineName(report.ended().outcome)); // into its summary
+    const bool recordOk = recorder.close(ended);
 
     const QJsonObject summary = report.toJson(QJsonObject{
         {"reference", QString::fromStdString(parameters.choice(loop::param::kReference))},

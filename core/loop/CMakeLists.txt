@@ -26,5 +26,6 @@ zmp_add_library(zmp_balance
     GaitFile.cpp GaitFile.h
     WalkResult.cpp WalkResult.h
     WalkRun.cpp WalkRun.h
+    WalkRecording.cpp WalkRecording.h
     WhatIfRun.cpp WhatIfRun.h
   PUBLIC_LIBS zmp_loop zmp_gait zmp_robot zmp_signal zmp_control zmp_link zmp_session zmp_system Qt6::Core)

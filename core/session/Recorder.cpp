@@ -55,14 +55,14 @@ bool Recorder::counted(bool accepted) {
     return accepted;
 }
 
-bool Recorder::close(const std::string& ended) {
+bool Recorder::close(const std::string& ended, const std::string& gait) {
     if (!worker_) {
         return !counters_.failed.load();
     }
     bool ok = false;
     RecorderWorker* worker = worker_;
     QMetaObject::invokeMethod(
-        worker_, [worker, &ok, &ended] { ok = worker->finish(ended); },
+        worker_, [worker, &ok, &ended, &gait] { ok = worker->finish(ended, gait); },
         Qt::BlockingQueuedConnection);
     thread_.quit();
     thread_.wait();

@@ -51,10 +51,11 @@ public:
     bool record(const ParameterSetRecord& set);
 
     /// Writes everything queued, the summary (`ended`: how the recording ended, the walk's
-    /// outcome; "unknown" when empty), closes the file and stops the thread. Call it from the
+    /// outcome, "unknown" when empty; `gait`: the gait walked last when it is not the
+    /// metadata's), closes the file and stops the thread. Call it from the
     /// thread that opened, after the producers have stopped (later rows are refused). Returns
     /// false when writing failed at some point (errorString() says why). Idempotent.
-    bool close(const std::string& ended = {});
+    bool close(const std::string& ended = {}, const std::string& gait = {});
 
     RecorderStats stats() const;
     /// The first write failure's message; empty when none.

@@ -93,7 +93,7 @@ void RecorderWorker::fail(const std::string& message) {
     emit failed(QString::fromStdString(message));
 }
 
-bool RecorderWorker::finish(const std::string& ended) {
+bool RecorderWorker::finish(const std::string& ended, const std::string& gait) {
     timer_.stop();
     queue_.close();
     // After close() nothing more can arrive: this takes the last rows. A file another program
@@ -112,7 +112,7 @@ bool RecorderWorker::finish(const std::string& ended) {
     }
     if (writer_) {
         try {
-            writer_->close(ended);
+            writer_->close(ended, gait);
             counters_.fileBytes.store(writer_->fileBytes(), std::memory_order_relaxed);
         } catch (const SessionError& e) {
             fail(e.what());

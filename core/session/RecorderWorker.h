@@ -27,7 +27,7 @@ public:
     void start();
     /// On the worker's thread: stops the drain, writes everything still queued, closes the
     /// file. Returns false when writing failed at some point of the session.
-    bool finish(const std::string& ended);
+    bool finish(const std::string& ended, const std::string& gait);
 
 signals:
     /// Writing failed; the session ends there (the queue refuses further rows).

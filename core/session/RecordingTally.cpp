@@ -37,13 +37,13 @@ void RecordingTally::add(const ParameterSetRecord& parameters) {
     parameters_ = parameters.parameters;
 }
 
-RecordingSummary RecordingTally::summary(const std::string& ended) {
+RecordingSummary RecordingTally::summary(const std::string& ended, const std::string& gait) {
     constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
     RecordingSummary s;
     s.startUtc = metadata_.startTimeUtc;
     s.duration_s = any_ ? static_cast<double>(lastArrival_ns_ - firstArrival_ns_) / 1e9 : 0.0;
     s.robot = metadata_.robotId;
-    s.gait = valueOr(metadata_, "gait");
+    s.gait = gait.empty() ? valueOr(metadata_, "gait") : gait;
     const QJsonObject p =
         QJsonDocument::fromJson(QByteArray::fromStdString(parameters_)).object(); // {} if none
     const auto number = [&p](const char* key) {

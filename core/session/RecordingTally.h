@@ -22,8 +22,9 @@ public:
     void add(const LoopSample& sample);
     void add(const ParameterSetRecord& parameters);
 
-    /// The summary of what was added; `ended` says how the recording ended.
-    RecordingSummary summary(const std::string& ended);
+    /// The summary of what was added; `ended` says how the recording ended; `gait` the gait
+    /// walked last, when it is not the metadata's `gait` (empty: the metadata's).
+    RecordingSummary summary(const std::string& ended, const std::string& gait = {});
 
 private:
     const SessionMetadata& metadata_;

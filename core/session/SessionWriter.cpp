@@ -183,14 +183,15 @@ bool SessionWriter::checkpoint() {
     return checkpointPassive(db_);
 }
 
-void SessionWriter::close(const std::string& ended) {
+void SessionWriter::close(const std::string& ended, const std::string& gait) {
     if (closed_) {
         return;
     }
     closed_ = true;
     {
         SqliteTransaction transaction(db_);
-        insertMetadata(insertMetadata_, metadata_key::kSummary, tally_.summary(ended).toJson());
+        insertMetadata(insertMetadata_, metadata_key::kSummary,
+                       tally_.summary(ended, gait).toJson());
         insertMetadata(insertMetadata_, metadata_key::kEndTimeUtc, nowUtc());
         transaction.commit();
     }

@@ -47,9 +47,10 @@ public:
     bool checkpoint();
 
     /// Ends the session: writes end_time_utc and the summary (metadata `summary`; `ended`: how
-    /// the recording ended, "unknown" when empty), folds the write-ahead log into the file and
-    /// leaves a single self-contained file (journal_mode=DELETE). Idempotent.
-    void close(const std::string& ended = {});
+    /// the recording ended, "unknown" when empty; `gait`: the gait walked last when it is not
+    /// the metadata's, which the console's operator may change), folds the write-ahead log into
+    /// the file and leaves a single self-contained file (journal_mode=DELETE). Idempotent.
+    void close(const std::string& ended = {}, const std::string& gait = {});
 
     /// The file's size in bytes as SQLite sees it (pages in the file and its log).
     std::uint64_t fileBytes();

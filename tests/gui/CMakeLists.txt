@@ -14,6 +14,8 @@ add_dependencies(tst_console_cli zmp-console zmp-robot-sim)
 zmp_add_test(tst_session_browser SOURCES widgets/tst_SessionBrowser.cpp LABEL gui LIBS zmp_widgets)
 zmp_add_test(tst_gait_selector SOURCES widgets/tst_GaitSelector.cpp LABEL gui LIBS zmp_widgets)
 zmp_add_test(tst_console_gait SOURCES console/tst_ConsoleGait.cpp LABEL gui LIBS zmp_console_app TIMEOUT 120)
+zmp_add_test(tst_console_recording_summary SOURCES console/tst_ConsoleRecordingSummary.cpp LABEL gui
+  LIBS zmp_console_app TIMEOUT 300)
 zmp_add_test(tst_walk_buttons SOURCES console/tst_WalkButtons.cpp LABEL gui LIBS zmp_console_app TIMEOUT 300)
 zmp_add_test(tst_connection_panel SOURCES widgets/tst_ConnectionPanel.cpp LABEL gui LIBS zmp_widgets)
 zmp_add_test(tst_connection_docks SOURCES console/tst_ConnectionDocks.cpp LABEL gui LIBS zmp_console_app TIMEOUT 180)

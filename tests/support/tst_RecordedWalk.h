@@ -105,4 +105,13 @@ inline QString recordSimulatedWalk(const QString& path, const WalkScript& script
     return {};
 }
 
+/// A walk of `steps` steps with the PD teacher and no edit, recorded at `path`; "" or what went
+/// wrong.
+inline QString recordPlainWalk(const QString& path, int steps) {
+    WalkScript script;
+    script.steps = steps;
+    script.editMidWalk = false;
+    return recordSimulatedWalk(path, script, nullptr);
+}
+
 } // namespace zmp::test

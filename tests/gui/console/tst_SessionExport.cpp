@@ -3,9 +3,10 @@
 // window and exports through the file dialog; a one-hour session (360,000 samples) exports in
 // the background while the window goes on processing events (a zero-interval QTimer keeps
 // ticking: counted, not timed) with its progress shown; Cancel leaves no file; the replay
-// window exports the time range its plots show. Oracle: the sessions are written here
-// (tests/support/tst_SessionFolder.h): sample i arrives at i periods of 10 ms, robot time
-// 1 + 0.01 i s, so session time 0.01 i s.
+// window exports the time range its plots show, and of a whole walk played to its end every
+// sample, the first included, byte for byte what session::exportSamplesCsv writes. Oracle: the
+// sessions are written here (tests/support/tst_SessionFolder.h): sample i arrives at i periods of
+// 10 ms, robot time 1 + 0.01 i s, so session time 0.01 i s.
 #include "ApplicationSetup.h"
 #include "BrowserWiring.h"
 #include "ConsoleSession.h"
@@ -14,7 +15,9 @@
 #include "ReplayWindow.h"
 
 #include "robot/DescriptionLoader.h"
+#include "session/CsvExport.h"
 #include "session/ReplayPlayer.h"
+#include "session/SessionReader.h"
 #include "widgets/LivePlots.h"
 #include "widgets/PlotExport.h"
 #include "widgets/SessionBrowser.h"
@@ -22,6 +25,7 @@
 #include "widgets/SessionTableModel.h"
 
 #include "tst_ConsoleWindow.h"
+#include "tst_RecordedWalk.h"
 #include "tst_SessionFolder.h"
 #include "tst_VisibleDialog.h"
 #include <QAction>
@@ -47,6 +51,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <sstream>
 
 using namespace zmp;
 
@@ -269,6 +274,44 @@ private slots:
         QVERIFY(replay.findChild<QMenu*>("replayFileMenu")
                     ->actions()
                     .contains(replay.plots()->exporter()->action()));
+    }
+
+    void theShownRangeOfAWholeWalkIsTheWholeSession() {
+        // A real walk of the simulator (lock-step), recorded by the live loop: its first sample
+        // is stamped at robot time 0.01 s, and the plots' left bound, 0.01 + 20 - 20 in
+        // doubles, lies a rounding after it (finding 9b: the export began at the second).
+        const QString path = dir_.filePath("walk.db");
+        const QString failed = test::recordPlainWalk(path, 2);
+        QVERIFY2(failed.isEmpty(), qPrintable(failed));
+        session::SessionReader reader(path.toStdString(), session::SessionReader::Depth::Full);
+        std::ostringstream whole;
+        const std::size_t samples =
+            session::exportSamplesCsv(reader, session::SampleRange::all(), whole);
+        QVERIFY(samples > 100);
+
+        app::ReplayWindow replay(path, robot::paperRobot());
+        replay.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&replay));
+        QSignalSpy played(&replay.player(), &session::ReplayPlayer::finished);
+        QVERIFY(replay.player().setSpeed(session::ReplayPlayer::kMaxSpeed));
+        replay.player().play(); // to the end, as the operator did
+        QVERIFY(played.wait(120000));
+        // The plots show the whole walk: every sample is on them.
+        QCOMPARE(replay.history().size(), samples);
+        const QwtScaleDiv axis = replay.plots()->zmpPlot()->axisScaleDiv(QwtPlot::xBottom);
+        QVERIFY(axis.upperBound() >= replay.history().latestTime());
+        QVERIFY(axis.lowerBound() - replay.history().earliestTime() < 1e-9);
+
+        auto* runner = replay.findChild<app::CsvExportRunner*>();
+        QVERIFY(runner);
+        QSignalSpy ended(runner, &app::CsvExportRunner::ended);
+        replay.findChild<QAction*>("actionExportShownCsv")->trigger();
+        const QString out = dir_.filePath("walk-shown.csv");
+        QVERIFY(chooseFile(out));
+        QVERIFY(ended.wait(60000));
+        QFile f(out);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QCOMPARE(f.readAll(), QByteArray::fromStdString(whole.str()));
     }
 };
 

@@ -35,10 +35,7 @@ private slots:
     void initTestCase() {
         qRegisterMetaType<std::vector<LoopSample>>();
         const QString path = dir_.filePath("lockstep.db");
-        test::WalkScript script;
-        script.steps = 2;
-        script.editMidWalk = false;
-        const QString failed = test::recordSimulatedWalk(path, script, nullptr);
+        const QString failed = test::recordPlainWalk(path, 2);
         QVERIFY2(failed.isEmpty(), qPrintable(failed));
         path_ = path.toStdString();
         SessionReader reader(path_);
