@@ -15,7 +15,7 @@ namespace zmp::widgets {
 /// kernel, and the training data its sidecar names; another model loaded from a file becomes
 /// the pending model, sent with the pending parameters (ParameterPanel's Apply). A model file
 /// that control::loadSvr refuses is shown with the reader's message and changes nothing. The
-/// controller choice (SVR, PD, none) and the PD gains are parameters of the set.
+/// controller choice (SVR, PD, none, CoM-state PD) and the gains are parameters of the set.
 class ControllerPanel : public QWidget {
     Q_OBJECT
 public:

@@ -25,12 +25,6 @@ namespace {
 
 using State = loop::PendingParameters::State;
 
-// The controller's parameters, shown with the SVR model; the rest shape the reference and gait.
-bool isControllerParameter(const std::string& name) {
-    return name == loop::param::kController || name == loop::param::kKp ||
-           name == loop::param::kKd || name == loop::param::kFilterCutoff;
-}
-
 QString effectText(const loop::ParameterSpec& spec) {
     return spec.effect == loop::Effect::NextStep ? QObject::tr("next step")
                                                  : QObject::tr("at once");
@@ -54,7 +48,8 @@ ParameterPanel::ParameterPanel(loop::ParameterSet running, const robot::RobotDes
         auto* label = new QLabel(QString::fromStdString(specs[i].label), this);
         labels_.push_back(label);
         QWidget* row = makeRow(i);
-        (isControllerParameter(specs[i].name) ? controllerForm : referenceForm)->addRow(label, row);
+        (loop::isControllerParameter(specs[i].name) ? controllerForm : referenceForm)
+            ->addRow(label, row);
     }
     preview_ = new ReferencePreview(robot, reference);
     referenceForm->addRow(preview_);

@@ -1,6 +1,7 @@
 // zmpctl experiment table2: the paper's Table 2 (section VI) on the simulated robot
 // (experiment::runTable2): the three references at both of the paper's gaits with the SVR, the
-// PD and no controller, each walk recorded; the paper's values beside (docs/results.md).
+// PD, no controller and the CoM-state PD, each walk recorded; the paper's values beside
+// (docs/results.md).
 #include "ExperimentOptions.h"
 
 #include "experiment/Table2.h"
@@ -22,13 +23,14 @@ int runExperimentTable2(const QStringList& arguments) {
     command.description = QStringLiteral(
         "The paper's Table 2 on the simulated robot: XN_RMS and NM_RMS (eqs. 12-13) of the "
         "fixed, Kurt's and the proposed references at 0.07 m / 2 s and 0.12 m / 2.9 s, with "
-        "the SVR, the PD and no controller; the paper's values beside. A progress line per "
+        "the SVR, the PD, no controller and the CoM-state PD; the paper's values beside. A "
+        "progress line per "
         "walk on stderr. Exit codes: 0 every walk walked, else the first other walk's (3 fell, "
         "4, 6, 7, 8), 130 interrupted, 2 usage, 5 a file error.");
     command.addOptions = [](CliParser& parser) {
         parser.addOption({"controllers",
-                          "Controllers to walk with, comma-separated (default "
-                          "svr,pd,none).",
+                          "Controllers to walk with, comma-separated (default " +
+                              experiment::Table2Spec{}.controllers.join(',') + ").",
                           "list"});
     };
     command.stepLengths = [](const CliParser&) {

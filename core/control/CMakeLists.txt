@@ -1,9 +1,10 @@
-# core/control: the balance controllers (none, PD, SVR), the output stage (saturation, rate
+# core/control: the balance controllers (none, PD, SVR, CoM state), the output stage (saturation, rate
 # limit, torso/ankle split, joint limits), libsvm model and scaling files, and the trainer.
 # Plain C++20 with Eigen and libsvm: no Qt.
 zmp_add_library(zmp_control
   SOURCES
     Controller.h
+    ComStateController.cpp ComStateController.h
     ControlSamples.cpp ControlSamples.h
     Errors.h
     FeatureScaling.cpp FeatureScaling.h

@@ -4,16 +4,21 @@
 
 namespace zmp::control {
 
-/// What a controller sees in one control period (SI units).
+/// What a controller sees in one control period (SI units). Every controller gets the whole
+/// input and reads what its law uses: the ZMP error (none, pd, svr: the paper's section V) or
+/// the CoM's (com).
 struct ControlInput {
     double error_m = 0.0;       ///< e = X_ZMP - X_ZMP_ref
     double errorChange_m = 0.0; ///< Δe: e of this period minus e of the previous one
     double period_s = 0.0;      ///< the period's length, > 0
+    double comError_m = 0.0;    ///< x_com - x_com_ref: the measured CoM (eq. 1) - the reference's
+    double comErrorChange_m = 0.0; ///< that of this period minus that of the previous one
 };
 
 /// A balance controller (paper, section V): once per control period, the ZMP error and its
-/// variation in, one angle correction out, before the output stage splits it between torso and
-/// ankle. Implementations: NoController, PdController, SvrController.
+/// variation (or the CoM's error) in, one angle correction out, before the output stage splits
+/// it between torso and ankle. Implementations: NoController, PdController, SvrController,
+/// ComStateController.
 class Controller {
 public:
     virtual ~Controller() = default;
@@ -21,7 +26,7 @@ public:
     virtual double correction(const ControlInput& input) = 0;
     /// Forgets all state (start of a walk).
     virtual void reset() = 0;
-    /// "none", "pd" or "svr".
+    /// "none", "pd", "svr" or "com".
     virtual std::string_view kind() const = 0;
 };
 

@@ -3,6 +3,8 @@
 #include "ExperimentError.h"
 #include "GridAxis.h"
 
+#include "loop/BalanceParameters.h"
+
 #include <QThread>
 
 #include <algorithm>
@@ -21,6 +23,15 @@ namespace {
 }
 
 } // namespace
+
+QStringList balanceControllerNames() {
+    const auto model = loop::makeBalanceParameterModel();
+    QStringList names;
+    for (const std::string& c : model->specs()[model->indexOf(loop::param::kController)].choices) {
+        names << QString::fromStdString(c);
+    }
+    return names;
+}
 
 int workersDefault() {
     return std::max(1, QThread::idealThreadCount());

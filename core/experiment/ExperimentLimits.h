@@ -27,8 +27,11 @@ inline constexpr NumberLimit kSwingTimeLimit{"swing-time", 0.5, 10, 2.0};       
 inline constexpr NumberLimit kAlphaGridLimit{"alpha", -1, 1, 0};
 inline constexpr NumberLimit kHGridLimit{"h", 0, 1, 0};
 
-/// The controllers an experiment walks with (the paper's SVR first, the default).
-inline const QStringList kControllerNames{"svr", "pd", "none"};
+/// The balance loop's controller choices (loop::makeBalanceParameterModel's, their one home).
+QStringList balanceControllerNames();
+/// The controllers an experiment walks with (the paper's SVR first, the default; then the PD,
+/// none and the CoM-state PD).
+inline const QStringList kControllerNames = balanceControllerNames();
 /// The references Table 1 may track meanwhile (fixed, the default: the paper measured α and H
 /// to design its proposed reference, so not with it).
 inline const QStringList kTable1ReferenceNames{"fixed", "kurt", "shifted", "proposed"};

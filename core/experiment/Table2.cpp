@@ -47,14 +47,15 @@ std::vector<double> table2StepLengths() {
 }
 
 void checkControllers(const QStringList& controllers) {
+    const std::string names = kControllerNames.join(QStringLiteral(", ")).toStdString();
     for (const QString& c : controllers) {
         if (!kControllerNames.contains(c)) {
             throw ExperimentUsageError("--controllers: '" + c.left(40).toStdString() +
-                                       "' is none of svr, pd, none");
+                                       "' is none of " + names);
         }
     }
     if (controllers.isEmpty() || QStringList(controllers).removeDuplicates() > 0) {
-        throw ExperimentUsageError("--controllers: name each of svr, pd, none at most once");
+        throw ExperimentUsageError("--controllers: name each of " + names + " at most once");
     }
 }
 

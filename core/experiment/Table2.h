@@ -1,9 +1,11 @@
 #pragma once
 // The paper's Table 2 (section VI) on the twin: the three references on one gait at both of the
-// paper's gaits, with the SVR (the paper's), the PD (its teacher) and no controller, each walk
-// recorded; the paper's values beside (docs/results.md).
+// paper's gaits, with the SVR (the paper's), the PD (its teacher), no controller and the
+// CoM-state PD (not the paper's), each walk recorded; the paper's values beside
+// (docs/results.md).
 
 #include "Experiment.h"
+#include "ExperimentLimits.h"
 #include "Spread.h"
 #include "TextTable.h"
 
@@ -24,7 +26,7 @@ inline constexpr Table2Gait kTable2Gaits[] = {{0.07, 2.0}, {0.12, 2.9}};
 inline const QStringList kTable2References{"fixed", "kurt", "proposed"};
 
 struct Table2Spec {
-    QStringList controllers{"svr", "pd", "none"}; ///< each once
+    QStringList controllers = kControllerNames; ///< each once; svr, pd, none, com by default
 };
 
 struct Table2Cell {
@@ -49,7 +51,8 @@ struct Table2Result {
     TextTable table() const;
 };
 
-/// Throws ExperimentUsageError for a controller that is none of svr, pd, none or is named twice.
+/// Throws ExperimentUsageError for a controller that is not one of kControllerNames or is named
+/// twice.
 void checkControllers(const QStringList& controllers);
 /// Throws as checkControllers(), ExperimentIoError as Experiment::run().
 Table2Result runTable2(Experiment& experiment, const Table2Spec& spec);

@@ -113,12 +113,13 @@ std::shared_ptr<const ParameterModel> makeBalanceParameterModel() {
          "Controller",
          "",
          0,
-         2,
+         3,
          1,
          0,
-         "Balance controller: SVR (the paper's), PD (its teacher) or none.",
+         "Balance controller: SVR (the paper's), PD (its teacher), none, or the CoM-state PD "
+         "(feedback of the CoM's error, eq. 1; not the paper's: docs/controller.md).",
          E::Immediate,
-         {"svr", "pd", "none"}},
+         {"svr", "pd", "none", "com"}}, // appended only: a choice's index is its value
         {param::kKp,
          "K_p",
          "rad/m",
@@ -139,6 +140,26 @@ std::shared_ptr<const ParameterModel> makeBalanceParameterModel() {
          "PD controller: derivative gain on the ZMP error's rate.",
          E::Immediate,
          {}},
+        {param::kKc,
+         "K_c",
+         "rad/m",
+         0,
+         15,
+         3,
+         2,
+         "CoM-state PD: gain from the CoM's error x_com − x_com_ref (eq. 1) to angle correction.",
+         E::Immediate,
+         {}},
+        {param::kKv,
+         "K_v",
+         "rad·s/m",
+         0,
+         5,
+         1,
+         2,
+         "CoM-state PD: gain on the CoM error's rate (filtered, 45 ms).",
+         E::Immediate,
+         {}},
         {param::kFilterCutoff,
          "Filter cutoff",
          "Hz",
@@ -150,7 +171,17 @@ std::shared_ptr<const ParameterModel> makeBalanceParameterModel() {
          E::Immediate,
          {}},
     };
+    // Added after sessions and presets were written without them; such a file never chose
+    // "com", so they are not in use there and their defaults change nothing it did.
+    for (ParameterSpec& spec : specs) {
+        spec.absentTakesDefault = spec.name == param::kKc || spec.name == param::kKv;
+    }
     return std::make_shared<const ParameterModel>(std::move(specs));
+}
+
+bool isControllerParameter(const std::string& name) {
+    return name == param::kController || name == param::kKp || name == param::kKd ||
+           name == param::kKc || name == param::kKv || name == param::kFilterCutoff;
 }
 
 std::vector<bool> parametersInUse(const ParameterModel& model, std::span<const double> values) {
@@ -162,6 +193,7 @@ std::vector<bool> parametersInUse(const ParameterModel& model, std::span<const d
     const bool shifted = proposed || reference == "shifted"; // fixed and Kurt's have α = 0
     const bool constantH = chosen(param::kHMode) == "constant";
     const bool pd = chosen(param::kController) == "pd";
+    const bool com = chosen(param::kController) == "com";
     std::vector<bool> inUse(model.specs().size(), true);
     const auto set = [&](const char* name, bool used) {
         inUse[model.indexOf(name)] = used;
@@ -173,6 +205,8 @@ std::vector<bool> parametersInUse(const ParameterModel& model, std::span<const d
     set(param::kHIntercept, proposed && !constantH);
     set(param::kKp, pd);
     set(param::kKd, pd);
+    set(param::kKc, com);
+    set(param::kKv, com);
     return inUse;
 }
 

@@ -4,6 +4,7 @@
 
 #include <memory>
 #include <span>
+#include <string>
 #include <vector>
 
 namespace zmp::loop {
@@ -16,7 +17,8 @@ std::shared_ptr<const ParameterModel> makeBalanceParameterModel();
 /// For each parameter of `model` (makeBalanceParameterModel's), whether it takes part with these
 /// `values`: α only in the shifted and proposed references (eqs. 4-8), the H mode only in the
 /// proposed one, then the constant H or the law's slope and intercept (eq. 11) by that mode,
-/// K_p and K_d only for the PD controller. The rest always does.
+/// K_p and K_d only for the PD controller, K_c and K_v only for the CoM-state one. The rest
+/// always does.
 std::vector<bool> parametersInUse(const ParameterModel& model, std::span<const double> values);
 
 /// Names, so that callers do not spell them twice.
@@ -34,7 +36,13 @@ inline constexpr const char* kOmega = "omega";
 inline constexpr const char* kController = "controller";
 inline constexpr const char* kKp = "kp";
 inline constexpr const char* kKd = "kd";
+inline constexpr const char* kKc = "kc";
+inline constexpr const char* kKv = "kv";
 inline constexpr const char* kFilterCutoff = "filter-cutoff";
 } // namespace param
+
+/// Whether `name` is one of the controller's parameters (the choice, its gains, the force
+/// filter), which the console shows with the SVR model; the rest shape the reference and gait.
+bool isControllerParameter(const std::string& name);
 
 } // namespace zmp::loop

@@ -1,5 +1,6 @@
 #include "loop/BalancePipeline.h"
 
+#include "control/ComStateController.h"
 #include "control/Controller.h"
 #include "control/OutputStage.h"
 #include "control/PdController.h"
@@ -21,6 +22,9 @@ using robot::JointId;
 using robot::Side;
 
 constexpr double kWireAngleLimit_rad = link::kMaxWireAngleRad; // the wire carries no more
+/// The CoM-state PD's rate filter: 45 ms, 0.8 of the last rate kept per 10 ms period, the time
+/// constant its gains were tuned with on the twin (docs/controller.md).
+constexpr double kComRateTimeConstant_s = 0.045;
 
 } // namespace
 
@@ -76,11 +80,21 @@ void BalancePipeline::configure(const ActiveParameters& p) {
     gains.kp_rad_per_m = p.value(param::kKp);
     gains.kd_rad_s_per_m = p.value(param::kKd);
     gains.derivativeTimeConstant_s = 2 * period_s_; // tames the sensors' vibration on Δe
+    control::ComStateGains comGains;
+    comGains.kc_rad_per_m = p.value(param::kKc);
+    comGains.kv_rad_s_per_m = p.value(param::kKv);
+    comGains.derivativeTimeConstant_s = kComRateTimeConstant_s;
     if (controller == "pd") {
         auto* pd = dynamic_cast<control::PdController*>(ownController_.get());
         if (!pd || pd->gains().kp_rad_per_m != gains.kp_rad_per_m ||
             pd->gains().kd_rad_s_per_m != gains.kd_rad_s_per_m) {
             ownController_ = std::make_unique<control::PdController>(gains);
+        }
+    } else if (controller == "com") {
+        auto* com = dynamic_cast<control::ComStateController*>(ownController_.get());
+        if (!com || com->gains().kc_rad_per_m != comGains.kc_rad_per_m ||
+            com->gains().kv_rad_s_per_m != comGains.kv_rad_s_per_m) {
+            ownController_ = std::make_unique<control::ComStateController>(comGains);
         }
     } else if (!dynamic_cast<control::NoController*>(ownController_.get())) {
         ownController_ = std::make_unique<control::NoController>();
@@ -144,6 +158,7 @@ void BalancePipeline::startWalk(double t, int steps) {
     walkStart_ = t;
     gait_->start(0.0, plan_, steps, gait_->standingX());
     previousError_.reset();
+    previousComError_.reset();
     if (controller_) {
         controller_->reset();
     }
@@ -157,6 +172,7 @@ void BalancePipeline::stopWalk() {
 void BalancePipeline::reset() {
     filterPrimed_ = false;
     previousError_.reset();
+    previousComError_.reset();
     if (controller_) {
         controller_->reset();
     }
@@ -244,13 +260,20 @@ void BalancePipeline::step(const PeriodInput& in, bool walking, session::LoopSam
         s.xComRef_m = 0;
     }
 
-    // The controller on e and Δe (section V), then saturation, rate limit and the split.
+    // The controller on e and Δe (section V), or on the CoM's error (the com controller), then
+    // saturation, rate limit and the split. The CoM (eq. 1) from the angles as the servos
+    // reported them, else as last commanded; in the support foot's frame, as x_com_ref is.
     s.error_m = s.xZmp_m - s.xZmpRef_m;
     s.deltaError_m = previousError_ ? s.error_m - *previousError_ : 0.0;
     previousError_ = s.error_m;
+    const robot::JointAngles& measured = in.servoPositions ? *in.servoPositions : lastCommand_;
+    const double comError = kinematics_.solve(measured, support).comM.x() - s.xComRef_m;
+    const double comErrorChange = previousComError_ ? comError - *previousComError_ : 0.0;
+    previousComError_ = comError;
     double correction = 0;
     if (!cop.lifted && controller_) {
-        correction = controller_->correction({s.error_m, s.deltaError_m, period_s_});
+        correction = controller_->correction(
+            {s.error_m, s.deltaError_m, period_s_, comError, comErrorChange});
     }
     const control::JointCorrection split = output_->apply(correction, period_s_, 0.0, 0.0);
     s.correction_rad = split.correction_rad;

@@ -35,7 +35,8 @@ struct PeriodInput {
 
 /// The balance computation of one control period (issue 8), without threads or I/O, so it can
 /// be tested and re-run on recorded frames: calibrate and filter the 8 forces, the CoP in the
-/// support foot's frame, the gait clock, the reference there, the controller on e and Δe, the
+/// support foot's frame, the gait clock, the reference there, the controller on e and Δe (or on
+/// the CoM's error, eq. 1, for the com controller), the
 /// correction split between torso and ankle, the joint commands = designed gait + corrections
 /// within the joints' limits. Loop thread only.
 class BalancePipeline {
@@ -104,7 +105,7 @@ private:
     double filterCutoff_ = 0;
     std::unique_ptr<gait::Reference> reference_;
     gait::StepPlan plan_;
-    std::unique_ptr<control::Controller> ownController_; ///< none or pd
+    std::unique_ptr<control::Controller> ownController_; ///< none, pd or com
     std::shared_ptr<control::SvrController> svr_;
     control::Controller* controller_ = nullptr;
     std::unique_ptr<control::OutputStage> output_;
@@ -112,6 +113,7 @@ private:
 
     bool filterPrimed_ = false;
     std::optional<double> previousError_;
+    std::optional<double> previousComError_;
     double walkStart_ = 0;
     bool stepBegan_ = false;
     robot::JointAngles lastCommand_{};

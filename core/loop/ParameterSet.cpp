@@ -192,6 +192,10 @@ std::vector<double> parametersFromJson(const ParameterModel& model, std::string_
     for (std::size_t i = 0; i < specs.size(); ++i) {
         const ParameterSpec& spec = specs[i];
         const QJsonValue v = object.value(QString::fromStdString(spec.name));
+        if (v.isUndefined() && spec.absentTakesDefault) {
+            values.push_back(spec.defaultValue);
+            continue;
+        }
         if (v.isUndefined()) {
             throw ParameterError("parameter '" + spec.name + "' is missing");
         }

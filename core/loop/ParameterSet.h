@@ -85,8 +85,10 @@ private:
 std::string parametersJson(const ParameterModel& model, std::span<const double> values);
 
 /// The inverse of parametersJson: the values of a JSON object that names every parameter of
-/// `model` once, choices by name, numbers within their range. Throws ParameterError naming what
-/// is wrong: not JSON, not an object, an unknown, missing or mistyped parameter, a value refused.
+/// `model` once (but those added later, ParameterSpec::absentTakesDefault, which take their
+/// default when absent), choices by name, numbers within their range. Throws ParameterError naming
+/// what is wrong: not JSON, not an object, an unknown, missing or mistyped parameter, a value
+/// refused.
 std::vector<double> parametersFromJson(const ParameterModel& model, std::string_view json);
 
 /// How sets travel between threads and through Qt signals.

@@ -25,6 +25,9 @@ struct ParameterSpec {
     Effect effect = Effect::Immediate;
     /// For a choice: its names; the value is the index into this list.
     std::vector<std::string> choices;
+    /// Added after files were written without it: a set read from such a file (a session's
+    /// parameters, a preset) takes the default when the parameter is absent.
+    bool absentTakesDefault = false;
 
     bool isChoice() const { return !choices.empty(); }
 };

@@ -116,3 +116,6 @@ add_dependencies(tst_svr_from_session zmpctl)
 # docs/controller.md): step responses, the sway mode, the filter's lag.
 zmp_add_test(tst_correction_step_response SOURCES control/tst_CorrectionStepResponse.cpp
   LABEL integration LIBS zmp_sim zmp_control zmp_gait zmp_signal)
+# The CoM-state PD walking the twin (issue 15): XN_RMS at least 10 % below no control.
+zmp_add_test(tst_com_state_walk SOURCES control/tst_ComStateWalk.cpp LABEL integration
+  LIBS zmp_experiment TIMEOUT 600)

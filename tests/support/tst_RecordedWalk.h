@@ -68,7 +68,8 @@ inline QString recordSimulatedWalk(const QString& path, const WalkScript& script
                     const auto latest = exchange->latest();
                     exchange->publish(
                         latest->with(loop::param::kAlpha, 0.8)
-                            .with(loop::param::kKp, latest->value(loop::param::kKp) * 1.5));
+                            .with(loop::param::kKp, latest->value(loop::param::kKp) * 1.5)
+                            .with(loop::param::kKc, latest->value(loop::param::kKc) * 1.5));
                 }
                 if (script.stopAtStep1)
                     balance.stop();
@@ -87,12 +88,13 @@ inline QString recordSimulatedWalk(const QString& path, const WalkScript& script
     if (!waitFor([&] { return balance.state() == session::LoopState::Connected; }))
         return QStringLiteral("no connection");
     balance.stand();
-    // Standing settled (the 1.5 s ramp): a K_d edit that walk() takes with it, between
+    // Standing settled (the 1.5 s ramp): a K_d (K_v) edit that walk() takes with it, between
     // frames, as a walk asked for right after an Apply does.
     if (!waitFor([&] { return standingSamples > 200; }))
         return QStringLiteral("did not stand");
     const auto latest = exchange->latest();
-    exchange->publish(latest->with(loop::param::kKd, latest->value(loop::param::kKd) * 1.25));
+    exchange->publish(latest->with(loop::param::kKd, latest->value(loop::param::kKd) * 1.25)
+                          .with(loop::param::kKv, latest->value(loop::param::kKv) * 1.25));
     balance.walk(script.steps);
     if (!waitFor([&] { return ended; }))
         return QStringLiteral("the walk did not end");

@@ -23,6 +23,8 @@ zmp_add_test(tst_svr_model SOURCES control/tst_SvrModel.cpp LABEL unit LIBS zmp_
 zmp_add_test(tst_svr_model_reader SOURCES control/tst_SvrModelReader.cpp LABEL unit LIBS zmp_control)
 zmp_add_test(tst_svr_scaling SOURCES control/tst_SvrScaling.cpp LABEL unit LIBS zmp_control)
 zmp_add_test(tst_pd_controller SOURCES control/tst_PdController.cpp LABEL unit LIBS zmp_control)
+zmp_add_test(tst_com_state_controller SOURCES control/tst_ComStateController.cpp LABEL unit
+  LIBS zmp_control)
 zmp_add_test(tst_control_output_stage SOURCES control/tst_ControlOutputStage.cpp LABEL unit LIBS zmp_control)
 zmp_add_test(tst_control_inputs SOURCES control/tst_ControlInputs.cpp LABEL unit LIBS zmp_control)
 zmp_add_test(tst_control_simd_kernels SOURCES control/tst_ControlSimdKernels.cpp LABEL unit LIBS zmp_control)

@@ -138,6 +138,7 @@ private slots:
         fill(*d, {{"seeds", "1"}, {"steps", "1"}, {"workers", "2"}, {"output", folder}});
         d->controllerBox(QStringLiteral("svr"))->setChecked(false);
         d->controllerBox(QStringLiteral("pd"))->setChecked(false);
+        d->controllerBox(QStringLiteral("com"))->setChecked(false);
         d->runButton()->click();
         widgets::ExperimentWindow* view = wiring(window)->window();
         QVERIFY2(view, qPrintable(d ? d->message() : QString()));

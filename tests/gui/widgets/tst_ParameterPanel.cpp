@@ -190,6 +190,36 @@ private slots:
         QVERIFY(!panel.editor(loop::param::kKp)->isEnabled()); // svr: no PD gains
     }
 
+    // The CoM-state PD is among the controller choices, its gains in the Controller group,
+    // enabled only with it, and a gain typed out of its range is refused where it is typed.
+    void theCoMStateControllerAndItsGains() {
+        ParameterPanel panel(defaults(), robot_);
+        panel.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&panel));
+        auto* controller = qobject_cast<QComboBox*>(panel.editor(loop::param::kController));
+        const int com = controller->findText(QStringLiteral("com"));
+        QVERIFY(com >= 0);
+        QWidget* kc = panel.editor(loop::param::kKc);
+        QVERIFY(kc && panel.editor(loop::param::kKv));
+        QVERIFY(!kc->isEnabled()); // the default controller is the PD
+        controller->setCurrentIndex(com);
+        QVERIFY(kc->isEnabled() && panel.editor(loop::param::kKv)->isEnabled());
+        QVERIFY(!panel.editor(loop::param::kKp)->isEnabled());
+        QCOMPARE(mark(panel, loop::param::kKc), QStringLiteral("at once"));
+        QSignalSpy spy(&panel, &ParameterPanel::edited);
+        typeInto(kc, QStringLiteral("20"));
+        auto* problem = panel.findChild<QLabel*>(QStringLiteral("problem-kc"));
+        QVERIFY(problem->isVisible());
+        QVERIFY2(problem->text().contains(QStringLiteral("20 is out of range [0, 15] rad/m")),
+                 qPrintable(problem->text()));
+        QCOMPARE(panel.pendingValue(loop::param::kKc), 3.0);
+        QVERIFY(!button(panel, "applyButton")->isEnabled());
+        typeInto(kc, QStringLiteral("4.5"));
+        QVERIFY(!problem->isVisible());
+        QCOMPARE(panel.pendingValue(loop::param::kKc), 4.5);
+        QCOMPARE(spy.count(), 0); // pending, not sent
+    }
+
     void thePreviewFollowsThePendingValues() {
         ParameterPanel panel(defaults(), robot_);
         panel.show();

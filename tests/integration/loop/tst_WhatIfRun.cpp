@@ -1,10 +1,10 @@
 // The what-if re-run (issue 14) against walks of the real MuJoCo simulator recorded by the live
 // loop: re-run with the recorded parameters, it reproduces the recorded corrections and commands
-// bit for bit over the whole walk, for every reference and every controller, parameter changes
-// made just before the walk and in the middle of it, and the operator's stop included (the
-// oracle is the recording itself, which the live loop wrote). With other parameters it is open
-// loop: the measured ZMP stays the recorded one and only what the pipeline computes changes.
-// Recordings it cannot re-run are refused, saying why.
+// bit for bit over the whole walk, for every reference and every controller (the CoM-state PD
+// too), parameter changes made just before the walk and in the middle of it, and the operator's
+// stop included (the oracle is the recording itself, which the live loop wrote). With other
+// parameters it is open loop: the measured ZMP stays the recorded one and only what the pipeline
+// computes changes. Recordings it cannot re-run are refused, saying why.
 #include "control/SvrController.h"
 #include "control/SvrFiles.h"
 #include "loop/BalanceLoop.h"
@@ -100,7 +100,7 @@ private slots:
         QTest::addColumn<QString>("controller");
         QTest::addColumn<bool>("stop");
         for (const char* reference : {"fixed", "kurt", "shifted", "proposed"}) {
-            for (const char* controller : {"none", "pd", "svr"}) {
+            for (const char* controller : {"none", "pd", "svr", "com"}) {
                 QTest::addRow("%s-%s", reference, controller)
                     << QString::fromLatin1(reference) << QString::fromLatin1(controller) << false;
             }

@@ -107,6 +107,28 @@ private slots:
                  QStringLiteral("constant"));
     }
 
+    // The CoM-state PD through the same pipeline: its walk re-runs bit for bit, and the PD's
+    // walk re-runs open loop with it.
+    void theCoMStateControllerReruns() {
+        const QString com = dir_.filePath(QStringLiteral("com.db"));
+        const Run walked = zmpctl({"walk", "--simulate", "--steps", "2", "--controller", "com",
+                                   "--kc", "3.5", "--record", com, "--json"});
+        QVERIFY2(walked.exitCode == 0, qPrintable(walked.err));
+        const Run same = zmpctl({"session", "rerun", com, "--json"});
+        QVERIFY2(same.exitCode == 0, qPrintable(same.err));
+        QCOMPARE(json(same)["parameters"].toObject()["controller"].toString(),
+                 QStringLiteral("com"));
+        QCOMPARE(json(same)["parameters"].toObject()["kc"].toDouble(), 3.5);
+        QCOMPARE(json(same)["identical_samples"].toInteger(), json(same)["samples"].toInteger());
+        const Run other = rerun({"--controller", "com", "--json"});
+        QVERIFY2(other.exitCode == 0, qPrintable(other.err));
+        QCOMPARE(json(other)["parameters"].toObject()["controller"].toString(),
+                 QStringLiteral("com"));
+        QCOMPARE(json(other)["recorded_parameters"].toObject()["controller"].toString(),
+                 QStringLiteral("pd"));
+        QVERIFY(json(other)["identical_samples"].toInteger() < json(other)["samples"].toInteger());
+    }
+
     void recordsTheRerunAsASessionNamingItsSource() {
         const QString out = dir_.filePath(QStringLiteral("rerun-fixed.db"));
         const QByteArray before = digest(walk_);

@@ -138,10 +138,10 @@ private slots:
             << QStringList{"experiment", "table1", "--gait", "robotic"} << "--gait: 'robotic'";
         QTest::newRow("controllers")
             << QStringList{"experiment", "table2", "--controllers", "svr,lqr"}
-            << "--controllers: 'lqr' is none of svr, pd, none";
+            << "--controllers: 'lqr' is none of svr, pd, none, com";
         QTest::newRow("controllers twice")
             << QStringList{"experiment", "table2", "--controllers", "pd,pd"}
-            << "--controllers: name each of svr, pd, none at most once";
+            << "--controllers: name each of svr, pd, none, com at most once";
         QTest::newRow("swing times")
             << QStringList{"experiment", "table1", "--swing-times", "1.8,x"}
             << "--swing-times: 'x' is not a swing time";

@@ -60,6 +60,22 @@ private slots:
         refused(replaced(good, "alpha", "\"0.125\""), "alpha: not a number");
     }
 
+    // K_c and K_v came after sessions and presets were written without them: such a file (it
+    // cannot choose "com") reads with their defaults; every older parameter is still required.
+    void aFileFromBeforeTheCoMGainsReadsWithTheirDefaults() {
+        const auto set = defaults().with(param::kKc, 4.5).with(param::kKv, 0.25);
+        const std::string older = replaced(replaced(set.toJson(), "kc", ""), "kv", "");
+        QVERIFY(older.find("\"kc\"") == std::string::npos);
+        QVERIFY(older.find("\"kv\"") == std::string::npos);
+        const auto values = parametersFromJson(set.model(), older);
+        QCOMPARE(values[set.model().indexOf(param::kKc)], 3.0); // the defaults, 3 and 1
+        QCOMPARE(values[set.model().indexOf(param::kKv)], 1.0);
+        QCOMPARE(values[set.model().indexOf(param::kKp)], set.value(param::kKp));
+        refused(replaced(older, "kd", ""), "parameter 'kd' is missing");
+        // A gain that is there is checked as any other.
+        refused(replaced(set.toJson(), "kc", "16"), "kc: 16 is out of range [0, 15] rad/m");
+    }
+
     void aPresetFileSavesAndLoads() {
         QTemporaryDir dir;
         const QString path = dir.filePath(QStringLiteral("bench.json"));

@@ -37,6 +37,28 @@ private slots:
         QVERIFY_THROWS_EXCEPTION(ParameterError, set.with(param::kReference, 1.5));
     }
 
+    // The CoM-state PD is a choice of the controller parameter, its gains within their ranges.
+    void theCoMStateControllerAndItsGains() {
+        const auto set = ParameterSet::defaults(makeBalanceParameterModel());
+        QCOMPARE(set.withChoice(param::kController, "com").choice(param::kController),
+                 std::string("com"));
+        QCOMPARE(set.value(param::kKc), 3.0); // K's tuning on the twin (docs/controller.md)
+        QCOMPARE(set.value(param::kKv), 1.0);
+        QCOMPARE(set.with(param::kKc, 15.0).value(param::kKc), 15.0);
+        for (const auto& [name, value] :
+             {std::pair{param::kKc, 15.5}, std::pair{param::kKc, -1.0}, std::pair{param::kKv, 5.5},
+              std::pair{param::kKv, -0.1}}) {
+            try {
+                (void)set.with(name, value);
+                QFAIL(qPrintable(QStringLiteral("accepted %1 = %2").arg(name).arg(value)));
+            } catch (const ParameterError& e) {
+                QVERIFY2(std::string(e.what()).find(name) != std::string::npos, e.what());
+            }
+        }
+        QVERIFY(isControllerParameter(param::kKc) && isControllerParameter(param::kKv));
+        QVERIFY(!isControllerParameter(param::kStepLength));
+    }
+
     void editsMakeNewVersionsAndLeaveTheOldIntact() {
         const auto a = ParameterSet::defaults(makeBalanceParameterModel());
         const auto b = a.with(param::kAlpha, 0.2);

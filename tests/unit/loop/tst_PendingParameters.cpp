@@ -107,7 +107,12 @@ private slots:
         QVERIFY(!inUse(defaults.withChoice(param::kReference, "fixed"), param::kAlpha));
         const auto svr = defaults.withChoice(param::kController, "svr");
         QVERIFY(!inUse(svr, param::kKp) && !inUse(svr, param::kKd));
+        QVERIFY(!inUse(svr, param::kKc) && !inUse(svr, param::kKv));
         QVERIFY(inUse(svr, param::kFilterCutoff));
+        QVERIFY(!inUse(defaults, param::kKc) && !inUse(defaults, param::kKv));
+        const auto com = defaults.withChoice(param::kController, "com");
+        QVERIFY(inUse(com, param::kKc) && inUse(com, param::kKv));
+        QVERIFY(!inUse(com, param::kKp) && !inUse(com, param::kKd));
     }
 
     void theStepPlanKeepsTheDoubleSupportAFractionOfTheStep() {
