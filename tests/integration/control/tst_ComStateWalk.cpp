@@ -3,9 +3,10 @@
 // steps, seed 1, it walks every step and its XN_RMS is at least 10 % below the same walk
 // without a controller, for each of Table 2's references (docs/controller.md measured 22-29 %).
 //
-// Oracle: eq. 12 computed here from the recorded samples (each walking step's RMS of
-// X_ZMP − X_ZMP_ref over X_S, averaged over the steps), not the product's metrics, and the
-// comparison against the uncontrolled walk of the same deterministic twin.
+// Oracle: eq. 12 computed here from the recorded samples (the RMS of X_ZMP − X_ZMP_ref over X_S
+// of every walking sample of each step, averaged over the steps), not the product's metrics
+// (which select a step's samples their own way: both must show the drop), and the comparison
+// against the uncontrolled walk of the same twin (lock-step; seed 1).
 #include "experiment/CancelToken.h"
 #include "experiment/TwinWalk.h"
 #include "loop/BalanceParameters.h"
