@@ -24,9 +24,8 @@ int runExperimentTable2(const QStringList& arguments) {
         "The paper's Table 2 on the simulated robot: XN_RMS and NM_RMS (eqs. 12-13) of the "
         "fixed, Kurt's and the proposed references at 0.07 m / 2 s and 0.12 m / 2.9 s, with "
         "the SVR, the PD, no controller and the CoM-state PD; the paper's values beside. A "
-        "progress line per "
-        "walk on stderr. Exit codes: 0 every walk walked, else the first other walk's (3 fell, "
-        "4, 6, 7, 8), 130 interrupted, 2 usage, 5 a file error.");
+        "progress line per walk on stderr. Exit codes: 0 every walk walked, else the first "
+        "other walk's (3 fell, 4, 6, 7, 8), 130 interrupted, 2 usage, 5 a file error.");
     command.addOptions = [](CliParser& parser) {
         parser.addOption({"controllers",
                           "Controllers to walk with, comma-separated (default " +
