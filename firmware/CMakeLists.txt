@@ -33,6 +33,7 @@ if(ZMP_BUILD_TESTS)
   zmp_firmware_test(tst_firmware_wire tests/test_wire.c)
   zmp_firmware_test(tst_firmware_siphash tests/test_siphash.c)
   zmp_firmware_test(tst_firmware_auth tests/test_auth.c)
+  zmp_firmware_test(tst_firmware_robot_hello tests/test_robot_hello.c)
   # The MAC checked against an independent implementation: libsodium's crypto_shorthash is
   # SipHash-2-4 with a 64-bit tag (Debian: libsodium-dev; tests only, never the product).
   find_package(PkgConfig REQUIRED)

@@ -43,21 +43,38 @@ link::Transport::Attempt SimTransport::attemptOpen(QString& error) {
     if (inbox_) {
         inbox_->takeAll(); // what was posted to a closed simulator was for the robot before
     }
-    realTime_.start(static_cast<int>(config_.endpoint.periodUs / 1000));
+    realTime_.setInterval(static_cast<int>(config_.endpoint.periodUs / 1000));
+    if (pacing_ == Pacing::RealTime) {
+        realTime_.start();
+    }
+    // Lock-step: no period before the console's HELLO, however long it takes to come (its
+    // write() schedules the first), so that the robot's time at the handshake is always 0.
     return Attempt::Opened;
 }
 
 void SimTransport::release() {
     realTime_.stop();
-    simulator_.reset();
+    if (inSimulator_ > 0) {
+        retired_ = std::move(simulator_);
+    } else {
+        simulator_.reset();
+    }
+}
+
+template <typename F> void SimTransport::withSimulator(F&& f) {
+    ++inSimulator_;
+    f(*simulator_);
+    if (--inSimulator_ == 0) {
+        retired_.reset();
+    }
 }
 
 bool SimTransport::write(std::span<const std::uint8_t> bytes) {
     if (!simulator_) {
         return false;
     }
-    simulator_->write(bytes);
-    if (pacing_ == Pacing::LockStep && !simulator_->awaitingAnswer()) {
+    withSimulator([bytes](Simulator& s) { s.write(bytes); });
+    if (simulator_ && pacing_ == Pacing::LockStep && !simulator_->awaitingAnswer()) {
         schedule();
     }
     return true;
@@ -75,7 +92,9 @@ void SimTransport::schedule() {
             pumpQueued_ = false;
             if (simulator_ && !simulator_->awaitingAnswer()) {
                 runPeriod();
-                realTime_.start(); // the real-time fallback counts from the last period
+                if (simulator_) {
+                    realTime_.start(); // the real-time fallback counts from the last period
+                }
             }
         },
         Qt::QueuedConnection);
@@ -93,7 +112,7 @@ void SimTransport::runPeriod() {
             simulator_->disturb(d); // now: its own time is the operator's click
         }
     }
-    simulator_->runPeriod();
+    withSimulator([](Simulator& s) { s.runPeriod(); });
 }
 
 } // namespace zmp::sim

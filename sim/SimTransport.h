@@ -16,6 +16,9 @@ namespace zmp::sim {
 ///  - LockStep: the next period is simulated as soon as the command answering the last sensor
 ///    frame arrives, so a walk runs as fast as the machine allows and the controller is never
 ///    late; while the console sends no commands (connected, holding) it falls back to real time.
+///    The robot's clock starts at the console's HELLO (no period runs before it), so that a
+///    console which stands the robot at a fixed period of the robot's (loop::WalkRun does)
+///    walks the same walk to the bit whatever the machine's load (docs/reliability.md).
 class SimTransport : public link::Transport {
     Q_OBJECT
 public:
@@ -49,10 +52,17 @@ private:
     /// One period of the simulator, after the disturbances posted meanwhile.
     void runPeriod();
 
+    /// Runs `f` with the simulator kept alive until it returns: the console may close the
+    /// link from inside a frame the simulator delivers (the let-go after a walk), and the
+    /// simulator must not be destroyed under its own call.
+    template <typename F> void withSimulator(F&& f);
+
     robot::RobotDescription description_;
     SimulatorConfig config_;
     Pacing pacing_;
     std::unique_ptr<Simulator> simulator_;
+    std::unique_ptr<Simulator> retired_; ///< released while in use: destroyed once out of it
+    int inSimulator_ = 0;
     QTimer realTime_;
     bool pumpQueued_ = false;
     std::vector<Disturbance> disturbances_;

@@ -50,8 +50,44 @@ QString CliParser::helpText() const {
     return text.replace(usageLine, QStringLiteral("Usage: ") + usage_);
 }
 
+namespace {
+
+/// Marks an argument that is a negative number and no option's value ("session mark F -0 x"):
+/// QCommandLineParser reads any "-..." as an option, so it is hidden from it behind this
+/// character and given back as typed by positional().
+constexpr QChar kNumberMark(0x1F);
+
+bool looksNegativeNumber(const QString& a) {
+    static const QRegularExpression number(QStringLiteral("^-(\\d|\\.\\d)"));
+    return number.match(a).hasMatch();
+}
+
+} // namespace
+
+bool CliParser::takesValue(const QString& typed) const {
+    // "--name" or "-name" (ParseAsLongOptions), not "--name=value".
+    QString name = typed;
+    while (name.startsWith(QLatin1Char('-'))) {
+        name.remove(0, 1);
+    }
+    return std::any_of(options_.cbegin(), options_.cend(), [&name](const QCommandLineOption& o) {
+        return !o.valueName().isEmpty() && o.names().contains(name);
+    });
+}
+
 bool CliParser::parse(const QStringList& arguments, int maxPositional) {
     QStringList withProgram = arguments;
+    for (qsizetype i = 0; i < withProgram.size(); ++i) {
+        if (withProgram[i] == QLatin1String("--")) {
+            break; // the rest is positional already
+        }
+        const bool isValue = i > 0 && !withProgram[i - 1].contains(QLatin1Char('=')) &&
+                             withProgram[i - 1].startsWith(QLatin1Char('-')) &&
+                             takesValue(withProgram[i - 1]);
+        if (!isValue && looksNegativeNumber(withProgram[i])) {
+            withProgram[i].prepend(kNumberMark);
+        }
+    }
     withProgram.prepend(usage_.section(QLatin1Char(' '), 0, 0));
     if (!parser_.parse(withProgram)) {
         throw UsageError(printable(parser_.errorText()).toStdString());
@@ -60,16 +96,50 @@ bool CliParser::parse(const QStringList& arguments, int maxPositional) {
         std::fputs(qPrintable(helpText()), stdout);
         return false;
     }
+    refuseOptionsAsValues();
     refuseDuplicates();
     refuseContradictions();
     // A subcommand's first positional argument is its own name.
-    const QStringList rest = parser_.positionalArguments().mid(skipCommandName_ ? 1 : 0);
+    const QStringList rest = positional().mid(skipCommandName_ ? 1 : 0);
     if (rest.size() > maxPositional) {
         throw UsageError(QStringLiteral("unexpected argument '%1'")
                              .arg(printable(rest.at(maxPositional), 80))
                              .toStdString());
     }
     return true;
+}
+
+QStringList CliParser::positional() const {
+    QStringList out = parser_.positionalArguments();
+    for (QString& a : out) {
+        if (a.startsWith(kNumberMark)) {
+            a.remove(0, 1);
+        }
+    }
+    return out;
+}
+
+void CliParser::refuseOptionsAsValues() const {
+    // "--step-length --duration 1": Qt takes "--duration" as --step-length's value, and the
+    // message then points at "1". The option typed without its value is the mistake.
+    for (const QCommandLineOption& o : options_) {
+        if (o.valueName().isEmpty()) {
+            continue;
+        }
+        for (const QString& v : parser_.values(o.names().constLast())) {
+            const QString name = v.section(QLatin1Char('='), 0, 0).mid(2);
+            if (v.startsWith(QLatin1String("--")) && isOption(name)) {
+                throw UsageError(QStringLiteral("%1 needs a value (it was followed by %2)")
+                                     .arg(optionLabel(o.names().constLast()), optionLabel(name))
+                                     .toStdString());
+            }
+        }
+    }
+}
+
+bool CliParser::isOption(const QString& name) const {
+    return std::any_of(options_.cbegin(), options_.cend(),
+                       [&name](const QCommandLineOption& o) { return o.names().contains(name); });
 }
 
 void CliParser::refuseDuplicates() const {

@@ -60,7 +60,8 @@ public:
     bool isSet(const QString& name) const { return parser_.isSet(name); }
     QString value(const QString& name) const { return parser_.value(name); }
     QStringList values(const QString& name) const { return parser_.values(name); }
-    QStringList positional() const { return parser_.positionalArguments(); }
+    /// The positional arguments, as typed (a negative number among them too: "-0", "-1.5").
+    QStringList positional() const;
     QString helpText() const;
 
     /// The option's value as a finite number in [min, max]; `fallback` when not given.
@@ -73,6 +74,12 @@ public:
 private:
     CliParser(const QString& usage, const QString& description, bool skipCommandName);
     void refuseDuplicates() const;
+    /// An option given as another's value ("--step-length --duration 1"): that one needs a value.
+    void refuseOptionsAsValues() const;
+    /// Whether "--name" / "-name" as typed is an option that takes a value.
+    bool takesValue(const QString& typed) const;
+    /// Whether `name` (no dashes) is one of this parser's options.
+    bool isOption(const QString& name) const;
     void refuseContradictions() const;
 
     QString usage_; ///< what the help's usage line names: "zmpctl reference", "zmp-console"

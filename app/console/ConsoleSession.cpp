@@ -213,7 +213,8 @@ void ConsoleSession::startRecording() {
         recorder_.open(recordingPath_.toStdString(), metadata);
         sink_ = std::make_unique<loop::RecorderSink>(recorder_);
     } catch (const std::exception& e) {
-        recordingError_ = tr("%1: %2").arg(recordingPath_, QString::fromUtf8(e.what()));
+        // The recorder's message names the file already (one path, not two).
+        recordingError_ = QString::fromUtf8(e.what());
         qWarning("zmp-console: not recording: %s", qPrintable(recordingError_));
         recordingPath_.clear();
     }

@@ -10,6 +10,8 @@
 #include "control/Errors.h"
 #include "control/TextFile.h"
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <optional>
@@ -46,6 +48,14 @@ int runSessionExport(const QStringList& arguments) {
     }
     session::SessionReader reader = openSession(parser);
     std::ostream* out = &std::cout;
+    // A write that failed names the file and the system's reason (a full disk: ENOSPC), read
+    // from errno as the stream's write left it; nothing between that write and here sets it.
+    const auto writeFailed = [&file, &parser](int error) {
+        const std::string target =
+            file ? parser.value(QStringLiteral("output")).toStdString() : "standard output";
+        return IoFailure("cannot write " + target + ": " + std::strerror(error != 0 ? error : EIO) +
+                         (file ? " (the file is as it was; nothing of the CSV is left)" : ""));
+    };
     try {
         if (parser.isSet(QStringLiteral("output"))) {
             file.emplace(localPath(parser.value(QStringLiteral("output"))));
@@ -58,12 +68,16 @@ int runSessionExport(const QStringList& arguments) {
         }
         out->flush();
         if (!*out) {
-            throw IoFailure("the CSV could not be written");
+            throw writeFailed(errno);
         }
         if (file) {
             file->commit(); // the whole CSV or, on a failure, none of it
         }
     } catch (const session::SessionError& e) {
+        const int error = errno;
+        if (e.kind() == session::SessionError::Kind::Io && !*out) {
+            throw writeFailed(error); // the output, not the recording
+        }
         throwAsExitCode(e);
     } catch (const control::FileError& e) {
         throw IoFailure(e.what());

@@ -53,7 +53,8 @@ int runSessionMark(const QStringList& arguments) {
         return Ok;
     }
     bool ok = false;
-    const double time = parseNumber(parser.positional().at(2), &ok);
+    // + 0.0: "-0" is the session's start, stored as 0, not as a negative zero.
+    const double time = parseNumber(parser.positional().at(2), &ok) + 0.0;
     if (!ok) {
         throw UsageError("TIME '" + printable(parser.positional().at(2).toStdString()) +
                          "' is not a number of seconds");

@@ -132,6 +132,7 @@ int runWalk(const QStringList& arguments) {
     settings.steps = steps;
     settings.connectTimeout = std::chrono::milliseconds(std::llround(connectTimeout_s * 1000));
     settings.timeout = std::chrono::milliseconds(std::llround(timeout_s * 1000));
+    settings.letGoWhenDone = true; // the robot holds in the period the walk ends
     std::optional<loop::WalkResult> result;
     std::string scheduling;
     {

@@ -8,6 +8,7 @@
 
 #include <QEventLoop>
 #include <QJsonArray>
+#include <QLocale>
 #include <QThread>
 
 #include <atomic>
@@ -19,7 +20,9 @@
 namespace zmp::experiment {
 
 std::string labelNumber(double v) {
-    return QString::number(v).toStdString();
+    // The shortest text that reads back as v: the value the JSON and the table give (0.45, not
+    // a rounding to six digits that two grid points could share).
+    return QString::number(v, 'g', QLocale::FloatingPointShortest).toStdString();
 }
 
 Experiment::Experiment(ExperimentSetup setup)

@@ -153,15 +153,17 @@ TextTable SweepResult::table() const {
         if (best && *best == i) {
             mark = QStringLiteral("best");
         }
-        t.rows.push_back({QString::number(c.alpha, 'f', 3), QString::number(c.h, 'f', 3),
+        // The grid's values as typed (the shortest decimal that reads back), not rounded.
+        t.rows.push_back({QString::fromStdString(labelNumber(c.alpha)),
+                          QString::fromStdString(labelNumber(c.h)),
                           QString("%1/%2").arg(c.xn.size()).arg(c.walks),
                           spreadText(spreadOf(c.xn), 3), spreadText(spreadOf(c.nm), 2), mark});
     }
     if (best) {
         const SweepCell& b = cells[*best];
         t.notes << QString("best: alpha %1, H %2: XN_RMS %3, NM_RMS %4 deg (%5)")
-                       .arg(b.alpha, 0, 'f', 3)
-                       .arg(b.h, 0, 'f', 3)
+                       .arg(QString::fromStdString(labelNumber(b.alpha)),
+                            QString::fromStdString(labelNumber(b.h)))
                        .arg(spreadOf(b.xn).mean, 0, 'f', 3)
                        .arg(spreadOf(b.nm).mean, 0, 'f', 2)
                        .arg(QString::fromUtf8(kBestRule));

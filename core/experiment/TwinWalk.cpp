@@ -48,6 +48,7 @@ TwinWalk walkOnTwin(const TwinWalkSpec& spec, CancelToken& cancel) {
     loop::WalkRunSettings settings;
     settings.steps = spec.steps;
     settings.connectTimeout = std::chrono::seconds(10);
+    settings.letGoWhenDone = true; // the robot holds in the period the walk ends
     // Lock-step walks take a fraction of their simulated time; a generous bound for a loaded
     // machine (a walk of N steps of T0 each, ten times over, at least a minute).
     const double stepTime = spec.parameters.value(loop::param::kSwingTime) * 1.2 + 1;

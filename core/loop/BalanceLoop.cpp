@@ -15,6 +15,7 @@
 #include <QMetaType>
 
 #include <algorithm>
+#include <utility>
 
 namespace zmp::loop {
 
@@ -245,6 +246,7 @@ void BalanceLoop::closeLink() {
         return;
     }
     closeAfterHold_ = false;
+    forgetWalkWhenConnected();
     holdBeforeCloseTimer_.stop();
     if (commanding() ||
         (machine_.state() == LoopState::Holding && !(lastStatus_ & link::StatusBit::HoldActive))) {
@@ -298,6 +300,10 @@ void BalanceLoop::endWalk(WalkOutcome outcome, const std::string& reason) {
                                                    .toStdString());
     }
     emit walkEnded(outcome, QString::fromStdString(reason));
+    if (std::exchange(letGoAfterWalk_, false) && link_ &&
+        link_->state() == link::Link::State::Established) {
+        disconnectLink(); // in this period: nothing of the robot's after the walk is left to chance
+    }
 }
 
 void BalanceLoop::onEstablished(const link::Hello& robot) {
@@ -415,6 +421,16 @@ void BalanceLoop::walk(int steps) {
     }
 }
 
+void BalanceLoop::walkWhenConnected(int steps, bool letGoAfter) {
+    walkOnConnect_ = steps;
+    letGoAfterWalk_ = letGoAfter;
+}
+
+void BalanceLoop::forgetWalkWhenConnected() {
+    walkOnConnect_.reset();
+    letGoAfterWalk_ = false;
+}
+
 void BalanceLoop::stop() {
     if (walkPending_) {
         // Stopped while still standing up for it: the walk never begins.
@@ -443,6 +459,7 @@ void BalanceLoop::emergencyStop() {
 
 bool BalanceLoop::abandonWalk(WalkOutcome outcome, const QString& reason) {
     const std::string why = reason.toStdString();
+    walkOnConnect_.reset(); // a walk not begun yet is not begun at all
     emitEvent(session::SessionEvent::Kind::Operator, "the console lets go: " + why);
     const bool wasCommanding = commanding();
     if (wasCommanding) {
@@ -522,8 +539,6 @@ void BalanceLoop::applyParameters(bool atBoundary) {
 void BalanceLoop::onSensorFrame(const link::ReceivedSensorFrame& frame) {
     takeEmergencyRequest(); // the next tick at the latest, whatever is queued
     ++period_;
-    const LoopState state = machine_.state();
-    const bool walking = state == LoopState::Walking || state == LoopState::Stopping;
 
     PeriodInput in;
     std::copy(frame.frame.forces.begin(), frame.frame.forces.end(), in.forceCounts.begin());
@@ -544,6 +559,15 @@ void BalanceLoop::onSensorFrame(const link::ReceivedSensorFrame& frame) {
     if (awaitingRelease_ && !frame.frame.has(link::StatusBit::HoldActive)) {
         awaitingRelease_ = false; // the release reached the robot
     }
+    if (const auto steps = std::exchange(walkOnConnect_, std::nullopt)) {
+        // walkWhenConnected(): this frame's posture and time are where the standing begins.
+        if (machine_.state() != LoopState::Standing) {
+            stand();
+        }
+        walk(*steps);
+    }
+    const LoopState state = machine_.state();
+    const bool walking = state == LoopState::Walking || state == LoopState::Stopping;
 
     // Parameters: at once when standing, at the step boundary when walking (before the new
     // step is planned, so the gait and the reference take them together).

@@ -130,6 +130,16 @@ public slots:
     /// Walks `steps` steps (0: until stop()). Asked while the robot is still moving into its
     /// standing posture, the walk starts as soon as it is there.
     void walk(int steps);
+    /// Stands and walks `steps` steps at the first sensor frame of the connection (loop::WalkRun
+    /// when it connects): the walk then begins at a period of the robot's fixed by the link
+    /// alone, not by when another thread gets round to asking, so that a lock-step walk is the
+    /// same walk to the bit every time. With `letGoAfter` the loop lets go as the walk ends, in
+    /// that very period (disconnectLink(): the robot holds, then the link closes), for a program
+    /// that ends with its walk (zmpctl walk, the experiments).
+    void walkWhenConnected(int steps, bool letGoAfter);
+    /// Whoever asked walkWhenConnected() is done (it gave up waiting, it was interrupted): no
+    /// later connection walks by itself.
+    void forgetWalkWhenConnected();
     void stop();
     void emergencyStop();
     void resume();
@@ -206,6 +216,8 @@ private:
     std::uint64_t steppedPeriod_ = 0; ///< the last period the pipeline stepped
     int stepsWanted_ = 0;
     std::optional<int> walkPending_;
+    std::optional<int> walkOnConnect_; ///< walkWhenConnected(): at the connection's first frame
+    bool letGoAfterWalk_ = false;      ///< walkWhenConnected(): disconnect as the walk ends
     bool walkActive_ = false;          ///< walk() taken or pending, walkEnded() not yet emitted
     bool stopRequested_ = false;       ///< the operator's stop() during this walk
     bool awaitingRelease_ = false;     ///< HOLD RELEASE sent, the robot still reports its hold

@@ -23,8 +23,14 @@ WalkRun::WalkRun(LoopThread& thread, WalkRunSettings settings, std::function<voi
     connect(&connectTimer_, &QTimer::timeout, this, [this] {
         if (!walking_) {
             const auto s = std::chrono::duration<double>(settings_.connectTimeout).count();
-            finish({WalkOutcome::NoRobot,
-                    "no robot answered within " + QString::number(s).toStdString() + " s"});
+            std::string why = "no robot answered within " + QString::number(s).toStdString() + " s";
+            // Why, in the connection panel's words (the transport's: link::explainOpenFault):
+            // a device that does not exist is not a robot that is silent.
+            if (connection_.phase != link::ConnectionState::Phase::Connected &&
+                connection_.fault != link::OpenFault::None && !connection_.reason.isEmpty()) {
+                why += ": " + connection_.reason.toStdString();
+            }
+            finish({WalkOutcome::NoRobot, why});
         }
     });
     connect(&timeoutTimer_, &QTimer::timeout, this, [this] {
@@ -33,6 +39,8 @@ WalkRun::WalkRun(LoopThread& thread, WalkRunSettings settings, std::function<voi
               QStringLiteral("the walk took longer than %1 s").arg(QString::number(s)));
     });
     BalanceLoop* loop = thread_.loop();
+    connect(loop, &BalanceLoop::connectionChanged, this,
+            [this](const link::ConnectionState& state) { connection_ = state; });
     // Refused (another version, a key on one side only): waiting for the connect timeout would
     // only hide why; the walk ends at once, in the refusal's words.
     connect(loop, &BalanceLoop::robotRefused, this, [this](const QString& reason) {
@@ -69,27 +77,39 @@ void WalkRun::start() {
     LoopState state = LoopState::Disconnected;
     thread_.invokeAndWait([&state](BalanceLoop& l) { state = l.state(); });
     if (state != LoopState::Disconnected) {
-        onConnected(); // already up (the console's buttons)
+        onConnected(true); // already up (the console's buttons)
         return;
     }
     stateConnection_ = connect(thread_.loop(), &BalanceLoop::stateChanged, this,
                                [this](LoopState, LoopState to, const QString&) {
                                    if (to == LoopState::Connected)
-                                       onConnected();
+                                       onConnected(false);
                                });
     if (settings_.connectTimeout.count() > 0) {
         connectTimer_.start(settings_.connectTimeout);
     }
-    thread_.invoke([](BalanceLoop& l) { l.connectLink(); });
+    // The stand and the walk are the loop's to begin, at the connection's first sensor frame:
+    // a robot period fixed by the link, the same in every run of a lock-step walk (asked from
+    // here, after this thread heard of the connection, it was a period that depended on the
+    // machine's load: two runs of the same sweep differed in the fourth decimal).
+    const int steps = settings_.steps;
+    const bool letGo = settings_.letGoWhenDone;
+    thread_.invoke([steps, letGo](BalanceLoop& l) {
+        l.walkWhenConnected(steps, letGo);
+        l.connectLink();
+    });
 }
 
-void WalkRun::onConnected() {
+void WalkRun::onConnected(bool ask) {
     if (walking_ || finished_) {
         return;
     }
     disconnect(stateConnection_);
     connectTimer_.stop();
     walking_ = true;
+    if (!ask) {
+        return; // asked of the loop already (walkWhenConnected)
+    }
     const int steps = settings_.steps;
     // Together, in one call: the walk waits on the loop's thread for the standing posture, and
     // a fall or a loss meanwhile ends it there (BalanceLoop::walkEnded).
@@ -143,6 +163,7 @@ void WalkRun::finish(WalkEnd end) {
     link::LinkStatistics statistics;
     quint64 drops = 0;
     thread_.invokeAndWait([&statistics, &drops](BalanceLoop& l) {
+        l.forgetWalkWhenConnected(); // not connected yet (no robot, interrupted): never later
         if (l.link())
             statistics = l.link()->statistics();
         drops = l.ring().dropped();

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "link/ConnectionState.h"
 #include "loop/WalkOutcome.h"
 #include "loop/WalkResult.h"
 
@@ -20,6 +21,11 @@ struct WalkRunSettings {
     std::chrono::milliseconds connectTimeout{10000};
     /// TimedOut when the walk has not ended this long after start() (zero: no limit).
     std::chrono::milliseconds timeout{0};
+    /// The program ends with the walk (zmpctl walk, the experiments): the loop lets go in the
+    /// period the walk ends (the robot holds, then the link closes: BalanceLoop::
+    /// walkWhenConnected), so that nothing after the walk depends on when this thread hears of
+    /// it. Only for a walk that connects (start() with the link down).
+    bool letGoWhenDone = false;
 };
 
 /// One walk (issue 12), the same for every caller (zmpctl walk, zmp-console --walk, the
@@ -53,7 +59,8 @@ signals:
     void finished(zmp::loop::WalkOutcome outcome);
 
 private:
-    void onConnected();
+    /// The link is up; `ask`: stand and walk now (else the loop does at its first frame).
+    void onConnected(bool ask);
     void letGo(WalkOutcome outcome, const QString& why);
     void finish(WalkEnd end);
 
@@ -68,6 +75,7 @@ private:
     bool walking_ = false; ///< stand and walk were asked of the loop
     bool finished_ = false;
     QMetaObject::Connection stateConnection_;
+    link::ConnectionState connection_; ///< the last the loop reported: why no robot answered
 };
 
 } // namespace zmp::loop

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <stdexcept>
 #include <system_error>
+#include <vector>
 
 namespace zmp::session {
 
@@ -65,11 +66,21 @@ bool checkpointPassive(SqliteDatabase& db) {
            checkpoint.integer(1) == checkpoint.integer(2);
 }
 
+SqliteDatabase createSchema(const std::string& path, const SessionMetadata& metadata,
+                            const SessionWriter::Options& options);
+
 // A new session file: refuses or clears an existing file (and the log files SQLite keeps beside
 // it), then creates the schema and writes the metadata in one transaction.
 SqliteDatabase createSession(const std::string& path, const SessionMetadata& metadata,
                              const SessionWriter::Options& options) {
     std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) {
+        throw SessionError(SessionError::Kind::Io,
+                           path +
+                               ": it is a folder; a session is recorded into a file (name one "
+                               "inside it, e.g. " +
+                               (std::filesystem::path(path) / "walk.db").string() + ")");
+    }
     if (std::filesystem::exists(path, ec)) {
         if (!options.replaceExisting) {
             throw SessionError(SessionError::Kind::Io,
@@ -83,6 +94,27 @@ SqliteDatabase createSession(const std::string& path, const SessionMetadata& met
             }
         }
     }
+    // What this call creates, it removes when it fails (a full disk at the first COMMIT left a
+    // 4096-byte file that `session info` then took for a recording without its -wal); what was
+    // there before it is never touched.
+    std::vector<std::string> created;
+    for (const char* suffix : {"", "-wal", "-shm", "-journal"}) {
+        if (!std::filesystem::exists(path + suffix, ec)) {
+            created.push_back(path + suffix);
+        }
+    }
+    try {
+        return createSchema(path, metadata, options);
+    } catch (const SessionError&) {
+        for (const std::string& file : created) {
+            std::filesystem::remove(file, ec);
+        }
+        throw;
+    }
+}
+
+SqliteDatabase createSchema(const std::string& path, const SessionMetadata& metadata,
+                            const SessionWriter::Options& options) {
     SqliteDatabase db(path, SqliteDatabase::Mode::Create);
     // WAL: readers (replay, `zmpctl session info` while recording) never block the writer, a
     // commit is one append to the log, and a crash loses nothing that was committed.

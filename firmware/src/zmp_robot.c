@@ -133,6 +133,16 @@ int zmp_robot_init(zmp_robot* r, const zmp_robot_config* config, const zmp_board
 
 static void hello_frame(zmp_robot* r, int plain) {
     zmp_message msg;
+    if (r->encoder.started) {
+        /* A lone delimiter before every HELLO (docs/protocol.md, "Framing"), not only the
+         * encoder's before the first frame: a console that opened the line a moment ago hunts
+         * for a 0x00, and without one the HELLO answering its own would be lost to the hunt (a
+         * board that cannot see the line open and spoke within the last 100 ms: the AVR board
+         * at boot). Receivers ignore the empty frame it makes. */
+        const uint8_t lead_in = 0x00;
+        ++r->stats.bytes_sent;
+        r->board->uart_write(r->board->context, &lead_in, 1);
+    }
     memset(&msg, 0, sizeof msg);
     msg.type = ZMP_MSG_HELLO;
     msg.body.hello.version_major = ZMP_WIRE_VERSION_MAJOR;

@@ -55,6 +55,10 @@ zmp_add_test(tst_zmpctl_sweep SOURCES zmpctl/tst_ZmpctlSweep.cpp LABEL integrati
   LIBS Qt6::Gui Eigen3::Eigen TIMEOUT 900)
 target_compile_definitions(tst_zmpctl_sweep PRIVATE ZMPCTL_PATH="$<TARGET_FILE:zmpctl>")
 add_dependencies(tst_zmpctl_sweep zmpctl)
+zmp_add_test(tst_zmpctl_messages SOURCES zmpctl/tst_ZmpctlMessages.cpp LABEL integration
+  TIMEOUT 300)
+target_compile_definitions(tst_zmpctl_messages PRIVATE ZMPCTL_PATH="$<TARGET_FILE:zmpctl>")
+add_dependencies(tst_zmpctl_messages zmpctl)
 
 # The command-line layer, files, output and input bounds (issue 12): the three programs run.
 function(zmp_programs_test name source)

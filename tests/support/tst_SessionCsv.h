@@ -49,6 +49,32 @@ inline Csv exportSession(const QString& zmpctl, const QString& session, const QS
     return csv;
 }
 
+/// The robot's side of an exported session, as text: every column but those of the console's
+/// wall clock (t_s, arrival_ns, latency_s, which no two runs share). Two runs of the same
+/// lock-step walk give the same bytes.
+inline QByteArray robotSide(const Csv& csv) {
+    const QStringList wallClock{"t_s", "arrival_ns", "latency_s"};
+    std::vector<bool> keep;
+    for (const QString& name : csv.header) {
+        keep.push_back(!wallClock.contains(name));
+    }
+    QByteArray out;
+    const auto append = [&](const QStringList& row) {
+        QStringList kept;
+        for (qsizetype i = 0; i < row.size(); ++i) {
+            if (i >= static_cast<qsizetype>(keep.size()) || keep[static_cast<std::size_t>(i)]) {
+                kept << row[i];
+            }
+        }
+        out += kept.join(',').toUtf8() + '\n';
+    };
+    append(csv.header);
+    for (const QStringList& row : csv.rows) {
+        append(row);
+    }
+    return out;
+}
+
 inline bool walkingState(const QString& s) {
     return s == "3" || s == "4"; // walking, stopping (session-format.md)
 }

@@ -40,12 +40,7 @@ using namespace zmp;
 namespace {
 
 using Run = test::ProgramRun;
-
-Run zmpctl(const QStringList& arguments) {
-    test::ProgramOptions options;
-    options.timeout_ms = 240000; // lock-step walks at the busy machine's pace
-    return test::runProgram(QStringLiteral(ZMPCTL_PATH), arguments, options);
-}
+using zmp::test::zmpctl;
 
 loop::ParameterSet defaults() {
     return loop::ParameterSet::defaults(loop::makeBalanceParameterModel());

@@ -18,12 +18,7 @@
 namespace {
 
 using Run = zmp::test::ProgramRun;
-
-Run zmpctl(const QStringList& arguments, int timeout_ms = 240000) {
-    zmp::test::ProgramOptions options;
-    options.timeout_ms = timeout_ms;
-    return zmp::test::runProgram(QStringLiteral(ZMPCTL_PATH), arguments, options);
-}
+using zmp::test::zmpctl;
 
 QJsonObject json(const Run& r) {
     return QJsonDocument::fromJson(r.out).object();

@@ -17,16 +17,13 @@
 namespace {
 
 using Run = zmp::test::ProgramTextRun;
+using zmp::test::zmpctlText;
 
 Run run(const QString& program, const QStringList& arguments, const QByteArray& input = {}) {
     zmp::test::ProgramOptions options;
     options.input = input;
     options.timeout_ms = 30000;
     return zmp::test::asText(zmp::test::runProgram(program, arguments, options));
-}
-
-Run zmpctl(const QStringList& arguments, const QByteArray& input = {}) {
-    return run(QStringLiteral(ZMPCTL_PATH), arguments, input);
 }
 
 QString tool(const char* name) {
@@ -146,8 +143,8 @@ private slots:
         write(at("teach.csv"), csv(samples(400, 1), true));
         write(at("fresh.csv"), csv(samples(200, 2, 0.9), false));
         const Run train =
-            zmpctl({"svr", "train", "--input", at("teach.csv"), "--output", at("pd.svr"), "--c",
-                    "100", "--epsilon", "2e-4", "--gamma", "0.5", "--json"});
+            zmpctlText({"svr", "train", "--input", at("teach.csv"), "--output", at("pd.svr"), "--c",
+                        "100", "--epsilon", "2e-4", "--gamma", "0.5", "--json"});
         QVERIFY2(train.exitCode == 0, qPrintable(train.err));
         const QJsonObject summary = QJsonDocument::fromJson(train.out.toUtf8()).object();
         QCOMPARE(summary.value("rows").toInt(), 400);
@@ -161,7 +158,7 @@ private slots:
         QVERIFY(read(at("pd.svr.meta")).contains("training.sha256=" + hash + "\n"));
 
         const Run predict =
-            zmpctl({"svr", "predict", "--model", at("pd.svr"), "--input", at("fresh.csv")});
+            zmpctlText({"svr", "predict", "--model", at("pd.svr"), "--input", at("fresh.csv")});
         QVERIFY2(predict.exitCode == 0, qPrintable(predict.err));
         QVERIFY(predict.out.startsWith(QStringLiteral("e_m,de_m,correction_rad\n")));
         const std::vector<double> got = predictions(predict.out);
@@ -175,14 +172,14 @@ private slots:
         }
         // The same rows on standard input give the same output.
         const Run piped =
-            zmpctl({"svr", "predict", "--model", at("pd.svr")}, read(at("fresh.csv")));
+            zmpctlText({"svr", "predict", "--model", at("pd.svr")}, read(at("fresh.csv")));
         QCOMPARE(piped.out, predict.out);
     }
 
     void gridSearchReportsEveryPoint() {
         write(at("small.csv"), csv(samples(90, 3), true));
-        const Run train = zmpctl({"svr", "train", "--input", at("small.csv"), "--output",
-                                  at("grid.svr"), "--grid", "--folds", "3", "--json"});
+        const Run train = zmpctlText({"svr", "train", "--input", at("small.csv"), "--output",
+                                      at("grid.svr"), "--grid", "--folds", "3", "--json"});
         QVERIFY2(train.exitCode == 0, qPrintable(train.err));
         // The default grid: 4 C x 2 epsilon x 4 gamma, each reported when its 3 folds are done.
         QCOMPARE(train.err.count(QStringLiteral("cv mse")), 32);
@@ -215,7 +212,7 @@ private slots:
             run(tool("svm-predict"), {at("test.txt"), at("ref.svr"), at("ref.out")});
         QVERIFY2(reference.exitCode == 0, qPrintable(reference.err));
         const Run ours =
-            zmpctl({"svr", "predict", "--model", at("ref.svr"), "--input", at("test.csv")});
+            zmpctlText({"svr", "predict", "--model", at("ref.svr"), "--input", at("test.csv")});
         QVERIFY2(ours.exitCode == 0, qPrintable(ours.err));
         const std::vector<double> expected = numbersOf(read(at("ref.out")));
         const std::vector<double> actual = predictions(ours.out);
@@ -238,8 +235,8 @@ private slots:
         write(at("s-train.txt"), libsvmData(training));
         write(at("s-test.txt"), libsvmData(fresh));
         write(at("s-test.csv"), csv(fresh, false));
-        QCOMPARE(zmpctl({"svr", "train", "--input", at("s-train.csv"), "--output", at("s.svr"),
-                         "--quiet"})
+        QCOMPARE(zmpctlText({"svr", "train", "--input", at("s-train.csv"), "--output", at("s.svr"),
+                             "--quiet"})
                      .exitCode,
                  0);
         const Run scale = run(tool("svm-scale"), {"-s", at("range"), at("s-train.txt")});
@@ -256,8 +253,8 @@ private slots:
         QCOMPARE(
             run(tool("svm-predict"), {at("s-test.scaled"), at("s2.svr"), at("s2.out")}).exitCode,
             0);
-        const Run ours = zmpctl({"svr", "predict", "--model", at("s2.svr"), "--scale", at("range"),
-                                 "--input", at("s-test.csv")});
+        const Run ours = zmpctlText({"svr", "predict", "--model", at("s2.svr"), "--scale",
+                                     at("range"), "--input", at("s-test.csv")});
         QVERIFY2(ours.exitCode == 0, qPrintable(ours.err));
         const std::vector<double> expected = numbersOf(read(at("s2.out")));
         const std::vector<double> actual = predictions(ours.out);
@@ -274,7 +271,7 @@ private slots:
     }
 
     void infoDescribesTheModel() {
-        const Run info = zmpctl({"svr", "info", "--model", at("pd.svr"), "--json"});
+        const Run info = zmpctlText({"svr", "info", "--model", at("pd.svr"), "--json"});
         QVERIFY2(info.exitCode == 0, qPrintable(info.err));
         const QJsonObject o = QJsonDocument::fromJson(info.out.toUtf8()).object();
         QCOMPARE(o.value("kernel").toString(), QStringLiteral("rbf"));
@@ -289,7 +286,7 @@ private slots:
         QCOMPARE(o.value("support_vectors").toInt(),
                  model.mid(at + 9, model.indexOf('\n', at) - at - 9).toInt());
 
-        const Run text = zmpctl({"svr", "info", "--model", this->at("ref.svr")});
+        const Run text = zmpctlText({"svr", "info", "--model", this->at("ref.svr")});
         QCOMPARE(text.exitCode, 0);
         QVERIFY(text.out.contains(QRegularExpression(QStringLiteral("^kernel +rbf$"),
                                                      QRegularExpression::MultilineOption)));
@@ -332,7 +329,7 @@ private slots:
         QFETCH(QStringList, arguments);
         QFETCH(int, exitCode);
         QFETCH(QString, message);
-        const Run r = zmpctl(arguments);
+        const Run r = zmpctlText(arguments);
         QCOMPARE(r.exitCode, exitCode);
         QVERIFY2(r.err.contains(message), qPrintable(r.err));
         QVERIFY(r.out.isEmpty());
@@ -340,33 +337,33 @@ private slots:
 
     void badFilesGetTheirPlace() {
         write(at("bad.csv"), "e_m,de_m,correction_rad\n0.01,0.001,0.02\n0.01,oops,0.02\n");
-        Run r = zmpctl({"svr", "train", "--input", at("bad.csv"), "--output", at("x.svr")});
+        Run r = zmpctlText({"svr", "train", "--input", at("bad.csv"), "--output", at("x.svr")});
         QCOMPARE(r.exitCode, 2);
         QVERIFY2(r.err.contains(at("bad.csv") + ":3: column de_m: 'oops' is not a finite number"),
                  qPrintable(r.err));
 
         QByteArray model = read(at("pd.svr"));
         write(at("cut.svr"), model.left(model.indexOf("SV\n") + 3) + "0.5 1:0.1 2:");
-        r = zmpctl({"svr", "predict", "--model", at("cut.svr"), "--input", at("fresh.csv")});
+        r = zmpctlText({"svr", "predict", "--model", at("cut.svr"), "--input", at("fresh.csv")});
         QCOMPARE(r.exitCode, 2);
         QVERIFY2(r.err.contains(at("cut.svr") + ":"), qPrintable(r.err));
         QVERIFY2(r.err.contains(QStringLiteral("is not a finite number")), qPrintable(r.err));
 
-        r = zmpctl({"svr", "info", "--model", at("pd.svr"), "--scale", at("bad.csv")});
+        r = zmpctlText({"svr", "info", "--model", at("pd.svr"), "--scale", at("bad.csv")});
         QCOMPARE(r.exitCode, 2);
         QVERIFY2(r.err.contains(at("bad.csv") + ":1: expected 'x' (or 'y')"), qPrintable(r.err));
 
-        r = zmpctl({"svr", "train", "--input", at("teach.csv"), "--output", at("no/such/dir/m.svr"),
-                    "--quiet"});
+        r = zmpctlText({"svr", "train", "--input", at("teach.csv"), "--output",
+                        at("no/such/dir/m.svr"), "--quiet"});
         QCOMPARE(r.exitCode, 5);
         QVERIFY2(r.err.contains(QStringLiteral("cannot write")), qPrintable(r.err));
     }
 
     void helpExitsZero() {
-        Run r = zmpctl({"svr", "--help"});
+        Run r = zmpctlText({"svr", "--help"});
         QCOMPARE(r.exitCode, 0);
         QVERIFY(r.out.contains(QStringLiteral("predict")));
-        r = zmpctl({"svr", "train", "--help"});
+        r = zmpctlText({"svr", "train", "--help"});
         QCOMPARE(r.exitCode, 0);
         QVERIFY(r.out.contains(QStringLiteral("zmpctl svr train")));
         QVERIFY(r.out.contains(QStringLiteral("--grid")));

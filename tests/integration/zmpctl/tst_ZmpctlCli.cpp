@@ -8,10 +8,7 @@
 namespace {
 
 using Run = zmp::test::ProgramTextRun;
-
-Run zmpctl(const QStringList& arguments) {
-    return zmp::test::asText(zmp::test::runProgram(QStringLiteral(ZMPCTL_PATH), arguments));
-}
+using zmp::test::zmpctlText;
 
 } // namespace
 
@@ -19,45 +16,45 @@ class TestZmpctlCli : public QObject {
     Q_OBJECT
 private slots:
     void versionPrintsTheProjectVersion() {
-        const Run r = zmpctl({"--version"});
+        const Run r = zmpctlText({"--version"});
         QCOMPARE(r.exitCode, 0);
         QCOMPARE(r.out.trimmed(), QStringLiteral("zmpctl %1").arg(zmp::kVersion));
     }
 
     void helpListsTheCommands() {
-        const Run r = zmpctl({"--help"});
+        const Run r = zmpctlText({"--help"});
         QCOMPARE(r.exitCode, 0);
         QVERIFY(r.out.contains(QStringLiteral("Usage: zmpctl")));
         QVERIFY(r.out.contains(QStringLiteral("info")));
     }
 
     void noArgumentsIsAUsageError() {
-        const Run r = zmpctl({});
+        const Run r = zmpctlText({});
         QCOMPARE(r.exitCode, 2);
         QVERIFY(r.err.contains(QStringLiteral("Usage: zmpctl")));
     }
 
     void unknownCommandIsAUsageError() {
-        const Run r = zmpctl({"frobnicate"});
+        const Run r = zmpctlText({"frobnicate"});
         QCOMPARE(r.exitCode, 2);
         QVERIFY2(r.err.contains(QStringLiteral("unknown command 'frobnicate'")), qPrintable(r.err));
         QVERIFY(r.out.isEmpty());
     }
 
     void unknownOptionIsAUsageError() {
-        const Run r = zmpctl({"info", "--no-such-option"});
+        const Run r = zmpctlText({"info", "--no-such-option"});
         QCOMPARE(r.exitCode, 2);
         QVERIFY2(r.err.contains(QStringLiteral("no-such-option")), qPrintable(r.err));
     }
 
     void strayArgumentIsAUsageError() {
-        const Run r = zmpctl({"info", "extra"});
+        const Run r = zmpctlText({"info", "extra"});
         QCOMPARE(r.exitCode, 2);
         QVERIFY2(r.err.contains(QStringLiteral("unexpected argument 'extra'")), qPrintable(r.err));
     }
 
     void infoJsonNamesTheVersion() {
-        const Run r = zmpctl({"info", "--json"});
+        const Run r = zmpctlText({"info", "--json"});
         QCOMPARE(r.exitCode, 0);
         const QJsonObject o = QJsonDocument::fromJson(r.out.toUtf8()).object();
         QCOMPARE(o.value(QStringLiteral("zmp")).toString(), QString::fromUtf8(zmp::kVersion));
@@ -65,21 +62,21 @@ private slots:
     }
 
     void walkNeedsExactlyOneRobot() {
-        Run r = zmpctl({"walk"});
+        Run r = zmpctlText({"walk"});
         QCOMPARE(r.exitCode, 2);
         QVERIFY2(r.err.contains(QStringLiteral("--simulate")), qPrintable(r.err));
-        r = zmpctl({"walk", "--simulate", "--tcp", "localhost:1"});
+        r = zmpctlText({"walk", "--simulate", "--tcp", "localhost:1"});
         QCOMPARE(r.exitCode, 2);
-        r = zmpctl({"walk", "--simulate", "--step-length", "0.5"});
+        r = zmpctlText({"walk", "--simulate", "--step-length", "0.5"});
         QCOMPARE(r.exitCode, 2);
         QVERIFY2(r.err.contains(QStringLiteral("step-length")), qPrintable(r.err));
-        r = zmpctl({"walk", "--port", "/dev/null", "--push", "1"});
+        r = zmpctlText({"walk", "--port", "/dev/null", "--push", "1"});
         QCOMPARE(r.exitCode, 2); // disturbances are the simulator's
     }
 
     void walkWithNoRobotIsALinkLoss() {
-        const Run r =
-            zmpctl({"walk", "--port", "/nonexistent/tty", "--connect-timeout", "0.5", "--json"});
+        const Run r = zmpctlText(
+            {"walk", "--port", "/nonexistent/tty", "--connect-timeout", "0.5", "--json"});
         QCOMPARE(r.exitCode, 4);
         const QJsonObject o = QJsonDocument::fromJson(r.out.toUtf8()).object();
         QCOMPARE(o.value(QStringLiteral("ended")).toString(), QStringLiteral("no_robot"));
@@ -87,7 +84,7 @@ private slots:
     }
 
     void walkOnTheSimulatorReportsItsSummary() {
-        const Run r = zmpctl({"walk", "--simulate", "--steps", "2", "--json"});
+        const Run r = zmpctlText({"walk", "--simulate", "--steps", "2", "--json"});
         QCOMPARE(r.exitCode, 0);
         const QJsonObject o = QJsonDocument::fromJson(r.out.toUtf8()).object();
         QCOMPARE(o.value(QStringLiteral("ended")).toString(), QStringLiteral("walked"));
@@ -102,7 +99,7 @@ private slots:
     }
 
     void subcommandHelpExitsZero() {
-        const Run r = zmpctl({"info", "--help"});
+        const Run r = zmpctlText({"info", "--help"});
         QCOMPARE(r.exitCode, 0);
         QVERIFY(r.out.contains(QStringLiteral("zmpctl info")));
     }

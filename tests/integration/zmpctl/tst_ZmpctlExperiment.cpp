@@ -24,12 +24,6 @@ namespace {
 using Run = zmp::test::ProgramRun;
 using namespace zmp::test;
 
-Run zmpctl(const QStringList& arguments, int timeout_ms = 600000) {
-    zmp::test::ProgramOptions options;
-    options.timeout_ms = timeout_ms;
-    return zmp::test::runProgram(QStringLiteral(ZMPCTL_PATH), arguments, options);
-}
-
 } // namespace
 
 class TestZmpctlExperiment : public QObject {

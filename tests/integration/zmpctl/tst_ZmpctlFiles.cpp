@@ -22,10 +22,7 @@ using namespace zmp::session;
 namespace {
 
 using Run = zmp::test::ProgramTextRun;
-
-Run zmpctl(const QStringList& arguments) {
-    return zmp::test::asText(zmp::test::runProgram(QStringLiteral(ZMPCTL_PATH), arguments));
-}
+using zmp::test::zmpctlText;
 
 Run robotSim(const QStringList& arguments) {
     return zmp::test::asText(zmp::test::runProgram(QStringLiteral(ZMP_ROBOT_SIM_PATH), arguments));
@@ -104,12 +101,12 @@ private slots:
         } else if (how == QLatin1String("dotted")) {
             output = dir_.path() + "/./" + how + ".db";
         }
-        const Run r = zmpctl({"session", "export", db, "--output", output});
+        const Run r = zmpctlText({"session", "export", db, "--output", output});
         QCOMPARE(r.exitCode, 2);
         QVERIFY2(r.err.contains("--output") && r.err.contains("is the input"), qPrintable(r.err));
         QCOMPARE(hashOf(db), before);
         // Still a recording: it reads as one.
-        const Run info = zmpctl({"session", "info", db, "--json"});
+        const Run info = zmpctlText({"session", "info", db, "--json"});
         QVERIFY2(info.exitCode == 0, qPrintable(info.err));
         QVERIFY(info.out.contains("\"samples\":50"));
     }
@@ -119,7 +116,7 @@ private slots:
         writeSession(db);
         for (const char* suffix : {"-wal", "-shm", "-journal"}) {
             // Named so, whether SQLite has it open now or not (the recording is closed here).
-            const Run r = zmpctl({"session", "export", db, "--output", db + suffix});
+            const Run r = zmpctlText({"session", "export", db, "--output", db + suffix});
             QCOMPARE(r.exitCode, 2);
             QVERIFY2(r.err.contains("would destroy the recording"), qPrintable(r.err));
             QVERIFY(!QFile::exists(db + suffix));
@@ -132,7 +129,7 @@ private slots:
         const QString csv = at("out/whole.csv");
         QVERIFY(QDir().mkpath(at("out")));
         writeText(csv, "old content\n");
-        const Run r = zmpctl({"session", "export", db, "--output", csv});
+        const Run r = zmpctlText({"session", "export", db, "--output", csv});
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
         QFile f(csv);
         QVERIFY(f.open(QIODevice::ReadOnly));
@@ -155,7 +152,7 @@ private slots:
             QFile::setPermissions(at("ro"), QFile::ReadOwner | QFile::WriteOwner | QFile::ExeOwner);
             QSKIP("this user writes into a read-only folder (root): nothing to test");
         }
-        const Run r = zmpctl({"session", "export", db, "--output", csv});
+        const Run r = zmpctlText({"session", "export", db, "--output", csv});
         QFile::setPermissions(at("ro"), QFile::ReadOwner | QFile::WriteOwner | QFile::ExeOwner);
         QCOMPARE(r.exitCode, 5);
         QVERIFY2(r.err.contains(csv), qPrintable(r.err));
@@ -185,8 +182,8 @@ private slots:
         if (linked) {
             QVERIFY(QFile::link(dir.filePath(input), dir.filePath(model)));
         }
-        const Run r = zmpctl({"svr", "train", "--input", dir.filePath(input), "--output",
-                              dir.filePath(model), "--quiet"});
+        const Run r = zmpctlText({"svr", "train", "--input", dir.filePath(input), "--output",
+                                  dir.filePath(model), "--quiet"});
         QCOMPARE(r.exitCode, 2);
         QVERIFY2(r.err.contains("is the input"), qPrintable(r.err));
         QCOMPARE(hashOf(dir.filePath(input)), before);

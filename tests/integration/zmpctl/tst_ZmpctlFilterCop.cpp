@@ -12,11 +12,7 @@
 namespace {
 
 using Run = zmp::test::ProgramTextRun;
-
-Run zmpctl(const QStringList& arguments, const QByteArray& input) {
-    return zmp::test::asText(
-        zmp::test::runProgram(QStringLiteral(ZMPCTL_PATH), arguments, {input}));
-}
+using zmp::test::zmpctlText;
 
 /// The rows of a CSV output, each split into cells; the header first.
 QList<QStringList> table(const QString& csv) {
@@ -67,7 +63,7 @@ private slots:
                    QByteArray::number(std::sin(2 * std::numbers::pi * cutoff * t), 'g', 17) +
                    ",512\n";
         }
-        const Run r = zmpctl({"filter", "--cutoff", "5", "--rate", "100", "--order", "2"}, csv);
+        const Run r = zmpctlText({"filter", "--cutoff", "5", "--rate", "100", "--order", "2"}, csv);
         QCOMPARE(r.exitCode, 0);
         const QList<QStringList> t = table(r.out);
         QCOMPARE(t.size(), n + 1);
@@ -117,7 +113,7 @@ private slots:
         QFETCH(QStringList, arguments);
         QFETCH(QByteArray, input);
         QFETCH(QString, message);
-        const Run r = zmpctl(arguments, input);
+        const Run r = zmpctlText(arguments, input);
         QCOMPARE(r.exitCode, 2);
         QVERIFY2(r.err.contains(message), qPrintable(r.err));
     }
@@ -132,7 +128,7 @@ private slots:
         csv += "0.02," +
                (footCounts(8, -0.01, 0) + footCounts(12, 0.03, -0.01)).join(',').toUtf8() + "\n";
         csv += "0.04," + (footCounts(0, 0, 0) + footCounts(0, 0, 0)).join(',').toUtf8() + "\n";
-        const Run r = zmpctl({"cop", "--step", "0.07"}, csv);
+        const Run r = zmpctlText({"cop", "--step", "0.07"}, csv);
         QCOMPARE(r.exitCode, 0);
         const QList<QStringList> t = table(r.out);
         QCOMPARE(t.size(), 4);
@@ -162,7 +158,7 @@ private slots:
         QVERIFY(near(cell(t, 3, "x_cop_m"), 0));
 
         // Asked for the left foot's frame, the same point of row 2 is 0.07 m further ahead.
-        const Run left = zmpctl({"cop", "--step", "0.07", "--support", "left"}, csv);
+        const Run left = zmpctlText({"cop", "--step", "0.07", "--support", "left"}, csv);
         QCOMPARE(left.exitCode, 0);
         QVERIFY(near(cell(table(left.out), 2, "x_cop_m"), (8 * -0.01 + 12 * (0.03 + 0.07)) / 20));
     }
@@ -187,27 +183,27 @@ private slots:
         out.write(QJsonDocument(robot).toJson());
         out.close();
         // 300 counts on every sensor: 0.05 · (300 − 100) = 10 N each, 40 N a foot.
-        const Run r = zmpctl({"cop", "--robot", path}, "l0,l1,l2,l3,r0,r1,r2,r3\n"
-                                                       "300,300,300,300,300,300,300,300\n");
+        const Run r = zmpctlText({"cop", "--robot", path}, "l0,l1,l2,l3,r0,r1,r2,r3\n"
+                                                           "300,300,300,300,300,300,300,300\n");
         QCOMPARE(r.exitCode, 0);
         QVERIFY(std::abs(cell(table(r.out), 1, "f_left_n") - 40) < 1e-9);
     }
 
     void copRefusesBadInput() {
         const QByteArray header = "l0,l1,l2,l3,r0,r1,r2,r3\n";
-        Run r = zmpctl({"cop"}, header + "1024,0,0,0,0,0,0,0\n");
+        Run r = zmpctlText({"cop"}, header + "1024,0,0,0,0,0,0,0\n");
         QCOMPARE(r.exitCode, 2);
         QVERIFY2(r.err.contains("stdin:2: l0 = 1024 is outside the 10-bit ADC's range [0, 1023]"),
                  qPrintable(r.err));
-        r = zmpctl({"cop"}, "l0,l1,l2,l3,r0,r1,r2\n0,0,0,0,0,0,0\n");
+        r = zmpctlText({"cop"}, "l0,l1,l2,l3,r0,r1,r2\n0,0,0,0,0,0,0\n");
         QCOMPARE(r.exitCode, 2);
         QVERIFY2(r.err.contains("'r3' is missing"), qPrintable(r.err));
-        r = zmpctl({"cop", "--support", "both"}, header);
+        r = zmpctlText({"cop", "--support", "both"}, header);
         QCOMPARE(r.exitCode, 2);
 
         QTemporaryDir dir;
         QVERIFY(dir.isValid());
-        r = zmpctl({"cop", "--robot", dir.filePath("none.json")}, header);
+        r = zmpctlText({"cop", "--robot", dir.filePath("none.json")}, header);
         QCOMPARE(r.exitCode, 5);
         QVERIFY2(r.err.contains("none.json"), qPrintable(r.err));
         const QString bad = dir.filePath("bad.json");
@@ -215,7 +211,7 @@ private slots:
         QVERIFY(f.open(QIODevice::WriteOnly));
         f.write(R"({"schema": "zmp-robot-description", "version": 7})");
         f.close();
-        r = zmpctl({"cop", "--robot", bad}, header);
+        r = zmpctlText({"cop", "--robot", bad}, header);
         QCOMPARE(r.exitCode, 2);
         QVERIFY2(r.err.contains("bad.json: version: version 7 is not supported"),
                  qPrintable(r.err));

@@ -13,12 +13,7 @@
 namespace {
 
 using Run = zmp::test::ProgramRun;
-
-Run zmpctl(const QStringList& arguments) {
-    zmp::test::ProgramOptions options;
-    options.timeout_ms = 120000;
-    return zmp::test::runProgram(QStringLiteral(ZMPCTL_PATH), arguments, options);
-}
+using zmp::test::zmpctl;
 
 using zmp::test::kGaitSample;
 

@@ -1,10 +1,10 @@
 // zmpctl experiment sweep and figures, short versions against the real simulator, as real
 // processes: the sweep's cells the same with one worker or two (each walk is its own, with its
-// seed; to within the twin's run-to-run spread); every cell's indexes recomputed from its session's
-// CSV (eqs. 12-13); the best cell found again by the stated rule; the heat map's PNG not blank and
-// its SVG well-formed; Ctrl-C stops a sweep with what finished kept and said. The figures: every
-// file there, PNGs not blank, SVGs well-formed, and Fig. 3's Kurt curve against an oracle of eq. 2
-// that shares no code with core/gait (tst_ReferenceOracle.h).
+// seed; to the bit, their sessions' samples too); every cell's indexes recomputed from its
+// session's CSV (eqs. 12-13); the best cell found again by the stated rule; the heat map's PNG not
+// blank and its SVG well-formed; Ctrl-C stops a sweep with what finished kept and said. The
+// figures: every file there, PNGs not blank, SVGs well-formed, and Fig. 3's Kurt curve against an
+// oracle of eq. 2 that shares no code with core/gait (tst_ReferenceOracle.h).
 #include "tst_ProgramRun.h"
 #include "tst_ReferenceOracle.h"
 #include "tst_SessionCsv.h"
@@ -25,12 +25,6 @@
 namespace {
 
 using namespace zmp::test;
-
-ProgramRun zmpctl(const QStringList& arguments, int timeout_ms = 600000) {
-    ProgramOptions options;
-    options.timeout_ms = timeout_ms;
-    return runProgram(QStringLiteral(ZMPCTL_PATH), arguments, options);
-}
 
 /// More than a handful of colours: something was drawn.
 bool notBlank(const QString& png) {
@@ -100,11 +94,11 @@ private slots:
         QCOMPARE(a["experiment"].toString(), QStringLiteral("sweep"));
         QCOMPARE(a["seeds"].toArray(), QJsonArray{1});
         QCOMPARE(a["cells"].toArray().size(), 4);
-        // The same cells whatever the number of workers: the same states and walks, and the
-        // same indexes to within what two runs with one worker differ by on a loaded machine
-        // (up to 0.0016 XN_RMS and 0.0014 deg measured: the simulator runs in real time while
-        // the robot stands before its walk, so the walk starts at a slightly different instant;
-        // docs/results.md). Not to the bit: that is not what the twin gives.
+        // The same cells whatever the number of workers, to the bit: the same states and walks,
+        // the same indexes, and each cell's session the same samples (the robot's side of
+        // them: all but the console's wall clock). A lock-step walk stands at the connection's
+        // first robot period, so nothing in it depends on the machine's load (the 0.0016 of
+        // XN_RMS two runs once differed by).
         const QJsonArray ca = cellsOf(a), cb = cellsOf(b);
         QCOMPARE(ca.size(), cb.size());
         for (qsizetype i = 0; i < ca.size(); ++i) {
@@ -113,11 +107,14 @@ private slots:
             QCOMPARE(x["h"], y["h"]);
             QCOMPARE(x["state"], y["state"]);
             QCOMPARE(x["walked"], y["walked"]);
-            QVERIFY2(std::abs(x["xn_rms"].toObject()["mean"].toDouble() -
-                              y["xn_rms"].toObject()["mean"].toDouble()) < 0.01,
-                     qPrintable(QString::number(i)));
-            QVERIFY(std::abs(x["nm_rms_deg"].toObject()["mean"].toDouble() -
-                             y["nm_rms_deg"].toObject()["mean"].toDouble()) < 0.05);
+            QCOMPARE(x["xn_rms"], y["xn_rms"]);
+            QCOMPARE(x["nm_rms_deg"], y["nm_rms_deg"]);
+            const QString sa = a["cells"][i]["per_walk"][0]["session"].toString();
+            const QString sb = b["cells"][i]["per_walk"][0]["session"].toString();
+            const QByteArray csvA = robotSide(exportSession(ZMPCTL_PATH, sa, dir.path()));
+            const QByteArray csvB = robotSide(exportSession(ZMPCTL_PATH, sb, dir.path()));
+            QVERIFY2(csvA.count('\n') > 100, qPrintable(sa));
+            QVERIFY2(csvA == csvB, qPrintable(sa + " and " + sb + " differ"));
         }
         QCOMPARE(one.err.count(QStringLiteral("zmpctl experiment sweep: [")), 4);
         QCOMPARE(two.err.count(QStringLiteral("zmpctl experiment sweep: [")), 4);

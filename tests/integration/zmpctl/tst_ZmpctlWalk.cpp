@@ -10,6 +10,7 @@
 #include "tst_Patience.h"
 #include "tst_ProgramRun.h"
 #include "tst_RobotSimProcess.h"
+#include "tst_SessionCsv.h"
 
 #include <QElapsedTimer>
 #include <QFileInfo>
@@ -23,12 +24,7 @@
 namespace {
 
 using Run = zmp::test::ProgramRun;
-
-Run zmpctl(const QStringList& arguments, int timeout_ms = 60000) {
-    zmp::test::ProgramOptions options;
-    options.timeout_ms = timeout_ms;
-    return zmp::test::runProgram(QStringLiteral(ZMPCTL_PATH), arguments, options);
-}
+using zmp::test::zmpctl;
 
 QJsonObject summaryOf(const QByteArray& out) {
     return QJsonDocument::fromJson(out).object();
@@ -78,6 +74,35 @@ private slots:
         QCOMPARE(r.exitCode, code);
         QCOMPARE(summary["steps_done"].toInt(), 0);
         QVERIFY(!summary["reason"].toString().isEmpty());
+    }
+
+    // The same command line, the same walk, to the bit: a lock-step walk stands at the
+    // connection's first robot period and lets go in the period it ends, so neither the time
+    // this process takes to hear of the connection nor the machine's load shows in what the
+    // robot did (two runs differed from the third sample on, and in length). Only the console's
+    // wall clock (t_s, arrival_ns, latency_s) differs.
+    void twoLockStepWalksRecordTheSameSamples() {
+        QTemporaryDir dir;
+        QByteArray csv[2];
+        double xn[2] = {0, 0};
+        for (int i = 0; i < 2; ++i) {
+            const QString db = dir.filePath(QStringLiteral("walk%1.db").arg(i));
+            const Run r = zmpctl({"walk", "--simulate", "--steps", "1", "--controller", "pd",
+                                  "--record", db, "--json"});
+            QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+            xn[i] = summaryOf(r.out)["xn_rms"].toDouble();
+            csv[i] = zmp::test::robotSide(
+                zmp::test::exportSession(QStringLiteral(ZMPCTL_PATH), db, dir.path()));
+        }
+        QVERIFY(csv[0].count('\n') > 100);
+        QCOMPARE(xn[0], xn[1]);
+        QCOMPARE(csv[0], csv[1]);
+        // The recording ends with the robot reporting its hold, the link closed right after.
+        const QList<QByteArray> rows = csv[0].trimmed().split('\n');
+        const QList<QByteArray> header = rows.front().split(',');
+        const QList<QByteArray> last = rows.back().split(',');
+        const auto status = last.at(header.indexOf("robot_status")).toUInt();
+        QVERIFY2(status & ZMP_STATUS_HOLD_ACTIVE, rows.back().constData());
     }
 
     void sigtermHoldsTheRobotClosesTheRecordingAndSaysInterrupted() {

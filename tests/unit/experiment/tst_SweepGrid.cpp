@@ -1,6 +1,7 @@
 // The sweep's grid and its best cell (core/experiment): FROM:TO:N read and refused with the
 // option named, the values ending exactly at TO, a fallen or unfinished cell never best however
 // low its XN_RMS, ties broken by NM_RMS then the grid's order; the text table's padding.
+#include "experiment/Experiment.h"
 #include "experiment/ExperimentError.h"
 #include "experiment/GridAxis.h"
 #include "experiment/Sweep.h"
@@ -37,6 +38,28 @@ private slots:
         QVERIFY(std::abs(v[1] - 0.1) < 1e-15);
         QVERIFY(parseGridAxis("0.45:0.45:1", "--h", 0, 1).values() == std::vector<double>{0.45});
         QCOMPARE(parseGridAxis("0.5:0.1:3", "--h", 0, 1).values().back(), 0.1); // downwards
+    }
+
+    // The grid's points are the decimals A0 + i·(A1 − A0)/(N − 1) worked out exactly, each the
+    // double the compiler reads for that decimal (the literals below are the oracle): the JSON
+    // said 0.44999999999999996 and 0.5249999999999999 for 0.3:0.6:5 (0.3 + 0.15 in doubles).
+    void axisValuesAreTheDecimalsTyped() {
+        QCOMPARE(parseGridAxis("0.3:0.6:5", "--h", 0, 1).values(),
+                 (std::vector<double>{0.3, 0.375, 0.45, 0.525, 0.6}));
+        QCOMPARE(parseGridAxis("0.45:0.6:4", "--h", 0, 1).values(),
+                 (std::vector<double>{0.45, 0.5, 0.55, 0.6}));
+        QCOMPARE(parseGridAxis("-0.2:0.3:6", "--alpha", -1, 1).values(),
+                 (std::vector<double>{-0.2, -0.1, 0.0, 0.1, 0.2, 0.3}));
+        QCOMPARE(parseGridAxis("0.7:0.1:7", "--h", 0, 1).values(),
+                 (std::vector<double>{0.7, 0.6, 0.5, 0.4, 0.3, 0.2, 0.1}));
+        // Not a terminating decimal: the double nearest a third, as 1.0 / 3 is.
+        QCOMPARE(parseGridAxis("0:1:4", "--h", 0, 1).values()[1], 1.0 / 3);
+        QCOMPARE(parseGridAxis("0.1:0.2:4", "--h", 0, 1).values()[1], 2.0 / 15);
+        // Printed, and in the sessions' names, as the shortest decimal that reads back.
+        QCOMPARE(labelNumber(parseGridAxis("0.3:0.6:5", "--h", 0, 1).values()[2]),
+                 std::string("0.45"));
+        QCOMPARE(labelNumber(0.44999999999999996), std::string("0.44999999999999996"));
+        QCOMPARE(labelNumber(1e-7), std::string("1e-07"));
     }
 
     void axisRefused_data() {
