@@ -1,8 +1,9 @@
 // zmpctl reference, estimate and hlaw as scripts see them: CSV and JSON on stdout, messages on
 // stderr, exit codes; checked against the paper's figures and analytic values.
+#include "tst_ProgramRun.h"
+
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QProcess>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -29,15 +30,8 @@ struct Result {
 };
 
 Result zmpctl(const QStringList& arguments) {
-    QProcess p;
-    p.start(QStringLiteral(ZMPCTL_PATH), arguments);
-    Result r;
-    if (p.waitForFinished(20000) && p.exitStatus() == QProcess::NormalExit) {
-        r.code = p.exitCode();
-    }
-    r.out = QString::fromUtf8(p.readAllStandardOutput());
-    r.err = QString::fromUtf8(p.readAllStandardError());
-    return r;
+    const zmp::test::ProgramTextRun r = zmp::test::zmpctlText(arguments);
+    return {r.exitCode, r.out, r.err};
 }
 
 double cell(const QList<QStringList>& rows, int row, int column) {
