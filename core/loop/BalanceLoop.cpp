@@ -307,6 +307,7 @@ void BalanceLoop::endWalk(WalkOutcome outcome, const std::string& reason) {
 }
 
 void BalanceLoop::onEstablished(const link::Hello& robot) {
+    frameSinceConnect_ = false;
     emitEvent(session::SessionEvent::Kind::Link,
               "robot " + std::to_string(robot.robotId) + " answered, protocol " +
                   std::to_string(robot.versionMajor) + "." + std::to_string(robot.versionMinor) +
@@ -539,6 +540,17 @@ void BalanceLoop::applyParameters(bool atBoundary) {
 void BalanceLoop::onSensorFrame(const link::ReceivedSensorFrame& frame) {
     takeEmergencyRequest(); // the next tick at the latest, whatever is queued
     ++period_;
+    if (walkOnConnect_ && frameSinceConnect_) {
+        // walkWhenConnected(): the connection's first frame was taken connected; standing
+        // begins from its time and posture, before this one is read, exactly as for a stand
+        // asked between two frames (what a re-run of the recording reproduces, WhatIfRun).
+        const int steps = *std::exchange(walkOnConnect_, std::nullopt);
+        if (machine_.state() != LoopState::Standing) {
+            stand();
+        }
+        walk(steps);
+    }
+    frameSinceConnect_ = true;
 
     PeriodInput in;
     std::copy(frame.frame.forces.begin(), frame.frame.forces.end(), in.forceCounts.begin());
@@ -558,13 +570,6 @@ void BalanceLoop::onSensorFrame(const link::ReceivedSensorFrame& frame) {
     lastStatus_ = frame.frame.status;
     if (awaitingRelease_ && !frame.frame.has(link::StatusBit::HoldActive)) {
         awaitingRelease_ = false; // the release reached the robot
-    }
-    if (const auto steps = std::exchange(walkOnConnect_, std::nullopt)) {
-        // walkWhenConnected(): this frame's posture and time are where the standing begins.
-        if (machine_.state() != LoopState::Standing) {
-            stand();
-        }
-        walk(*steps);
     }
     const LoopState state = machine_.state();
     const bool walking = state == LoopState::Walking || state == LoopState::Stopping;

@@ -130,8 +130,9 @@ public slots:
     /// Walks `steps` steps (0: until stop()). Asked while the robot is still moving into its
     /// standing posture, the walk starts as soon as it is there.
     void walk(int steps);
-    /// Stands and walks `steps` steps at the first sensor frame of the connection (loop::WalkRun
-    /// when it connects): the walk then begins at a period of the robot's fixed by the link
+    /// Stands and walks `steps` steps at the second sensor frame of the connection, from the
+    /// first one's time and posture (loop::WalkRun when it connects): the walk then begins at a
+    /// period of the robot's fixed by the link
     /// alone, not by when another thread gets round to asking, so that a lock-step walk is the
     /// same walk to the bit every time. With `letGoAfter` the loop lets go as the walk ends, in
     /// that very period (disconnectLink(): the robot holds, then the link closes), for a program
@@ -218,6 +219,7 @@ private:
     std::optional<int> walkPending_;
     std::optional<int> walkOnConnect_; ///< walkWhenConnected(): at the connection's first frame
     bool letGoAfterWalk_ = false;      ///< walkWhenConnected(): disconnect as the walk ends
+    bool frameSinceConnect_ = false;   ///< a sensor frame came since the link was established
     bool walkActive_ = false;          ///< walk() taken or pending, walkEnded() not yet emitted
     bool stopRequested_ = false;       ///< the operator's stop() during this walk
     bool awaitingRelease_ = false;     ///< HOLD RELEASE sent, the robot still reports its hold

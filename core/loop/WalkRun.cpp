@@ -88,7 +88,7 @@ void WalkRun::start() {
     if (settings_.connectTimeout.count() > 0) {
         connectTimer_.start(settings_.connectTimeout);
     }
-    // The stand and the walk are the loop's to begin, at the connection's first sensor frame:
+    // The stand and the walk are the loop's to begin, from the connection's first sensor frame:
     // a robot period fixed by the link, the same in every run of a lock-step walk (asked from
     // here, after this thread heard of the connection, it was a period that depended on the
     // machine's load: two runs of the same sweep differed in the fourth decimal).

@@ -50,10 +50,11 @@ inline Csv exportSession(const QString& zmpctl, const QString& session, const QS
 }
 
 /// The robot's side of an exported session, as text: every column but those of the console's
-/// wall clock (t_s, arrival_ns, latency_s, which no two runs share). Two runs of the same
-/// lock-step walk give the same bytes.
+/// wall clock (t_s, arrival_ns, latency_s, which no two runs share) and sensor_sequence (the
+/// robot's frame counter also counts its replies to the console's heartbeats, which a
+/// wall-clock timer sends). Two runs of the same lock-step walk give the same bytes.
 inline QByteArray robotSide(const Csv& csv) {
-    const QStringList wallClock{"t_s", "arrival_ns", "latency_s"};
+    const QStringList wallClock{"t_s", "arrival_ns", "latency_s", "sensor_sequence"};
     std::vector<bool> keep;
     for (const QString& name : csv.header) {
         keep.push_back(!wallClock.contains(name));

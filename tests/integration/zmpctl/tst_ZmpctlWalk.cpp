@@ -80,7 +80,7 @@ private slots:
     // connection's first robot period and lets go in the period it ends, so neither the time
     // this process takes to hear of the connection nor the machine's load shows in what the
     // robot did (two runs differed from the third sample on, and in length). Only the console's
-    // wall clock (t_s, arrival_ns, latency_s) differs.
+    // wall clock (t_s, arrival_ns, latency_s) and the robot's frame counter differ.
     void twoLockStepWalksRecordTheSameSamples() {
         QTemporaryDir dir;
         QByteArray csv[2];
