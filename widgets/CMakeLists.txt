@@ -6,6 +6,7 @@ zmp_add_library(zmp_widgets
     Channel.cpp Channel.h
     ChannelSeries.cpp ChannelSeries.h
     ColorScheme.cpp ColorScheme.h
+    DecimalText.cpp DecimalText.h
     DockScroll.cpp DockScroll.h
     EmergencyStopKeys.cpp EmergencyStopKeys.h
     EstimateDialog.cpp EstimateDialog.h
@@ -20,6 +21,7 @@ zmp_add_library(zmp_widgets
     DisturbancePanel.cpp DisturbancePanel.h
     WalkControls.cpp WalkControls.h
     WalkSummary.cpp WalkSummary.h
+    WindowFit.cpp WindowFit.h
     LivePlots.cpp LivePlots.h
     LivePlotsCurve.cpp LivePlotsCurve.h
     ControllerPanel.cpp ControllerPanel.h

@@ -84,6 +84,51 @@ QPalette ColorScheme::dark() {
                 QColor(0x80, 0x80, 0x80));
 }
 
+bool ColorScheme::isDark(const QPalette& palette) {
+    return palette.color(QPalette::Base).lightness() < 128;
+}
+
+PlotColours ColorScheme::plotColours(const QPalette& palette) {
+    PlotColours c;
+    if (!isDark(palette)) {
+        // On white: the measured signals in full colour, references and designs darker.
+        c.canvas = Qt::white;
+        c.grid = QColor(200, 200, 200);
+        c.curves = {{QColor(0, 90, 200), QColor(215, 50, 30), QColor(110, 110, 110)},
+                    {QColor(140, 60, 170)},
+                    {QColor(40, 145, 60), QColor(20, 70, 30)},
+                    {QColor(200, 105, 0), QColor(110, 60, 0)}};
+        c.footEdge = QColor(90, 90, 90);
+        c.footLabel = QColor(70, 70, 70);
+        c.stepNumber = QColor(60, 60, 60);
+        c.runBreak = QColor(120, 120, 120);
+        c.legendText = Qt::black;
+        c.legendBackground = QColor(255, 255, 255, 210);
+        c.legendBorder = QColor(180, 180, 180);
+        c.cursorText = QColor(20, 20, 20);
+        c.cursorBackground = QColor(255, 255, 255, 220);
+        return c;
+    }
+    // On near-black: the measured signals bright, references and designs paler (the line
+    // style tells them apart, as in the light set); the grid dim, under every curve.
+    c.canvas = QColor(0x1e, 0x1e, 0x1e);
+    c.grid = QColor(75, 75, 75);
+    c.curves = {{QColor(90, 160, 255), QColor(255, 110, 90), QColor(170, 170, 170)},
+                {QColor(200, 140, 255)},
+                {QColor(60, 190, 80), QColor(170, 235, 170)},
+                {QColor(255, 160, 40), QColor(255, 215, 150)}};
+    c.footEdge = QColor(190, 190, 190);
+    c.footLabel = QColor(215, 215, 215);
+    c.stepNumber = QColor(225, 225, 225);
+    c.runBreak = QColor(160, 160, 160);
+    c.legendText = QColor(0xe8, 0xe8, 0xe8);
+    c.legendBackground = QColor(0x1e, 0x1e, 0x1e, 210);
+    c.legendBorder = QColor(100, 100, 100);
+    c.cursorText = QColor(0xe8, 0xe8, 0xe8);
+    c.cursorBackground = QColor(0x1e, 0x1e, 0x1e, 220);
+    return c;
+}
+
 void ColorScheme::apply(Choice choice) {
     (void)desktopPalette(); // kept before the first change
     switch (choice) {

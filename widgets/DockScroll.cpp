@@ -3,6 +3,8 @@
 #include <QFontMetrics>
 #include <QScrollBar>
 
+#include <algorithm>
+
 namespace zmp::widgets {
 
 DockScroll::DockScroll(QWidget* content, QWidget* parent)
@@ -14,9 +16,14 @@ DockScroll::DockScroll(QWidget* content, QWidget* parent)
 }
 
 QSize DockScroll::minimumSizeHint() const {
-    // A few lines of text: small enough for 1280x720 with every dock open.
+    // A few lines of text high: small enough for 1280x720 with every dock open (the rest
+    // scrolls); as wide as the content needs at least, so that nothing of it is cut at the
+    // right or hidden behind a horizontal scroll bar.
     const int line = fontMetrics().lineSpacing();
-    return {8 * line, 4 * line};
+    const int content = widget() ? widget()->minimumSizeHint().width() +
+                                       verticalScrollBar()->sizeHint().width() + 2 * frameWidth()
+                                 : 0;
+    return {std::max(8 * line, content), 4 * line};
 }
 
 QSize DockScroll::sizeHint() const {

@@ -4,8 +4,9 @@
 
 namespace zmp::widgets {
 
-/// A dock's content in a scroll area: the dock can be made as small as the screen needs (its
-/// minimum is a few lines), and what does not fit scrolls instead of being clipped.
+/// A dock's content in a scroll area: the dock can be made as low as the screen needs (its
+/// minimum is a few lines) and what does not fit scrolls, but never narrower than its content
+/// needs: texts wrap in the width they get, nothing is cut at the right.
 class DockScroll : public QScrollArea {
     Q_OBJECT
 public:

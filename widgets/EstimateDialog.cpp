@@ -1,6 +1,7 @@
 #include "widgets/EstimateDialog.h"
 
 #include "estimation/HLawFit.h"
+#include "widgets/DecimalText.h"
 #include "widgets/ParameterPanel.h"
 #include "widgets/SessionEstimateText.h"
 
@@ -109,9 +110,9 @@ void EstimateDialog::fillRow(int row, const QString& name, const QString& toolti
     const auto ts = result->swingTime_s();
     cell(SwingTimeColumn, ts ? QString::number(*ts, 'f', 2) : QString());
     cell(StepsColumn, QString::number(e.steps));
-    cell(AlphaColumn, e.alphaE ? QString::number(*e.alphaE, 'f', 4) : tr("undefined"),
+    cell(AlphaColumn, e.alphaE ? decimalText(*e.alphaE, 4) : tr("undefined"),
          e.alphaE ? QString::number(*e.alphaE, 'g', 17) : QString());
-    auto* h = cell(HColumn, QString::number(e.hE, 'f', 4), QString::number(e.hE, 'g', 17));
+    auto* h = cell(HColumn, decimalText(e.hE, 4), QString::number(e.hE, 'g', 17));
     if (!estimation::hPointProblem(e.hE).empty()) {
         h->setForeground(QColor(200, 30, 30)); // outside [0, 1]: the note says why
     }

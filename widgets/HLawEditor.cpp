@@ -2,6 +2,7 @@
 
 #include "estimation/EstimationError.h"
 #include "gait/HLaw.h"
+#include "widgets/DecimalText.h"
 #include "widgets/ParameterPanel.h"
 #include "widgets/SessionEstimateText.h"
 
@@ -171,7 +172,7 @@ void HLawEditor::fillTable() {
         const auto ts = e.result->swingTime_s();
         const double h = e.result->estimate.hE;
         cell(SwingTimeColumn, ts ? QString::number(*ts, 'f', 2) : QString());
-        cell(HColumn, QString::number(h, 'f', 4), QString::number(h, 'g', 17));
+        cell(HColumn, decimalText(h, 4), QString::number(h, 'g', 17));
         const std::string why = e.result->hLawExclusion();
         if (!why.empty()) {
             cell(NoteColumn, tr("left out: %1").arg(QString::fromStdString(why)));
@@ -180,9 +181,8 @@ void HLawEditor::fillTable() {
         cell(NoteColumn, tr("used"));
         if (fit_) {
             const double line = fit_->law.line(*ts);
-            cell(FittedColumn, QString::number(line, 'f', 4));
-            cell(ResidualColumn, QString::number(h - line, 'f', 4),
-                 QString::number(h - line, 'g', 17));
+            cell(FittedColumn, decimalText(line, 4));
+            cell(ResidualColumn, decimalText(h - line, 4), QString::number(h - line, 'g', 17));
         }
     }
     table_->resizeColumnsToContents();

@@ -1,6 +1,7 @@
 #include "widgets/LivePlots.h"
 
 #include "widgets/ChannelSeries.h"
+#include "widgets/ColorScheme.h"
 #include "widgets/LivePlotsCurve.h"
 #include "widgets/PlotCursor.h"
 #include "widgets/PlotExport.h"
@@ -8,6 +9,7 @@
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QEvent>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPen>
@@ -37,22 +39,21 @@ constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
 constexpr double kMinAngleSpan_deg = 2.0; // a still angle is drawn flat, not as noise blown up
 constexpr double kEqual_s = 1e-9;
 
-struct CurveStyle {
-    QColor colour;
-    Qt::PenStyle style;
-};
-
-/// The measured signal solid, its reference or design dashed and darker (per plot, in order).
-const std::vector<std::vector<CurveStyle>>& curveStyles() {
-    static const std::vector<std::vector<CurveStyle>> styles = {
-        {{QColor(0, 90, 200), Qt::SolidLine},
-         {QColor(220, 60, 40), Qt::SolidLine},
-         {QColor(110, 110, 110), Qt::DashLine}},
-        {{QColor(140, 60, 170), Qt::SolidLine}},
-        {{QColor(40, 150, 60), Qt::SolidLine}, {QColor(20, 70, 30), Qt::DashLine}},
-        {{QColor(220, 130, 0), Qt::SolidLine}, {QColor(110, 60, 0), Qt::DashLine}},
+/// The measured signal solid, its reference or design dashed (per plot, in order); the colours
+/// are the palette's (ColorScheme::plotColours).
+const std::vector<std::vector<Qt::PenStyle>>& curveStyles() {
+    static const std::vector<std::vector<Qt::PenStyle>> styles = {
+        {Qt::SolidLine, Qt::SolidLine, Qt::DashLine},
+        {Qt::SolidLine},
+        {Qt::SolidLine, Qt::DashLine},
+        {Qt::SolidLine, Qt::DashLine},
     };
     return styles;
+}
+
+/// The `i`th of `list`, or its last one past its end.
+template <typename T> const T& nthOrLast(const std::vector<T>& list, std::size_t i) {
+    return list[std::min(i, list.size() - 1)];
 }
 
 const std::vector<std::pair<QString, double>>& windowChoices() {
@@ -83,6 +84,7 @@ LivePlots::LivePlots(const SampleHistory& history, const Normalisation& normalis
         layout->addWidget(plots_.back(), 1);
     }
     makeFootEdges(normalisation);
+    applyColours();
     for (QwtPlot* plot : plots_) {
         plot->enableAxis(QwtPlot::xBottom, plot == plots_.back()); // one time axis, at the bottom
     }
@@ -175,19 +177,17 @@ void LivePlots::makePlot(const PlotChannels& channels, bool numberSteps) {
     // The left axes line up whatever their labels, so the four canvases share one time axis.
     plot->axisScaleDraw(QwtPlot::yLeft)
         ->setMinimumExtent(fontMetrics().horizontalAdvance(QStringLiteral("-8888.8")) + 10);
-    auto* grid = new QwtPlotGrid;
-    grid->setMajorPen(QColor(200, 200, 200), 0, Qt::DotLine);
-    grid->attach(plot);
-    (new SupportShading(history_, numberSteps))->attach(plot);
-
     Plot p;
     p.plot = plot;
     p.channels = channels;
-    const auto& styles = curveStyles()[std::min(index, curveStyles().size() - 1)];
+    p.grid = new QwtPlotGrid;
+    p.grid->attach(plot);
+    p.shading = new SupportShading(history_, numberSteps);
+    p.shading->attach(plot);
+    const auto& styles = nthOrLast(curveStyles(), index);
     for (std::size_t i = 0; i < channels.channels.size(); ++i) {
         auto* curve = new LivePlotsCurve(channels.channels[i].name);
-        const CurveStyle& style = styles[std::min(i, styles.size() - 1)];
-        curve->setPen(style.colour, 1.5, style.style);
+        curve->setPen(QColor(), 1.5, nthOrLast(styles, i)); // coloured by applyColours()
         curve->setRenderHint(QwtPlotItem::RenderAntialiased, false);
         // Thousands of points on a few hundred pixels: let Qwt drop what cannot be seen.
         curve->setPaintAttribute(QwtPlotCurve::FilterPointsAggressive, true);
@@ -202,10 +202,9 @@ void LivePlots::makePlot(const PlotChannels& channels, bool numberSteps) {
     legend->setAlignmentInCanvas(Qt::AlignTop | Qt::AlignRight);
     legend->setMaxColumns(static_cast<uint>(channels.channels.size()));
     legend->setBackgroundMode(QwtPlotLegendItem::LegendBackground);
-    legend->setBackgroundBrush(QColor(255, 255, 255, 210));
-    legend->setBorderPen(QPen(QColor(180, 180, 180)));
     legend->setMargin(2);
     legend->attach(plot);
+    p.legend = legend;
 
     p.cursor = new PlotCursor(plot, channels.unit);
     connect(p.cursor, &PlotCursor::zoomBeginning, this, [this] { setPaused(true); });
@@ -228,16 +227,47 @@ void LivePlots::makeFootEdges(const Normalisation&) {
     const auto edge = [plot](const QString& label, Qt::Alignment align) {
         auto* m = new QwtPlotMarker(label);
         m->setLineStyle(QwtPlotMarker::HLine);
-        m->setLinePen(QColor(90, 90, 90), 1, Qt::DashDotLine);
-        QwtText text(label);
-        text.setColor(QColor(70, 70, 70));
-        m->setLabel(text);
+        m->setLabel(QwtText(label)); // coloured by applyColours()
         m->setLabelAlignment(align);
         m->attach(plot);
         return m;
     };
     toeEdge_ = edge(tr("toe +X_S"), Qt::AlignLeft | Qt::AlignBottom);
     heelEdge_ = edge(tr("heel −X_S"), Qt::AlignLeft | Qt::AlignTop);
+}
+
+void LivePlots::applyColours() {
+    const PlotColours c = ColorScheme::plotColours(palette());
+    for (std::size_t i = 0; i < plotData_.size(); ++i) {
+        Plot& p = plotData_[i];
+        p.plot->setCanvasBackground(c.canvas);
+        p.grid->setMajorPen(c.grid, 0, Qt::DotLine);
+        p.shading->setColours(c.stepNumber, c.runBreak);
+        const auto& colours = nthOrLast(c.curves, i);
+        for (std::size_t k = 0; k < p.curves.size(); ++k) {
+            QPen pen = p.curves[k]->pen();
+            pen.setColor(nthOrLast(colours, k));
+            p.curves[k]->setPen(pen);
+        }
+        p.legend->setTextPen(c.legendText);
+        p.legend->setBackgroundBrush(c.legendBackground);
+        p.legend->setBorderPen(QPen(c.legendBorder));
+        p.cursor->setColours(c.cursorText, c.cursorBackground);
+    }
+    for (QwtPlotMarker* m : {toeEdge_, heelEdge_}) {
+        m->setLinePen(c.footEdge, 1, Qt::DashDotLine);
+        QwtText label = m->label();
+        label.setColor(c.footLabel);
+        m->setLabel(label);
+    }
+}
+
+void LivePlots::changeEvent(QEvent* event) {
+    QWidget::changeEvent(event);
+    if (event->type() == QEvent::PaletteChange && !plotData_.empty()) {
+        applyColours(); // View ▸ Colours: the plots follow the palette
+        replotAll();
+    }
 }
 
 void LivePlots::setNormalised(bool normalised) {

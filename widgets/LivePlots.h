@@ -13,6 +13,8 @@
 
 class QwtPlot;
 class QwtPlotCurve;
+class QwtPlotGrid;
+class QwtPlotLegendItem;
 class QwtPlotMarker;
 class QCheckBox;
 class QComboBox;
@@ -24,6 +26,7 @@ namespace zmp::widgets {
 class ChannelSeries;
 class PlotCursor;
 class PlotExport;
+class SupportShading;
 
 /// The console's live plots, after the paper's Figs. 10-12: X_ZMP with its reference (and,
 /// optionally, the CoM's) between the foot's edges ±X_S; θ lateral; θ torso designed and
@@ -34,6 +37,7 @@ class PlotExport;
 /// Live, the window follows the newest sample; paused (the Pause button, or any zoom, pan or
 /// wheel on a plot) the view stays while the history goes on filling; Live returns. Replots
 /// are coalesced: a timer (default 30 Hz, never above 60) replots only when the history changed.
+/// The colours are the palette's (ColorScheme::plotColours, light or dark) and follow it.
 class LivePlots : public QWidget {
     Q_OBJECT
 public:
@@ -77,10 +81,16 @@ public slots:
 signals:
     void pausedChanged(bool paused);
 
+protected:
+    void changeEvent(QEvent* event) override;
+
 private:
     struct Plot {
         QwtPlot* plot = nullptr;
         PlotCursor* cursor = nullptr;
+        QwtPlotGrid* grid = nullptr;
+        SupportShading* shading = nullptr;
+        QwtPlotLegendItem* legend = nullptr;
         std::vector<ChannelSeries*> series; // owned by their curves
         std::vector<QwtPlotCurve*> curves;
         PlotChannels channels;
@@ -90,6 +100,9 @@ private:
     QWidget* makeControls();
     void makePlot(const PlotChannels& channels, bool numberSteps);
     void makeFootEdges(const Normalisation& normalisation);
+    /// The palette's plot colours (ColorScheme::plotColours) on every canvas, curve, marker,
+    /// legend and label.
+    void applyColours();
     void updateUnits();
     void showComCurve(bool shown);
     void fitY(Plot& p);

@@ -177,6 +177,7 @@ QWidget* ParameterPanel::makeRow(std::size_t index) {
     editors_.push_back(editor);
     marks_.push_back(mark);
     problems_.push_back(problem);
+    locked_.emplace_back();
     return row;
 }
 
@@ -244,13 +245,29 @@ bool ParameterPanel::commitFields() {
     return ok;
 }
 
-void ParameterPanel::apply() {
+std::optional<QString> ParameterPanel::takeTyped() {
     if (!commitFields()) {
-        showMessage(tr("Not applied: a value is refused (marked in red); nothing was sent."), true);
-        return;
+        return tr("a value is refused (marked in red)");
     }
     if (!preview_->problem().isEmpty()) {
-        showMessage(tr("Not applied: %1; nothing was sent.").arg(preview_->problem()), true);
+        return preview_->problem();
+    }
+    return std::nullopt;
+}
+
+void ParameterPanel::lock(const std::string& name, const QString& why) {
+    const auto i = pending_.model().find(name);
+    if (!i) {
+        return;
+    }
+    locked_[*i] = why;
+    editors_[*i]->setToolTip(why);
+    refresh();
+}
+
+void ParameterPanel::apply() {
+    if (const auto problem = takeTyped()) {
+        showMessage(tr("Not applied: %1; nothing was sent.").arg(*problem), true);
         return;
     }
     if (pending_.hasChanges()) {
@@ -391,13 +408,17 @@ void ParameterPanel::refresh() {
                 specs[i].effect == loop::Effect::NextStep ? tr("sent, at next step") : tr("sent");
             style = QStringLiteral("color: #0060b0");
         }
+        if (!locked_[i].isEmpty()) {
+            text = locked_[i];
+            style = QStringLiteral("color: gray");
+        }
         marks_[i]->setText(text);
         marks_[i]->setStyleSheet(style);
         marks_[i]->setProperty("state", static_cast<int>(state));
         QFont font = labels_[i]->font();
         font.setBold(state == State::Pending);
         labels_[i]->setFont(font);
-        editors_[i]->setEnabled(inUse[i]);
+        editors_[i]->setEnabled(inUse[i] && locked_[i].isEmpty());
         labels_[i]->setEnabled(inUse[i]);
         const bool refusedHere = !problems_[i]->isHidden();
         refused = refused || refusedHere;

@@ -7,6 +7,7 @@
 
 #include <QWidget>
 
+#include <optional>
 #include <vector>
 
 class QAction;
@@ -61,6 +62,13 @@ public:
     QString toJson() const;
     /// Makes the JSON's values (loop::parametersFromJson) the pending ones; all or nothing.
     bool fromJson(const QString& json, QString* error = nullptr);
+    /// Takes what is typed in every field into the pending set and checks it, sending nothing:
+    /// why it cannot be used (a field refused, marked where it was typed, or a reference that
+    /// cannot be made of the values), or nothing when it can.
+    std::optional<QString> takeTyped();
+    /// Shows `name` but makes it not editable, its mark saying `why` (in a re-run the step
+    /// plan is the recording's).
+    void lock(const std::string& name, const QString& why);
     /// Writes the pending set to a preset file; false (and why, shown) when it cannot.
     bool savePreset(const QString& path);
     /// Makes a preset file's values the pending ones; a bad file changes nothing (false, shown).
@@ -101,6 +109,7 @@ private:
     std::vector<QLabel*> labels_;
     std::vector<QLabel*> marks_;
     std::vector<QLabel*> problems_;
+    std::vector<QString> locked_; ///< why a field cannot be edited here, or empty
     QLabel* status_ = nullptr;
     QLabel* message_ = nullptr;
     QPushButton* applyButton_ = nullptr;

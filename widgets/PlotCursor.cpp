@@ -62,9 +62,15 @@ QwtText PlotCursor::textAt(const QPointF& pos) const {
                     .arg(curve->title().text(), c.toString(p.y(), 'f', 2), unit_);
     }
     QwtText t(text);
-    t.setBackgroundBrush(QColor(255, 255, 255, 220));
+    t.setBackgroundBrush(background_);
     t.setRenderFlags(Qt::AlignLeft);
     return t;
+}
+
+void PlotCursor::setColours(const QColor& text, const QColor& background) {
+    setRubberBandPen(QPen(text, 1, Qt::DashLine));
+    setTrackerPen(QPen(text));
+    background_ = background;
 }
 
 QwtText PlotCursor::trackerTextF(const QPointF& pos) const {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <QColor>
 #include <QString>
 #include <qwt_plot_zoomer.h>
 
@@ -17,6 +18,9 @@ public:
     PlotCursor(QwtPlot* plot, QString unit);
 
     void setUnit(const QString& unit) { unit_ = unit; }
+    /// The readout's and the rubber band's colour, and the readout's background (the
+    /// palette's: ColorScheme::plotColours).
+    void setColours(const QColor& text, const QColor& background);
     /// What the cursor shows at plot coordinates `pos` (time, value).
     QwtText textAt(const QPointF& pos) const;
 
@@ -29,6 +33,7 @@ protected:
 
 private:
     QString unit_;
+    QColor background_{255, 255, 255, 220};
 };
 
 } // namespace zmp::widgets

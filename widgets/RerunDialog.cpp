@@ -1,7 +1,6 @@
 #include "widgets/RerunDialog.h"
 
 #include "loop/BalanceParameters.h"
-#include "widgets/ParameterField.h"
 #include "widgets/ParameterPanel.h"
 
 #include <QDialogButtonBox>
@@ -45,6 +44,10 @@ RerunDialog::RerunDialog(const loop::ParameterSet& recorded, const robot::RobotD
             button->hide();
         }
     }
+    // Shown, not offered: the recorded robot walked this plan.
+    for (const char* name : kRecordedPlan) {
+        panel_->lock(name, tr("the recording's"));
+    }
     auto* scroll = new QScrollArea(this);
     scroll->setWidget(panel_);
     scroll->setWidgetResizable(true);
@@ -87,19 +90,13 @@ void RerunDialog::setRunning(bool running) {
 
 void RerunDialog::take() {
     // The panel's own checks: every typed value within its range, a reference that can be
-    // made of them; a refused value stays as typed, marked, and nothing runs.
-    panel_->apply();
-    const loop::ParameterModel& model = recorded_.model();
-    bool refused = panel_->hasPendingChanges();
-    for (const auto& spec : model.specs()) {
-        const auto* field = qobject_cast<const ParameterField*>(panel_->editor(spec.name));
-        refused = refused || (field && !field->problem().isEmpty());
-    }
-    if (refused) {
-        setMessage(tr("Not re-run: a value is refused (marked in red). %1").arg(panel_->message()),
-                   true);
+    // made of them; a refused value stays as typed, marked, and nothing runs. Nothing is sent
+    // (there is no robot): the fields stay marked as edited, never "sent".
+    if (const auto problem = panel_->takeTyped()) {
+        setMessage(tr("Not re-run: %1.").arg(*problem), true);
         return;
     }
+    const loop::ParameterModel& model = recorded_.model();
     const loop::ParameterSet edited = panel_->pendingSet();
     Choice choice;
     for (std::size_t i = 0; i < model.specs().size(); ++i) {

@@ -1,5 +1,7 @@
 #include "widgets/RunComparison.h"
 
+#include "widgets/DecimalText.h"
+
 #include <QHeaderView>
 #include <QLabel>
 #include <QSplitter>
@@ -49,7 +51,7 @@ void addCurve(QwtPlot* plot, const QString& title, const std::vector<double>& t,
 }
 
 QTableWidgetItem* cell(double value, int decimals) {
-    auto* item = new QTableWidgetItem(std::isfinite(value) ? QString::number(value, 'f', decimals)
+    auto* item = new QTableWidgetItem(std::isfinite(value) ? decimalText(value, decimals)
                                                            : QStringLiteral("—"));
     item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
     item->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable);

@@ -25,6 +25,11 @@ SupportShading::SupportShading(const SampleHistory& history, bool numberSteps)
     setItemAttribute(QwtPlotItem::Legend, false);
 }
 
+void SupportShading::setColours(const QColor& stepNumber, const QColor& runBreak) {
+    stepNumber_ = stepNumber;
+    runBreak_ = runBreak;
+}
+
 namespace {
 /// `over` laid on `under` (source-over): the shading's translucent colour as an opaque one.
 QColor blended(const QColor& over, const QColor& under) {
@@ -70,13 +75,13 @@ void SupportShading::draw(QPainter* painter, const QwtScaleMap& xMap, const QwtS
     if (!numbers_.empty()) {
         // Each step's number where it begins, at the top, clear of the legend at the right.
         const QFontMetrics metrics(painter->font());
-        painter->setPen(QColor(60, 60, 60));
+        painter->setPen(stepNumber_);
         for (const auto& [x, step] : numbers_) {
             painter->drawText(QPointF(x + 3, canvasRect.top() + metrics.ascent() + 2),
                               QString::number(step));
         }
     }
-    painter->setPen(QPen(QColor(120, 120, 120), 1, Qt::DashLine));
+    painter->setPen(QPen(runBreak_, 1, Qt::DashLine));
     for (double t : history_.runBreaks()) {
         if (t < t0 || t > t1)
             continue;

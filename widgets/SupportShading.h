@@ -23,6 +23,11 @@ public:
 
     SupportShading(const SampleHistory& history, bool numberSteps);
 
+    /// The step numbers' colour and the run breaks' (the palette's: ColorScheme::plotColours).
+    void setColours(const QColor& stepNumber, const QColor& runBreak);
+    QColor stepNumberColour() const { return stepNumber_; }
+    QColor runBreakColour() const { return runBreak_; }
+
     int rtti() const override { return kRtti; }
     void draw(QPainter* painter, const QwtScaleMap& xMap, const QwtScaleMap& yMap,
               const QRectF& canvasRect) const override;
@@ -30,6 +35,8 @@ public:
 private:
     const SampleHistory& history_;
     bool numberSteps_;
+    QColor stepNumber_{60, 60, 60};
+    QColor runBreak_{120, 120, 120};
     // What one draw() lays down, kept between draws so that a replot allocates nothing.
     mutable std::vector<QRectF> single_;
     mutable std::vector<QRectF> double_;

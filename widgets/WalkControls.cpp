@@ -138,9 +138,28 @@ QAction* WalkControls::actionFor(QPushButton* b, const QString& text, const QKey
 void WalkControls::setState(session::LoopState state, const QString& reason) {
     state_ = state;
     reason_ = reason;
+    linkDownInState_ = !linkUp_;
     stateLabel_->setText(stateName(state));
     showReason();
     updateEnabled();
+}
+
+void WalkControls::showConnection(const link::ConnectionState& connection) {
+    const bool up = connection.phase == link::ConnectionState::Phase::Connected;
+    if (up == linkUp_) {
+        return;
+    }
+    linkUp_ = up;
+    linkDownInState_ = linkDownInState_ || !up;
+    showReason();
+}
+
+QString WalkControls::reasonShown() const {
+    if (state_ == session::LoopState::Holding && linkUp_ && linkDownInState_) {
+        // Still holding (Resume is the operator's), but the loss that caused it is past.
+        return tr("The link is up again; holding since: %1").arg(reason_);
+    }
+    return reason_;
 }
 
 void WalkControls::resizeEvent(QResizeEvent* event) {
@@ -152,8 +171,9 @@ void WalkControls::showReason() {
     // Elided to the two lines it has; the whole reason in its tooltip.
     const QFontMetrics metrics = reasonLabel_->fontMetrics();
     const int width = std::max(reasonLabel_->width(), 50);
-    reasonLabel_->setText(metrics.elidedText(reason_, Qt::ElideRight, 2 * width - 20));
-    reasonLabel_->setToolTip(reason_);
+    const QString reason = reasonShown();
+    reasonLabel_->setText(metrics.elidedText(reason, Qt::ElideRight, 2 * width - 20));
+    reasonLabel_->setToolTip(reason);
 }
 
 void WalkControls::updateEnabled() {

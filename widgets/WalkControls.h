@@ -1,5 +1,6 @@
 #pragma once
 
+#include "link/ConnectionState.h"
 #include "session/LoopSample.h"
 
 #include <QKeySequence>
@@ -28,9 +29,15 @@ public:
     /// Stand, Walk, Stop, Resume, then the emergency stop: triggering one is pressing its
     /// button (enabled alike).
     QList<QAction*> commandActions() const { return actions_; }
+    /// The reason as the panel states it now (whole; the label may elide it).
+    QString reasonShown() const;
 
 public slots:
     void setState(zmp::session::LoopState state, const QString& reason);
+    /// The link's phase (BalanceLoop::connectionChanged): a hold during which the link was down
+    /// (a loss put the robot on hold) says, once the link is up again, that it is, rather than
+    /// keep the loss as the reason as if it were now.
+    void showConnection(const zmp::link::ConnectionState& connection);
 
 signals:
     void connectRequested();
@@ -54,6 +61,8 @@ private:
 
     session::LoopState state_ = session::LoopState::Disconnected;
     QString reason_;
+    bool linkUp_ = false;
+    bool linkDownInState_ = false; ///< the link was down at some time in this state
     QList<QAction*> actions_;
     QLabel* stateLabel_ = nullptr;
     QLabel* reasonLabel_ = nullptr;

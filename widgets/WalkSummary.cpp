@@ -7,8 +7,12 @@ namespace zmp::widgets {
 namespace {
 
 QString stepsText(int done, int wanted) {
-    return wanted > 0 ? QObject::tr("%1 of %2 steps").arg(done).arg(wanted)
-                      : QObject::tr("%1 steps (until stopped)").arg(done);
+    // "1 of 4 steps", "1 step (until stopped)": the noun agrees with its number.
+    return wanted > 0 ? QObject::tr("%1 of %2")
+                            .arg(done)
+                            .arg(QString::fromStdString(loop::stepCount(wanted)))
+                      : QObject::tr("%1 (until stopped)")
+                            .arg(QString::fromStdString(loop::stepCount(done)));
 }
 
 /// A mean index of the summary; "–" when there is none (no step walked).
@@ -48,12 +52,12 @@ void WalkSummary::showProgress() {
 void WalkSummary::showResult(const loop::WalkResult& result) {
     // The same numbers as the --walk summary (WalkResult::toJson), so both say the same.
     const QJsonObject summary = result.toJson();
-    const QString ended = QString::fromLatin1(loop::machineName(result.ended().outcome));
-    setProperty("outcome", ended);
-    // "Walk: walked 4 of 4 steps", "Walk: fell, 2 of 4 steps": the outcome's machine name
-    // first, as the summary's `ended` says it.
+    const loop::WalkOutcome outcome = result.ended().outcome;
+    setProperty("outcome", QString::fromLatin1(loop::machineName(outcome))); // as `ended` says it
+    // "Walk: walked, 4 of 4 steps", "Walk: the robot fell, 2 of 4 steps": the outcome in words
+    // (the machine name is for scripts: the summary's `ended`, this label's `outcome`).
     setText(tr("Walk: %1, %2; XN_RMS %3, NM_RMS %4°\n%5")
-                .arg(ended,
+                .arg(QString::fromLatin1(loop::operatorWords(outcome)),
                      stepsText(result.stepsDone(), summary.value("steps_wanted").toInt()) +
                          (result.stepCutShort() >= 0
                               ? tr(" (step %1 cut short)").arg(result.stepCutShort())

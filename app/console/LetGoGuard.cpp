@@ -15,6 +15,7 @@ LetGoGuard::LetGoGuard(ConsoleSession& session, QWidget& window)
     connect(session.loop(), &loop::BalanceLoop::stateChanged, this,
             [this](session::LoopState, session::LoopState to, const QString&) {
                 state_ = to;
+                updateQuestion();
                 if (closing_ && to == session::LoopState::Disconnected) {
                     closeAfterHold();
                 }
@@ -33,10 +34,7 @@ void LetGoGuard::requestDisconnect() {
         disconnectNow();
         return;
     }
-    ask(tr("The robot is %1. Disconnecting puts it on hold first; the link closes once the "
-           "robot reports that it holds.")
-            .arg(state_ == session::LoopState::Standing ? tr("standing") : tr("walking")),
-        tr("Hold the robot and disconnect"), [this] { disconnectNow(); });
+    ask(Request::Disconnect, [this] { disconnectNow(); });
 }
 
 void LetGoGuard::requestSwitch(std::function<void()> switchTarget) {
@@ -44,10 +42,7 @@ void LetGoGuard::requestSwitch(std::function<void()> switchTarget) {
         switchTarget();
         return;
     }
-    ask(tr("The robot is %1. Connecting to another target puts it on hold first; the link "
-           "closes once the robot reports that it holds.")
-            .arg(state_ == session::LoopState::Standing ? tr("standing") : tr("walking")),
-        tr("Hold the robot and connect"), std::move(switchTarget));
+    ask(Request::Switch, std::move(switchTarget));
 }
 
 bool LetGoGuard::allowClose() {
@@ -55,32 +50,79 @@ bool LetGoGuard::allowClose() {
         return true; // nothing commanded: the session's end closes the link (robot left as is)
     }
     if (!closing_) {
-        ask(tr("The robot is %1. Quitting puts it on hold first; the console closes once the "
-               "robot reports that it holds.")
-                .arg(state_ == session::LoopState::Standing ? tr("standing") : tr("walking")),
-            tr("Hold the robot and quit"), [this] { quitAfterHold(); });
+        ask(Request::Quit, [this] { quitAfterHold(); });
     }
     return false;
 }
 
-void LetGoGuard::ask(const QString& text, const QString& confirm, std::function<void()> goAhead) {
+void LetGoGuard::ask(Request request, std::function<void()> goAhead) {
     if (question_) {
         question_->raise();
         return;
     }
-    auto* box = new QMessageBox(QMessageBox::Warning, tr("The robot is commanded"), text,
+    auto* box = new QMessageBox(QMessageBox::Warning, tr("The robot is commanded"), QString(),
                                 QMessageBox::NoButton, &window_);
     box->setObjectName("letGoQuestion");
     box->setWindowModality(Qt::NonModal); // the emergency stop stays within reach
     box->setAttribute(Qt::WA_DeleteOnClose);
-    auto* go = box->addButton(confirm, QMessageBox::AcceptRole);
+    auto* go = box->addButton(QString(), QMessageBox::AcceptRole);
     go->setObjectName("letGoConfirm");
     auto* cancel = box->addButton(QMessageBox::Cancel);
     cancel->setObjectName("letGoCancel");
     box->setDefaultButton(cancel);
     connect(go, &QPushButton::clicked, this, std::move(goAhead));
     question_ = box;
+    confirm_ = go;
+    request_ = request;
+    updateQuestion();
     box->show();
+}
+
+void LetGoGuard::updateQuestion() {
+    if (!question_) {
+        return;
+    }
+    using S = session::LoopState;
+    if (!commanding() && state_ != S::Holding) {
+        question_->close(); // nothing commanded or held any more: nothing to ask about
+        return;
+    }
+    // What going ahead does, for the request asked about and the state the robot is in now:
+    // commanded, it is put on hold first; holding (Esc while the question was open), it stays so.
+    const bool held = state_ == S::Holding;
+    struct Words {
+        QString doing;  ///< "Quitting"
+        QString closes; ///< "the console closes"
+        QString verb;   ///< "quit"
+    };
+    const Words words =
+        request_ == Request::Quit ? Words{tr("Quitting"), tr("the console closes"), tr("quit")}
+        : request_ == Request::Switch
+            ? Words{tr("Connecting to another target"), tr("the link closes"), tr("connect")}
+            : Words{tr("Disconnecting"), tr("the link closes"), tr("disconnect")};
+    const QString what =
+        held ? tr("%1 leaves it holding.").arg(words.doing)
+             : tr("%1 puts it on hold first; %2 once the robot reports that it holds.")
+                   .arg(words.doing, words.closes);
+    const QString confirm = held ? words.verb.left(1).toUpper() + words.verb.mid(1)
+                                 : tr("Hold the robot and %1").arg(words.verb);
+    QString robot;
+    switch (state_) {
+    case S::Standing:
+        robot = tr("The robot is standing.");
+        break;
+    case S::Holding:
+        robot = tr("The robot is holding now.");
+        break;
+    default: // walking, or finishing its step
+        robot = tr("The robot is walking.");
+        break;
+    }
+    question_->setWindowTitle(held ? tr("The robot is holding") : tr("The robot is commanded"));
+    question_->setText(robot + QLatin1Char(' ') + what);
+    if (confirm_) {
+        confirm_->setText(confirm);
+    }
 }
 
 void LetGoGuard::disconnectNow() {

@@ -5,6 +5,7 @@
 #include <QMessageBox>
 #include <QObject>
 #include <QPointer>
+#include <QPushButton>
 #include <QTimer>
 
 #include <functional>
@@ -20,7 +21,9 @@ class ConsoleSession;
 /// the answer to go ahead, the session's disconnect puts the robot on hold and closes the link
 /// only once the robot reports its hold (loop::BalanceLoop::disconnectLink, the one home of
 /// that rule). Cancelled, nothing changes. The question is not modal: the emergency stop stays
-/// within reach while it is open. With no robot commanded nothing is asked.
+/// within reach while it is open, and it follows the robot's state while it is open (walking,
+/// then holding after Esc: it says so, and what going ahead does now); once nothing is held or
+/// commanded any more (the link went) it closes. With no robot commanded nothing is asked.
 class LetGoGuard : public QObject {
     Q_OBJECT
 public:
@@ -45,9 +48,16 @@ public:
     static constexpr int kCloseBackstop_ms = 15000;
 
 private:
+    /// What the operator asked for, which the question is about.
+    enum class Request { Disconnect, Switch, Quit };
+
     bool commanding() const;
-    /// Asks `text`; `goAhead` runs when the operator confirms.
-    void ask(const QString& text, const QString& confirm, std::function<void()> goAhead);
+    /// Asks about `request` in the robot's present state; `goAhead` runs when the operator
+    /// confirms.
+    void ask(Request request, std::function<void()> goAhead);
+    /// The open question's text and its confirming button for the state now; closes it when
+    /// the robot is neither commanded nor holding.
+    void updateQuestion();
     void disconnectNow();
     void quitAfterHold();
     void closeAfterHold();
@@ -56,6 +66,8 @@ private:
     QWidget& window_;
     session::LoopState state_ = session::LoopState::Disconnected;
     QPointer<QMessageBox> question_;
+    QPointer<QPushButton> confirm_;
+    Request request_ = Request::Quit;
     bool closing_ = false;  ///< the operator confirmed quitting: closes once disconnected
     bool mayClose_ = false; ///< the link is closed: the window's close goes through
     QTimer backstop_;

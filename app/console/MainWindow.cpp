@@ -29,6 +29,7 @@
 #include "widgets/UserGuideDialog.h"
 #include "widgets/WalkControls.h"
 #include "widgets/WalkSummary.h"
+#include "widgets/WindowFit.h"
 
 #include <QAction>
 #include <QApplication>
@@ -38,7 +39,10 @@
 #include <QMenu>
 #include <QScreen>
 #include <QStatusBar>
+#include <QTimer>
 #include <QVBoxLayout>
+
+#include <utility>
 
 namespace zmp::app {
 
@@ -117,7 +121,9 @@ MainWindow::MainWindow(ConsoleSession& session, QWidget* parent)
                        [b = browser_->browser()] { return b->selectedPaths(); }); // issue 14
     showRecordingState();
     fitToScreen();
-    widgets::SettingsStore::restoreWindow(*this); // the operator's layout, when there is one
+    // The operator's layout, when there is one; else the docks sized again once the window is
+    // shown at its size (before, the layout has not taken it).
+    sizeDocksOnShow_ = !widgets::SettingsStore::restoreWindow(*this);
     plots_->setChoices(widgets::SettingsStore::section(QStringLiteral("plots")));
     // The last parameters come back pending, never applied by themselves; a set this version
     // cannot read is left out (the defaults stay) and said.
@@ -185,24 +191,15 @@ void MainWindow::createDocks() {
     panels_.metrics->setObjectName("metrics");
     tabifyDockWidget(eventDock, addDock(panels_.metrics, tr("Metrics"), Qt::BottomDockWidgetArea));
     eventDock->raise();
-    // The plots keep most of the height; the docks scroll what does not fit.
-    const int line = fontMetrics().lineSpacing();
-    resizeDocks({linkDock, eventDock}, {9 * line, 9 * line}, Qt::Vertical);
-    resizeDocks({walkDock}, {22 * line}, Qt::Horizontal);
-    // The walk's state and buttons whole; the parameters scroll.
-    resizeDocks({walkDock}, {walkPanel->sizeHint().height() + 2 * line}, Qt::Vertical);
+    // Their sizes: fitToScreen(), once every dock is made.
 }
 
 void MainWindow::fitToScreen() {
-    // The screen's usable area (without panels), less the frame the window manager adds.
-    const QScreen* s = screen() ? screen() : QGuiApplication::primaryScreen();
-    if (!s) {
-        return;
+    // The walk's state and buttons whole above the parameters, both as wide as they need; the
+    // bottom docks as tall as the plots allow (widgets::WindowFit).
+    if (const QScreen* s = screen() ? screen() : QGuiApplication::primaryScreen()) {
+        widgets::WindowFit::fitTo(*this, *s);
     }
-    const QRect available = s->availableGeometry();
-    const QSize size(available.width() * 95 / 100, available.height() * 92 / 100);
-    resize(size.boundedTo(available.size()));
-    move(available.center() - QPoint(width() / 2, height() / 2));
 }
 
 void MainWindow::showRecordingState() {
@@ -215,6 +212,14 @@ void MainWindow::showRecordingState() {
         statusBar()->showMessage(session_.recordingPath().isEmpty()
                                      ? tr("Not recording")
                                      : tr("Recording to %1").arg(session_.recordingPath()));
+    }
+}
+
+void MainWindow::showEvent(QShowEvent* event) {
+    QMainWindow::showEvent(event);
+    if (std::exchange(sizeDocksOnShow_, false)) {
+        // Once the show's own layout is done (the status bar's and menus' final heights).
+        QTimer::singleShot(0, this, [this] { widgets::WindowFit::sizeDocks(*this); });
     }
 }
 

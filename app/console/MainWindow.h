@@ -45,6 +45,7 @@ public slots:
 
 protected:
     void closeEvent(QCloseEvent* event) override;
+    void showEvent(QShowEvent* event) override;
 
 private:
     void createDocks();
@@ -58,6 +59,7 @@ private:
     ConsolePanels panels_;
     RecentSessions* recent_ = nullptr;
     BrowserWiring* browser_ = nullptr;
+    bool sizeDocksOnShow_ = false; ///< no saved layout: the docks are sized at the first show
 };
 
 } // namespace zmp::app

@@ -15,6 +15,8 @@
 #include <QFileInfo>
 #include <QGuiApplication>
 #include <QLabel>
+#include <QMenu>
+#include <QMenuBar>
 #include <QScreen>
 #include <QStatusBar>
 #include <QVBoxLayout>
@@ -101,6 +103,15 @@ ReplayWindow::ReplayWindow(const QString& path, const robot::RobotDescription& r
     rebuild(player_->position_s());
     RerunWiring::addToReplay(*this, path, robot); // issue 14: what-if re-run of this session
     BrowserWiring::addReplayExport(*this); // issue 14: CSV of the shown range or all, the plots
+    // Closes this window only (a live window stays): reachable without a window manager.
+    QMenu* file = findChild<QMenu*>(QStringLiteral("replayFileMenu"));
+    if (!file) {
+        file = menuBar()->addMenu(tr("&File"));
+    }
+    file->addSeparator();
+    auto* close = file->addAction(tr("&Close replay"), this, &QWidget::close);
+    close->setObjectName("actionCloseReplay");
+    close->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_W));
 }
 
 ReplayWindow::~ReplayWindow() = default;

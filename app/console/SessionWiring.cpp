@@ -17,6 +17,13 @@
 
 namespace zmp::app {
 
+namespace {
+/// The status bar's message while the robot holds: "Holding: " and why.
+QString holdingPrefix() {
+    return QObject::tr("Holding: ");
+}
+} // namespace
+
 void showRefusal(const ConsolePanels& p, const QString& what, const QString& why) {
     p.events->addText(QStringLiteral("refused"), what + QStringLiteral(": ") + why);
     p.status->showMessage(QObject::tr("Refused: %1: %2").arg(what, why));
@@ -49,7 +56,7 @@ void SessionWiring::connectLoop(ConsoleSession& session, const ConsolePanels& p)
                          p.controls->setState(to, reason);
                          p.gait->setState(to);
                          p.linkState->setText(QString::fromLatin1(loop::toString(to)));
-                         const QString holding = QObject::tr("Holding: ");
+                         const QString holding = holdingPrefix();
                          if (to == session::LoopState::Holding) {
                              // Whose hold and why (the operator's, a fall, the robot's own
                              // watchdog).
@@ -58,6 +65,15 @@ void SessionWiring::connectLoop(ConsoleSession& session, const ConsolePanels& p)
                                     p.status->currentMessage().startsWith(holding)) {
                              p.status->clearMessage(); // the hold is over: never left saying so
                          }
+                     });
+    QObject::connect(loop, &loop::BalanceLoop::connectionChanged, p.controls,
+                     [p](const link::ConnectionState& state) {
+                         p.controls->showConnection(state);
+                         // The status bar's "Holding: why" says the same as the Walk panel.
+                         const QString holding = holdingPrefix();
+                         if (p.controls->state() == session::LoopState::Holding &&
+                             p.status->currentMessage().startsWith(holding))
+                             p.status->showMessage(holding + p.controls->reasonShown());
                      });
     QObject::connect(loop, &loop::BalanceLoop::eventOccurred, p.events,
                      &widgets::EventLog::addEvent);

@@ -22,6 +22,14 @@ enum class WalkOutcome {
 /// stopped, emergency_stop, timed_out, interrupted, no_robot, refused.
 const char* machineName(WalkOutcome outcome);
 
+/// The outcome in the operator's words, for the console's Walk panel and status bar ("walked",
+/// "the robot fell", "emergency stop"...): what the window shows, never what scripts read
+/// (machineName()). Lower case, to follow "Walk: ".
+const char* operatorWords(WalkOutcome outcome);
+
+/// "1 step", "4 steps": a count of steps in words (the Walk panel's progress and result).
+std::string stepCount(int steps);
+
 /// The exit status zmpctl walk and zmp-console --exit-after-walk give for it (docs/cli.md; never
 /// renumber: scripts rely on them).
 int exitCode(WalkOutcome outcome);

@@ -1,6 +1,11 @@
 # GUI tests: offscreen (QT_QPA_PLATFORM=offscreen), each in its own process.
 zmp_add_test(tst_main_window SOURCES console/tst_MainWindow.cpp LABEL gui LIBS zmp_console_app TIMEOUT 120)
 zmp_add_test(tst_live_plots SOURCES widgets/tst_LivePlots.cpp LABEL gui LIBS zmp_widgets)
+# The plots' colours in both palettes against WCAG 2's contrast ratio (finding: the dark palette
+# hid the foot's edges, the step numbers and the designed angles).
+zmp_add_test(tst_plot_colours SOURCES widgets/tst_PlotColours.cpp LABEL gui LIBS zmp_widgets)
+# The Walk panel's words: outcomes, step counts, a hold after a loss once the link is back.
+zmp_add_test(tst_walk_panel SOURCES widgets/tst_WalkPanel.cpp LABEL gui LIBS zmp_widgets)
 zmp_add_test(tst_plot_scales SOURCES widgets/tst_PlotScales.cpp LABEL gui LIBS zmp_widgets zmp_sim_transport
   TIMEOUT 180)
 zmp_add_test(tst_metrics_table SOURCES widgets/tst_MetricsTable.cpp LABEL gui LIBS zmp_widgets)
@@ -52,3 +57,7 @@ zmp_add_test(tst_experiments SOURCES console/tst_Experiments.cpp LABEL gui LIBS 
   TIMEOUT 900)
 target_compile_definitions(tst_experiments PRIVATE ZMPCTL_PATH="$<TARGET_FILE:zmpctl>")
 add_dependencies(tst_experiments zmpctl)
+# The window at 1366x768, 1280x720 and 1920x1080 with fresh settings (the offscreen platform's
+# screens, which the test sets itself): docks as wide as their content, the Sessions table's
+# rows, every button in reach, the separator above the bottom docks movable.
+zmp_add_test(tst_console_layout SOURCES console/tst_ConsoleLayout.cpp LABEL gui LIBS zmp_console_app)

@@ -2,6 +2,7 @@
 zmp_add_test(tst_sample_ring SOURCES loop/tst_SampleRing.cpp LABEL unit LIBS zmp_loop)
 zmp_add_test(tst_loop_state_machine SOURCES loop/tst_LoopStateMachine.cpp LABEL unit LIBS zmp_loop)
 zmp_add_test(tst_walk_outcome SOURCES loop/tst_WalkOutcome.cpp LABEL unit LIBS zmp_loop zmp_balance)
+zmp_add_test(tst_decimal_text SOURCES widgets/tst_DecimalText.cpp LABEL unit LIBS zmp_widgets)
 zmp_add_test(tst_parameters SOURCES loop/tst_Parameters.cpp LABEL unit LIBS zmp_loop)
 zmp_add_test(tst_parameter_preset SOURCES loop/tst_ParameterPreset.cpp LABEL unit LIBS zmp_loop)
 zmp_add_test(tst_pending_parameters SOURCES loop/tst_PendingParameters.cpp LABEL unit LIBS zmp_balance)

@@ -9,6 +9,7 @@
 
 #include <QAction>
 #include <QMessageBox>
+#include <QPointer>
 #include <QPushButton>
 #include <QStandardPaths>
 #include <QtTest>
@@ -83,6 +84,47 @@ private slots:
         QCOMPARE(QApplication::activeModalWidget(), nullptr);
         QTest::mouseClick(button(c.window, "emergencyButton"), Qt::LeftButton);
         QTRY_COMPARE_WITH_TIMEOUT(stateText(c.window), QStringLiteral("Holding"), 10000);
+    }
+
+    // Esc while the question is open: the question says the robot holds now, and what going
+    // ahead does in that state (it said "The robot is standing ... puts it on hold first").
+    void theQuestionFollowsTheRobotOnHold() {
+        test::StandingConsole c;
+        QVERIFY(c.stand());
+        QVERIFY(!c.window.close());
+        QPushButton* confirm = questionButton(c.window, "letGoConfirm");
+        QVERIFY(confirm);
+        auto* question = c.window.findChild<QMessageBox*>(QStringLiteral("letGoQuestion"));
+        QVERIFY(question);
+        QVERIFY2(question->text().contains(QStringLiteral("standing")),
+                 qPrintable(question->text()));
+        QTest::mouseClick(button(c.window, "emergencyButton"), Qt::LeftButton);
+        QTRY_COMPARE_WITH_TIMEOUT(stateText(c.window), QStringLiteral("Holding"), 10000);
+        QTRY_VERIFY2(question->text().contains(QStringLiteral("holding now")),
+                     qPrintable(question->text()));
+        QVERIFY2(!question->text().contains(QStringLiteral("standing")) &&
+                     !question->text().contains(QStringLiteral("walking")) &&
+                     !question->text().contains(QStringLiteral("on hold first")),
+                 qPrintable(question->text()));
+        QCOMPARE(confirm->text(), QStringLiteral("Quit"));
+        QTest::mouseClick(confirm, Qt::LeftButton);
+        QTRY_VERIFY_WITH_TIMEOUT(!c.window.isVisible(), 10000);
+        checkTheRobotWasLeftHolding(c);
+    }
+
+    // The link closed while the question is open: nothing is commanded or held, it goes.
+    void theQuestionGoesWithTheLink() {
+        test::StandingConsole c;
+        QVERIFY(c.stand());
+        QVERIFY(!c.window.close());
+        QVERIFY(questionButton(c.window, "letGoConfirm"));
+        QPointer<QMessageBox> question =
+            c.window.findChild<QMessageBox*>(QStringLiteral("letGoQuestion"));
+        QVERIFY(question);
+        c.session.disconnectLink(); // holds first, then closes (as the Robot menu's would)
+        QTRY_COMPARE_WITH_TIMEOUT(c.loopState(), session::LoopState::Disconnected, 10000);
+        QTRY_VERIFY(question.isNull() || !question->isVisible());
+        QVERIFY(c.window.isVisible()); // not quit: the operator did not confirm
     }
 
     void disconnectingWhileWalkingAsksThenLeavesTheRobotHolding() {

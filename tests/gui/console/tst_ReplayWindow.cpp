@@ -18,12 +18,15 @@
 
 #include "tst_ProgramRun.h"
 
+#include <QAction>
 #include <QApplication>
 #include <QComboBox>
 #include <QFile>
 #include <QLabel>
+#include <QMenu>
 #include <QMessageBox>
 #include <QPlainTextEdit>
+#include <QPointer>
 #include <QPushButton>
 #include <QStandardPaths>
 #include <QTemporaryDir>
@@ -96,6 +99,24 @@ private slots:
         auto* banner = window.findChild<QLabel*>("replayBanner");
         QVERIFY(banner && banner->isVisible() && banner->text().contains("not the robot"));
         QVERIFY(window.findChildren<widgets::WalkControls*>().isEmpty());
+    }
+
+    // Without a window manager's button too: File ▸ Close replay and Ctrl+W close it.
+    void closesFromItsMenuAndWithCtrlW() {
+        auto* window = new app::ReplayWindow(path_, robot::paperRobot());
+        window->setAttribute(Qt::WA_DeleteOnClose);
+        QPointer<app::ReplayWindow> alive(window);
+        window->show();
+        QVERIFY(QTest::qWaitForWindowExposed(window));
+        auto* close = window->findChild<QAction*>(QStringLiteral("actionCloseReplay"));
+        QVERIFY(close);
+        QCOMPARE(close->shortcut(), QKeySequence(Qt::CTRL | Qt::Key_W));
+        auto* file = window->findChild<QMenu*>(QStringLiteral("replayFileMenu"));
+        QVERIFY(file && file->actions().contains(close));
+        QApplication::setActiveWindow(window);
+        QTRY_VERIFY(window->isActiveWindow());
+        QTest::keyClick(window, Qt::Key_W, Qt::ControlModifier);
+        QTRY_VERIFY(alive.isNull());
     }
 
     void playFeedsThePlotsAndTheEventLogToTheEnd() {

@@ -128,21 +128,58 @@ private slots:
         QCOMPARE(alpha->text(), QStringLiteral("7")); // as typed, never replaced
         QVERIFY(!alpha->problem().isEmpty());
 
-        // The step plan is the recording's (a fresh dialog).
+        // The step plan is the recording's: shown, not offered (a fresh dialog).
         dialog->close();
         QTRY_VERIFY(!replay.findChild<widgets::RerunDialog*>());
         dialog = openDialog(replay);
         QVERIFY(dialog);
-        auto* swing = qobject_cast<widgets::ParameterField*>(
-            dialog->panel()->editor(loop::param::kSwingTime));
-        QVERIFY(swing);
-        swing->setFocus();
-        swing->selectAll();
-        QTest::keyClicks(swing, QStringLiteral("1.8"));
-        QTest::keyClick(swing, Qt::Key_Return);
+        for (const char* name :
+             {loop::param::kStepLength, loop::param::kSwingTime, loop::param::kDsp}) {
+            QWidget* editor = dialog->panel()->editor(name);
+            QVERIFY2(editor && !editor->isEnabled(), name);
+            auto* mark = dialog->findChild<QLabel*>(QStringLiteral("pending-%1").arg(name));
+            QVERIFY2(mark && mark->text().contains(QLatin1String("recording")), name);
+        }
+        dialog->close();
+    }
+
+    // Nothing is sent from a re-run's dialog (there is no robot): a value taken by Re-run, or
+    // refused, is never marked "sent".
+    void noValueLooksSent() {
+        app::ReplayWindow replay(walk_, robot::paperRobot());
+        widgets::RerunDialog* dialog = openDialog(replay);
+        QVERIFY(dialog);
+        const auto marks = [dialog] {
+            QStringList sent;
+            for (auto* mark : dialog->findChildren<QLabel*>()) {
+                if (mark->objectName().startsWith(QLatin1String("pending-")) &&
+                    mark->text().startsWith(QLatin1String("sent")))
+                    sent << mark->objectName();
+            }
+            return sent;
+        };
+        auto* alpha =
+            qobject_cast<widgets::ParameterField*>(dialog->panel()->editor(loop::param::kAlpha));
+        QVERIFY(alpha);
+        // Refused: nothing runs, nothing reads "sent".
+        alpha->setText(QStringLiteral("7"));
         QTest::mouseClick(dialog->rerunButton(), Qt::LeftButton);
         QVERIFY(!dialog->choice().has_value());
-        QVERIFY(dialog->message().contains(QLatin1String("swing-time")));
+        QVERIFY(dialog->message().startsWith(QLatin1String("Not re-run")));
+        QVERIFY2(marks().isEmpty(), qPrintable(marks().join(QStringLiteral(", "))));
+        // Taken: the re-run runs with α 0.2, and still nothing reads "sent" (it read "sent, at
+        // next step", as if a robot had been sent it).
+        alpha->setText(QStringLiteral("0.2"));
+        auto* wiring = replay.findChild<app::RerunWiring*>();
+        QVERIFY(wiring);
+        QSignalSpy finished(wiring, &app::RerunWiring::finished);
+        QTest::mouseClick(dialog->rerunButton(), Qt::LeftButton);
+        QVERIFY2(dialog->choice().has_value(), qPrintable(dialog->message()));
+        QCOMPARE(dialog->choice()->values.at(loop::param::kAlpha), 0.2);
+        QVERIFY2(marks().isEmpty(), qPrintable(marks().join(QStringLiteral(", "))));
+        QVERIFY(finished.wait(test::kPatienceMs));
+        if (wiring->comparisonWindow())
+            wiring->comparisonWindow()->close();
         dialog->close();
     }
 

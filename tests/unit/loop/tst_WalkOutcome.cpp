@@ -48,6 +48,23 @@ private slots:
         }
     }
 
+    // The operator's words (the console's Walk panel): one for each outcome, none the same,
+    // none a machine name with its underscore.
+    void everyOutcomeHasWordsOfItsOwn() {
+        std::set<std::string> words;
+        for (auto o :
+             {WalkOutcome::Walked, WalkOutcome::Fell, WalkOutcome::LinkLost, WalkOutcome::RobotHeld,
+              WalkOutcome::Stopped, WalkOutcome::EmergencyStop, WalkOutcome::TimedOut,
+              WalkOutcome::Interrupted, WalkOutcome::NoRobot, WalkOutcome::Refused}) {
+            const std::string w = zmp::loop::operatorWords(o);
+            QVERIFY2(!w.empty() && w.find('_') == std::string::npos, w.c_str());
+            QVERIFY2(words.insert(w).second, w.c_str());
+        }
+        QCOMPARE(zmp::loop::stepCount(1), std::string("1 step"));
+        QCOMPARE(zmp::loop::stepCount(0), std::string("0 steps"));
+        QCOMPARE(zmp::loop::stepCount(4), std::string("4 steps"));
+    }
+
     // The fault: an emergency stop in step 4 of 4 read "4 of 4 steps" (the step in progress is
     // measured at the walk's end, eqs. 12-13, and was counted as walked).
     void aStepCutShortIsMeasuredButNotCountedAsWalked() {
