@@ -427,12 +427,28 @@ void BalanceLoop::walkWhenConnected(int steps, bool letGoAfter) {
     letGoAfterWalk_ = letGoAfter;
 }
 
+bool BalanceLoop::cancelWalkWhenConnected() {
+    if (!walkOnConnect_) {
+        return false;
+    }
+    // A stop or an emergency stop while connecting: the connection's first frame must find no
+    // walk to begin, and whoever asked for it (loop::WalkRun) hears how it ended (endWalk).
+    walkOnConnect_.reset();
+    walkActive_ = true;
+    stopRequested_ = true;
+    return true;
+}
+
 void BalanceLoop::forgetWalkWhenConnected() {
     walkOnConnect_.reset();
     letGoAfterWalk_ = false;
 }
 
 void BalanceLoop::stop() {
+    if (cancelWalkWhenConnected()) {
+        endWalk(WalkOutcome::Stopped, "stopped by the operator before the walk began");
+        return;
+    }
     if (walkPending_) {
         // Stopped while still standing up for it: the walk never begins.
         walkPending_.reset();
@@ -449,6 +465,7 @@ void BalanceLoop::stop() {
 
 void BalanceLoop::emergencyStop() {
     emitEvent(session::SessionEvent::Kind::Operator, "emergency stop");
+    cancelWalkWhenConnected(); // its walkEnded below: the walk asked for never begins
     take(machine_.emergencyStop(), "emergency stop");
     holdCause_ = {WalkOutcome::EmergencyStop, "emergency stop by the operator"};
     if (link_) {

@@ -217,6 +217,9 @@ private:
     std::uint64_t steppedPeriod_ = 0; ///< the last period the pipeline stepped
     int stepsWanted_ = 0;
     std::optional<int> walkPending_;
+    /// walkWhenConnected()'s walk, cancelled by a stop or an emergency stop before it began:
+    /// true when there was one (it is then an active walk, for endWalk to end).
+    bool cancelWalkWhenConnected();
     std::optional<int> walkOnConnect_; ///< walkWhenConnected(): at the connection's first frame
     bool letGoAfterWalk_ = false;      ///< walkWhenConnected(): disconnect as the walk ends
     bool frameSinceConnect_ = false;   ///< a sensor frame came since the link was established

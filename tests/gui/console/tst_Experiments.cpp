@@ -155,7 +155,7 @@ private slots:
             QStringLiteral(ZMPCTL_PATH),
             {"experiment", "table2", "--seeds", "1", "--steps", "1", "--controllers", "none",
              "--workers", "2", "--json", "--output", dir_.filePath(QStringLiteral("cli-table2"))},
-            {{}, test::kPatienceMs, QProcessEnvironment::systemEnvironment()});
+            {{}, test::kPatienceMs, QProcessEnvironment::systemEnvironment(), {}});
         QVERIFY2(cli.exitCode == 0, qPrintable(cli.err));
         const QJsonObject json = QJsonDocument::fromJson(cli.out).object();
         const QJsonArray rows = json.value("rows").toArray();

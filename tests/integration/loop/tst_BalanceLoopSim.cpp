@@ -226,6 +226,40 @@ private slots:
         QVERIFY(stats.framesSent - sentBefore <= 6); // hold and heartbeats, no commands
     }
 
+    // A walk asked for the connection (loop::WalkRun: zmpctl walk, zmp-console --walk N) and
+    // stopped while connecting never begins: the robot does not stand up or walk once its first
+    // frame arrives, and the walk ends with the stop's outcome.
+    void aStopWhileConnectingCancelsTheWalkAskedForTheConnection_data() {
+        QTest::addColumn<bool>("emergency");
+        QTest::newRow("emergency stop") << true;
+        QTest::newRow("stop") << false;
+    }
+
+    void aStopWhileConnectingCancelsTheWalkAskedForTheConnection() {
+        QFETCH(bool, emergency);
+        Rig rig(parameters("proposed", "pd"));
+        QSignalSpy ended(&rig.balance, &loop::BalanceLoop::walkEnded);
+        rig.balance.walkWhenConnected(4, false);
+        rig.balance.connectLink();
+        if (emergency) {
+            rig.balance.emergencyStop();
+        } else {
+            rig.balance.stop();
+        }
+        QCOMPARE(ended.count(), 1);
+        QCOMPARE(ended.first().first().value<loop::WalkOutcome>(),
+                 emergency ? loop::WalkOutcome::EmergencyStop : loop::WalkOutcome::Stopped);
+        // Two seconds of the robot's frames after the connection: never standing, never walking.
+        QVERIFY(
+            QTest::qWaitFor([&] { return rig.balance.periods() > 200; }, zmp::test::kPatienceMs));
+        for (const auto& s : rig.drain()) {
+            QVERIFY(s.state != LoopState::Standing && s.state != LoopState::Walking);
+        }
+        QVERIFY(rig.balance.state() != LoopState::Standing &&
+                rig.balance.state() != LoopState::Walking);
+        QCOMPARE(ended.count(), 1);
+    }
+
     void cutLinkHoldsWithinTheWatchdogTime() {
         // A 300 ms drop of every byte, 5 s into the robot's time (mid-walk).
         sim::Disturbance drop;
