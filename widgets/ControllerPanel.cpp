@@ -10,14 +10,18 @@
 namespace zmp::widgets {
 namespace {
 
-// "default-svr.model", "326 support vectors, 2 features, rbf kernel", "trained on
-// default-svr-training.csv (1777 rows)": what the model and its sidecar say, a line each.
+// "default-svr.model", "412 support vectors of the CoM's error and its change, rbf kernel",
+// "trained on default-svr-training.csv (9000 rows)": what the model and its sidecar say, a line
+// each.
 QString describe(const control::LoadedSvr& svr) {
     const QString file = QFileInfo(QString::fromStdString(svr.modelPath.string())).fileName();
-    QString text = QObject::tr("%1\n%2 support vectors, %3 features, %4 kernel%5")
+    const QString reads = svr.features == control::SvrFeatures::ComError
+                              ? QObject::tr("the CoM's error and its change")
+                              : QObject::tr("e and Δe");
+    QString text = QObject::tr("%1\n%2 support vectors of %3, %4 kernel%5")
                        .arg(file)
                        .arg(svr.model.supportVectorCount())
-                       .arg(svr.model.dimension())
+                       .arg(reads)
                        .arg(QString::fromUtf8(control::toString(svr.model.kernel().type).data()))
                        .arg(svr.scaling ? QString() : QObject::tr(", unscaled features"));
     const auto source = svr.sidecar ? svr.sidecar->get("training.source") : std::nullopt;

@@ -24,9 +24,6 @@ namespace {
 
 constexpr double kDegrees = 180.0 / std::numbers::pi;
 constexpr int kSurfaceSamples = 101;
-// The model reads e and Δe only (Δe is already per period: control/SvrController.h); the
-// period is a ControlInput field it does not use, given a valid value.
-constexpr double kAnyPeriod_s = 0.01;
 
 QwtPlot* makePlot(const QString& title, const QString& x, const QString& y, QWidget* parent) {
     auto* plot = new QwtPlot(QwtText(title), parent);
@@ -154,8 +151,16 @@ void SvrTrainingCharts::showResult(const control::TrainingResult& result,
         teacher.append({rows.features(i, 0) * 1e3, rows.targets_rad(i) * kDegrees});
     }
     teacher_->setSamples(teacher);
+    // The rows' features: the ZMP's error (e, Δe) or the CoM's, whichever teacher they are of.
+    const bool com = rows.kind == control::SvrFeatures::ComError;
+    const QString error = com ? tr("CoM error") : tr("e");
+    const QString change = com ? tr("Δ CoM error") : tr("Δe");
+    surface_->setAxisTitle(QwtPlot::xBottom, tr("%1 (mm)").arg(error));
+    teacher_->setTitle(com ? tr("teacher (CoM-state PD)") : tr("teacher (PD)"));
 
-    control::SvrController controller(result.model, result.scaling);
+    // The change is already per period (control/SvrController.h): the model reads the two
+    // feature values only.
+    control::SvrController controller(result.model, result.scaling, result.features);
     const double eLow = rows.features.col(0).minCoeff();
     const double eHigh = rows.features.col(0).maxCoeff();
     const std::vector<double> changes(rows.features.col(1).data(), rows.features.col(1).data() + n);
@@ -165,10 +170,10 @@ void SvrTrainingCharts::showResult(const control::TrainingResult& result,
         QVector<QPointF> curve;
         for (int j = 0; j < kSurfaceSamples; ++j) {
             const double e = eLow + (eHigh - eLow) * j / (kSurfaceSamples - 1);
-            curve.append({e * 1e3, controller.correction({e, de, kAnyPeriod_s}) * kDegrees});
+            curve.append({e * 1e3, controller.correctionOf({e, de}) * kDegrees});
         }
         model_[k]->setSamples(curve);
-        model_[k]->setTitle(tr("model, Δe = %1 mm").arg(de * 1e3, 0, 'g', 3));
+        model_[k]->setTitle(tr("model, %1 = %2 mm").arg(change).arg(de * 1e3, 0, 'g', 3));
     }
     surface_->replot();
 }

@@ -77,7 +77,7 @@ SvrTrainingDialog::SvrTrainingDialog(std::function<QStringList()> selected, QWid
     auto* layout = new QVBoxLayout(this);
 
     auto* top = new QHBoxLayout;
-    auto* sessionBox = new QGroupBox(tr("Sessions (PD-teacher walks)"), this);
+    auto* sessionBox = new QGroupBox(tr("Sessions (walks under a teacher: pd or com)"), this);
     auto* sessionLayout = new QVBoxLayout(sessionBox);
     sessions_ = new QListWidget(sessionBox);
     sessions_->setObjectName("svrSessions");
@@ -140,7 +140,8 @@ SvrTrainingDialog::SvrTrainingDialog(std::function<QStringList()> selected, QWid
     progressRow->addWidget(train_);
     progressRow->addWidget(cancel_);
     layout->addLayout(progressRow);
-    status_ = new QLabel(tr("Add sessions recorded with the PD controller, then Train."), this);
+    status_ =
+        new QLabel(tr("Add sessions recorded with the pd or com controller, then Train."), this);
     status_->setObjectName("svrStatus");
     status_->setWordWrap(true);
     layout->addWidget(status_);

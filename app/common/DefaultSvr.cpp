@@ -15,7 +15,7 @@ loadSvrController(const std::filesystem::path& model,
                   const std::optional<std::filesystem::path>& scaling) {
     auto loaded = control::loadSvr(model, scaling);
     return std::make_shared<control::SvrController>(std::move(loaded.model),
-                                                    std::move(loaded.scaling));
+                                                    std::move(loaded.scaling), loaded.features);
 }
 
 } // namespace zmp::app

@@ -287,7 +287,8 @@ void ConsoleSession::useSvr(std::shared_ptr<const control::LoadedSvr> files) {
     // The "svr" controller choice uses it from the loop's next period on.
     std::shared_ptr<control::SvrController> svr;
     if (files) {
-        svr = std::make_shared<control::SvrController>(files->model, files->scaling);
+        svr =
+            std::make_shared<control::SvrController>(files->model, files->scaling, files->features);
     }
     svrFiles_ = std::move(files);
     thread_->invoke([svr](loop::BalanceLoop& l) { l.setSvr(svr); });

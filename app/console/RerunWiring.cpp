@@ -138,8 +138,8 @@ void RerunWiring::run() {
     settings.values = choice.values;
     settings.choices = choice.choices;
     if (choice.svr) {
-        settings.svr =
-            std::make_shared<control::SvrController>(choice.svr->model, choice.svr->scaling);
+        settings.svr = std::make_shared<control::SvrController>(
+            choice.svr->model, choice.svr->scaling, choice.svr->features);
     }
     changed_ = describe(choice);
     cancel_ = false;

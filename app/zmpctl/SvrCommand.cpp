@@ -24,8 +24,9 @@ struct Action {
 };
 
 constexpr std::array kActions{
-    Action{"train", "Train a model on a CSV of e_m, de_m and correction_rad.", &runSvrTrain},
-    Action{"predict", "One correction per row of a CSV of e_m and de_m.", &runSvrPredict},
+    Action{"train", "Train a model on a CSV of features and correction_rad, or on sessions.",
+           &runSvrTrain},
+    Action{"predict", "One correction per row of a CSV of the model's features.", &runSvrPredict},
     Action{"info", "Kernel, support vectors, scaling and training of a model.", &runSvrInfo},
 };
 

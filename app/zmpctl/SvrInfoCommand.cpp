@@ -38,6 +38,9 @@ int runSvrInfo(const QStringList& arguments) {
     }
     record.append({QStringLiteral("support_vectors"), static_cast<double>(m.supportVectorCount())});
     record.append({QStringLiteral("features"), static_cast<double>(m.dimension())});
+    const control::SvrFeatureNames reads = control::featureNames(loaded.features);
+    record.append({QStringLiteral("reads"),
+                   QString::fromUtf8(std::string(reads.error) + "," + std::string(reads.change))});
     record.append({QStringLiteral("rho"), m.rho()});
     record.append({QStringLiteral("scale"), QString::fromStdString(loaded.scalePath.string())});
     if (loaded.scaling) {

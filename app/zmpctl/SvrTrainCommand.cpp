@@ -1,6 +1,6 @@
-// zmpctl svr train: an epsilon-SVR fitted to a CSV of (e, Δe, correction), or to the PD
-// teacher's rows of recorded walks, saved as libsvm's model, svm-scale's scaling and a sidecar
-// (docs/controller.md).
+// zmpctl svr train: an epsilon-SVR fitted to a CSV of (e, Δe, correction), or to a teacher's
+// (the PD's or the CoM-state PD's) rows of recorded walks, saved as libsvm's model, svm-scale's
+// scaling and a sidecar (docs/controller.md).
 #include "CliOptions.h"
 #include "Command.h"
 #include "SessionSubcommands.h"
@@ -66,13 +66,15 @@ control::ControlSamples trainingRows(const CliParser& parser, const std::filesys
 int runSvrTrain(const QStringList& arguments) {
     CliParser parser(QStringLiteral("svr train"),
                      QStringLiteral("Train an epsilon-SVR (libsvm) on a CSV with columns e_m, "
-                                    "de_m and correction_rad (or correction_deg). Writes MODEL, "
+                                    "de_m (or com_e_m, com_de_m: a model of the CoM's error) and "
+                                    "correction_rad (or correction_deg). Writes MODEL, "
                                     "MODEL.scale and MODEL.meta."));
     parser.addOption(
         {QStringLiteral("input"), QStringLiteral("The training CSV."), QStringLiteral("FILE.csv")});
     parser.addOption({QStringLiteral("from-session"),
-                      QStringLiteral("Train on the PD teacher's rows of recorded walks: this "
-                                     "session and any further FILE arguments."),
+                      QStringLiteral("Train on a teacher's rows of recorded walks (the PD's: "
+                                     "e, de; the CoM-state PD's: com_e, com_de): this session "
+                                     "and any further FILE arguments."),
                       QStringLiteral("FILE.db")});
     parser.addOption({QStringLiteral("save-rows"),
                       QStringLiteral("Also write the training rows as a CSV (what "
@@ -195,6 +197,9 @@ int runSvrTrain(const QStringList& arguments) {
         {QStringLiteral("sidecar"),
          QString::fromStdString(control::sidecarPathFor(model).string())},
         {QStringLiteral("rows"), static_cast<double>(samples.features.rows())},
+        {QStringLiteral("reads"),
+         QString::fromUtf8(std::string(control::featureNames(samples.kind).error) + "," +
+                           std::string(control::featureNames(samples.kind).change))},
         {QStringLiteral("support_vectors"), static_cast<double>(result.model.supportVectorCount())},
         {QStringLiteral("c"), result.chosen.c},
         {QStringLiteral("epsilon_rad"), result.chosen.epsilon},

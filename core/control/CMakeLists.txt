@@ -14,6 +14,7 @@ zmp_add_library(zmp_control
     SimdKernels.cpp SimdKernels.h
     Sidecar.cpp Sidecar.h
     SvrController.cpp SvrController.h
+    SvrFeatures.cpp SvrFeatures.h
     SvrFiles.cpp SvrFiles.h
     SvrModel.cpp SvrModel.h
     SvrModelReader.cpp SvrModelReader.h

@@ -41,7 +41,7 @@ ControlSamples readControlSamples(std::istream& in, const std::string& source, C
         }
     }
     if (headerLine.empty()) {
-        reader.failFile("no header line (expected columns e_m,de_m" +
+        reader.failFile("no header line (expected columns e_m,de_m or com_e_m,com_de_m" +
                         std::string(targets == CsvTargets::Required ? ",correction_rad" : "") +
                         ")");
     }
@@ -53,8 +53,18 @@ ControlSamples readControlSamples(std::istream& in, const std::string& source, C
         }
         return *index;
     };
-    const std::size_t errorColumn = need("e_m");
-    const std::size_t changeColumn = need("de_m");
+    // The features the header names: the ZMP's pair unless it has the CoM's error instead.
+    const SvrFeatureNames com = featureNames(SvrFeatures::ComError);
+    const bool hasComPair = column(header, com.error) || column(header, com.change);
+    const bool hasZmpPair = column(header, featureNames(SvrFeatures::ZmpError).error) ||
+                            column(header, featureNames(SvrFeatures::ZmpError).change);
+    if (hasComPair && hasZmpPair) {
+        reader.fail("both the ZMP's features (e_m, de_m) and the CoM's (com_e_m, com_de_m): "
+                    "give one pair");
+    }
+    const SvrFeatures kind = hasComPair ? SvrFeatures::ComError : SvrFeatures::ZmpError;
+    const std::size_t errorColumn = need(featureNames(kind).error);
+    const std::size_t changeColumn = need(featureNames(kind).change);
     std::optional<std::size_t> targetColumn;
     double targetFactor = 1.0;
     if (targets == CsvTargets::Required) {
@@ -98,6 +108,7 @@ ControlSamples readControlSamples(std::istream& in, const std::string& source, C
     }
 
     ControlSamples samples;
+    samples.kind = kind;
     const auto rows = static_cast<Eigen::Index>(values.size() / stride);
     samples.features.resize(rows, 2);
     if (targetColumn) {
@@ -117,7 +128,9 @@ ControlSamples readControlSamples(std::istream& in, const std::string& source, C
 }
 
 std::string controlSamplesCsv(const ControlSamples& samples) {
-    std::string text = "e_m,de_m,correction_rad\n";
+    const SvrFeatureNames names = featureNames(samples.kind);
+    std::string text =
+        std::string(names.error) + ',' + std::string(names.change) + ",correction_rad\n";
     for (Eigen::Index i = 0; i < samples.features.rows(); ++i) {
         text += formatShortest(samples.features(i, 0)) + ',' +
                 formatShortest(samples.features(i, 1)) + ',' +

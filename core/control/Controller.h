@@ -12,7 +12,9 @@ struct ControlInput {
     double errorChange_m = 0.0; ///< Δe: e of this period minus e of the previous one
     double period_s = 0.0;      ///< the period's length, > 0
     double comError_m = 0.0;    ///< x_com - x_com_ref: the measured CoM (eq. 1) - the reference's
-    double comErrorChange_m = 0.0; ///< that of this period minus that of the previous one
+    /// its change over one period, low-passed by the loop (first order, 45 ms: a change of 1 mm
+    /// a period held steady reads 1 mm)
+    double comErrorChange_m = 0.0;
 };
 
 /// A balance controller (paper, section V): once per control period, the ZMP error and its

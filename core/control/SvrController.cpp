@@ -2,27 +2,41 @@
 
 #include "control/Errors.h"
 
-#include <array>
 #include <string>
 
 namespace zmp::control {
 
-SvrController::SvrController(SvrModel model, std::optional<FeatureScaling> scaling)
+namespace {
+
+std::string givenFeatures(SvrFeatures features) {
+    const SvrFeatureNames names = featureNames(features);
+    return "the controller gives 2 (" + std::string(names.error) + ", " +
+           std::string(names.change) + ")";
+}
+
+} // namespace
+
+SvrController::SvrController(SvrModel model, std::optional<FeatureScaling> scaling,
+                             SvrFeatures features)
     : model_(std::move(model))
-    , scaling_(std::move(scaling)) {
+    , scaling_(std::move(scaling))
+    , features_(features) {
     if (model_.dimension() > kFeatures) {
         throw InputError("svr: the model uses " + std::to_string(model_.dimension()) +
-                         " features; the controller gives 2 (e_m, de_m)");
+                         " features; " + givenFeatures(features_));
     }
     if (scaling_ && !scaling_->ranges().empty() && scaling_->ranges().back().index > kFeatures) {
         throw InputError("svr: the scaling covers feature " +
-                         std::to_string(scaling_->ranges().back().index) +
-                         "; the controller gives 2 (e_m, de_m)");
+                         std::to_string(scaling_->ranges().back().index) + "; " +
+                         givenFeatures(features_));
     }
 }
 
 double SvrController::correction(const ControlInput& input) {
-    std::array<double, kFeatures> features{input.error_m, input.errorChange_m};
+    return correctionOf(featureValues(input, features_));
+}
+
+double SvrController::correctionOf(const std::array<double, kFeatures>& features) const {
     if (!scaling_) {
         return model_.predict(features);
     }

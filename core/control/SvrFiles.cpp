@@ -26,6 +26,24 @@ std::string joined(const std::vector<double>& values) {
     return text;
 }
 
+// A sidecar without feature names (hand-written) means the paper's features; one naming
+// others is refused rather than read as the ZMP's error.
+SvrFeatures sidecarFeatures(const Sidecar& sidecar, const std::filesystem::path& path) {
+    const auto first = sidecar.get("feature.1");
+    const auto second = sidecar.get("feature.2");
+    if (!first && !second) {
+        return SvrFeatures::ZmpError;
+    }
+    const auto features = featuresNamed(first.value_or(""), second.value_or(""));
+    if (!features) {
+        throw InputError(path.string() + ": feature.1 '" + printable(first.value_or("")) +
+                         "' and feature.2 '" + printable(second.value_or("")) +
+                         "' are neither e_m, de_m (the ZMP's error) nor com_e_m, com_de_m "
+                         "(the CoM's)");
+    }
+    return *features;
+}
+
 } // namespace
 
 std::filesystem::path scalePathFor(const std::filesystem::path& model) {
@@ -38,12 +56,14 @@ std::filesystem::path sidecarPathFor(const std::filesystem::path& model) {
 
 LoadedSvr loadSvr(const std::filesystem::path& model,
                   const std::optional<std::filesystem::path>& scale) {
-    LoadedSvr loaded{loadSvrModel(model), std::nullopt, std::nullopt, model, {}, {}};
+    LoadedSvr loaded{
+        loadSvrModel(model), std::nullopt, std::nullopt, SvrFeatures::ZmpError, model, {}, {}};
     const std::filesystem::path sidecar = sidecarPathFor(model);
     std::error_code error;
     if (std::filesystem::exists(sidecar, error)) {
         loaded.sidecar = loadSidecar(sidecar);
         loaded.sidecarPath = sidecar;
+        loaded.features = sidecarFeatures(*loaded.sidecar, sidecar);
     }
     if (scale) {
         loaded.scalePath = *scale;
@@ -73,8 +93,9 @@ Sidecar trainingSidecar(const TrainingResult& result, const ControlSamples& samp
     s.set("format", std::string(Sidecar::kFormat));
     s.set("model", model.filename().string());
     s.set("scale", scaleFile);
-    s.set("feature.1", "e_m");
-    s.set("feature.2", "de_m");
+    const SvrFeatureNames features = featureNames(result.features);
+    s.set("feature.1", std::string(features.error));
+    s.set("feature.2", std::string(features.change));
     s.set("target", "correction_rad");
     s.set("training.source", samples.source);
     s.set("training.rows", std::to_string(samples.features.rows()));

@@ -22,6 +22,9 @@ struct LoadedSvr {
     SvrModel model;
     std::optional<FeatureScaling> scaling;
     std::optional<Sidecar> sidecar;
+    /// What the model reads: the sidecar's feature.1 and feature.2; the ZMP's error without a
+    /// sidecar (a model from svm-train, as the paper's).
+    SvrFeatures features = SvrFeatures::ZmpError;
     std::filesystem::path modelPath;
     std::filesystem::path scalePath;   ///< empty without scaling
     std::filesystem::path sidecarPath; ///< empty without sidecar
@@ -29,7 +32,8 @@ struct LoadedSvr {
 
 /// Loads MODEL and its scaling: `scale` when given; otherwise the one MODEL.meta names (a
 /// missing file it names is a FileError); otherwise none (a model from svm-train on unscaled
-/// features). InputError for a malformed file, FileError for one that cannot be read.
+/// features). InputError for a malformed file, a sidecar naming features other than the ZMP's
+/// or the CoM's pair, FileError for one that cannot be read.
 LoadedSvr loadSvr(const std::filesystem::path& model,
                   const std::optional<std::filesystem::path>& scale = std::nullopt);
 

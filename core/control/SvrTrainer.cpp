@@ -90,8 +90,8 @@ public:
                 }
             }
         }
-        TrainingResult result{
-            trainAll(nodes, chosen), scaling, chosen, std::move(grid), folds, 0.0, tolerance_};
+        TrainingResult result{trainAll(nodes, chosen), scaling, samples_.kind, chosen,
+                              std::move(grid),         folds,   0.0,           tolerance_};
         double squares = 0.0;
         for (Eigen::Index i = 0; i < rows; ++i) {
             const Eigen::RowVectorXd x = features.row(i);

@@ -89,8 +89,9 @@ struct TrainingProgress {
 using ProgressCallback = std::function<void(const TrainingProgress&)>;
 
 struct TrainingResult {
-    SvrModel model;                        ///< on the scaled features
-    std::optional<FeatureScaling> scaling; ///< to apply to (e_m, de_m) before the model
+    SvrModel model;                               ///< on the scaled features
+    std::optional<FeatureScaling> scaling;        ///< to apply to the two features before the model
+    SvrFeatures features = SvrFeatures::ZmpError; ///< what the model reads: the rows' kind
     HyperParameters chosen;
     std::vector<GridPoint> grid;   ///< in the order tried; empty without a grid
     int folds = 0;                 ///< 0 without a grid

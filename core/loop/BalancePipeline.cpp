@@ -22,8 +22,12 @@ using robot::JointId;
 using robot::Side;
 
 constexpr double kWireAngleLimit_rad = link::kMaxWireAngleRad; // the wire carries no more
-/// The CoM-state PD's rate filter: 45 ms, 0.8 of the last rate kept per 10 ms period, the time
-/// constant its gains were tuned with on the twin (docs/controller.md).
+/// The low-pass of the CoM error's change: 45 ms, 0.8 of the last change kept per 10 ms period,
+/// the time constant the CoM-state PD's gains were tuned with on the twin (docs/controller.md).
+/// The pipeline filters, not the controller, so that the change the com controller acts on is
+/// the one recorded (delta_com_error_m) and the one an SVR trained on its walks reads: the raw
+/// change carries the servos' position noise (0.7° a period through K_v), which an SVR of it
+/// passed on to the joints.
 constexpr double kComRateTimeConstant_s = 0.045;
 
 } // namespace
@@ -83,7 +87,7 @@ void BalancePipeline::configure(const ActiveParameters& p) {
     control::ComStateGains comGains;
     comGains.kc_rad_per_m = p.value(param::kKc);
     comGains.kv_rad_s_per_m = p.value(param::kKv);
-    comGains.derivativeTimeConstant_s = kComRateTimeConstant_s;
+    comGains.derivativeTimeConstant_s = 0.0; // its input is low-passed already (above)
     if (controller == "pd") {
         auto* pd = dynamic_cast<control::PdController*>(ownController_.get());
         if (!pd || pd->gains().kp_rad_per_m != gains.kp_rad_per_m ||
@@ -159,6 +163,7 @@ void BalancePipeline::startWalk(double t, int steps) {
     gait_->start(0.0, plan_, steps, gait_->standingX());
     previousError_.reset();
     previousComError_.reset();
+    comErrorChange_m_ = 0.0;
     if (controller_) {
         controller_->reset();
     }
@@ -173,6 +178,7 @@ void BalancePipeline::reset() {
     filterPrimed_ = false;
     previousError_.reset();
     previousComError_.reset();
+    comErrorChange_m_ = 0.0;
     if (controller_) {
         controller_->reset();
     }
@@ -267,13 +273,19 @@ void BalancePipeline::step(const PeriodInput& in, bool walking, session::LoopSam
     s.deltaError_m = previousError_ ? s.error_m - *previousError_ : 0.0;
     previousError_ = s.error_m;
     const robot::JointAngles& measured = in.servoPositions ? *in.servoPositions : lastCommand_;
-    const double comError = kinematics_.solve(measured, support).comM.x() - s.xComRef_m;
-    const double comErrorChange = previousComError_ ? comError - *previousComError_ : 0.0;
-    previousComError_ = comError;
+    s.comError_m = kinematics_.solve(measured, support).comM.x() - s.xComRef_m;
+    // Its change, low-passed: exactly the first-order filter's response to a change that is
+    // linear within each period (as PdController discretises its derivative), so that K_v times
+    // this over the period is the CoM-state PD's filtered rate term.
+    const double comStep = previousComError_ ? s.comError_m - *previousComError_ : 0.0;
+    previousComError_ = s.comError_m;
+    const double keep = std::exp(-period_s_ / kComRateTimeConstant_s);
+    comErrorChange_m_ = keep * comErrorChange_m_ + (1.0 - keep) * comStep;
+    s.deltaComError_m = comErrorChange_m_;
     double correction = 0;
     if (!cop.lifted && controller_) {
         correction = controller_->correction(
-            {s.error_m, s.deltaError_m, period_s_, comError, comErrorChange});
+            {s.error_m, s.deltaError_m, period_s_, s.comError_m, s.deltaComError_m});
     }
     const control::JointCorrection split = output_->apply(correction, period_s_, 0.0, 0.0);
     s.correction_rad = split.correction_rad;

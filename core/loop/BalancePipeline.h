@@ -114,6 +114,7 @@ private:
     bool filterPrimed_ = false;
     std::optional<double> previousError_;
     std::optional<double> previousComError_;
+    double comErrorChange_m_ = 0; ///< the CoM error's change, low-passed (kComRateTimeConstant_s)
     double walkStart_ = 0;
     bool stepBegan_ = false;
     robot::JointAngles lastCommand_{};

@@ -57,6 +57,10 @@ struct LoopSample {
     double xComRef_m = 0;    ///< the CoM reference, support foot's frame
     double error_m = 0;      ///< e = X_ZMP - X_ZMP_ref
     double deltaError_m = 0; ///< e's change over the period
+    /// x_com - x_com_ref: the CoM from the measured angles (eq. 1) minus the reference's, in the
+    /// support foot's frame (the com controller's input, and the SVR's when trained on it)
+    double comError_m = 0;
+    double deltaComError_m = 0; ///< the CoM error's change over the period, low-passed (45 ms)
 
     double correction_rad = 0;      ///< the controller's output after its output stage
     double torsoCorrection_rad = 0; ///< share added at the hips

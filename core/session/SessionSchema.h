@@ -12,7 +12,7 @@ namespace zmp::session {
 /// The session file's schema version (PRAGMA user_version). Raise it with every change of the
 /// tables below, and say in docs/session-format.md what changed; readers refuse newer files and
 /// read older ones (kOldestSchemaVersion on) with the tables and columns those had.
-inline constexpr int kSchemaVersion = 2;
+inline constexpr int kSchemaVersion = 3;
 inline constexpr int kOldestSchemaVersion = 1;
 
 /// PRAGMA application_id of a session file: "ZMPS" in ASCII. Tells our files from any other

@@ -15,7 +15,12 @@ namespace zmp::session {
 
 namespace {
 
-constexpr const char* kTeacher = "pd";
+// The teachers an SVR learns from (docs/controller.md, "Training from sessions"): the paper's PD
+// of the ZMP error, whose rows are (e, Δe), and the CoM-state PD, whose rows are the CoM's error
+// and its change (recorded from schema 3 on).
+constexpr const char* kPdTeacher = "pd";
+constexpr const char* kComTeacher = "com";
+constexpr int kComErrorSchemaVersion = 3;
 
 // The controller a parameter set's JSON names ("" when it names none).
 std::string controllerIn(const std::string& json) {
@@ -46,8 +51,9 @@ std::string listed(const std::set<std::string>& names) {
 } // namespace
 
 control::ControlSamples teacherSamples(const std::vector<std::filesystem::path>& sessions) {
-    std::vector<double> values; // e, Δe, correction a row
+    std::vector<double> values; // error, its change, correction a row
     control::ControlSamples samples;
+    std::string teacher; // the first teacher found: every row must be of it
     for (const std::filesystem::path& path : sessions) {
         SessionReader reader(path.string());
         const std::vector<ParameterSetRecord> sets = reader.parameterSets();
@@ -64,26 +70,48 @@ control::ControlSamples teacherSamples(const std::vector<std::filesystem::path>&
                 return;
             }
             walkedWith.insert(controller);
-            if (controller != kTeacher) {
+            if (controller != kPdTeacher && controller != kComTeacher) {
                 return;
+            }
+            if (teacher.empty()) {
+                teacher = controller;
+            } else if (controller != teacher) {
+                throw control::InputError(
+                    path.string() + ": walks under the " + controller +
+                    " teacher where the rows before were of the " + teacher +
+                    " teacher; an SVR learns one teacher (their inputs differ): train on each's "
+                    "sessions apart");
+            }
+            if (controller == kComTeacher && reader.schemaVersion() < kComErrorSchemaVersion) {
+                throw control::InputError(
+                    path.string() + ": a session of schema " +
+                    std::to_string(reader.schemaVersion()) +
+                    " holds no CoM error per sample, which the com teacher's rows need; record "
+                    "the walk again");
             }
             if (static_cast<Eigen::Index>(values.size() / 3) >= kMaxTeacherRows) {
                 throw control::InputError(path.string() + ": more than " +
                                           std::to_string(kMaxTeacherRows) +
                                           " rows in all: train on fewer sessions");
             }
-            values.insert(values.end(), {s.error_m, s.deltaError_m, s.correction_rad});
+            if (controller == kComTeacher) {
+                values.insert(values.end(), {s.comError_m, s.deltaComError_m, s.correction_rad});
+            } else {
+                values.insert(values.end(), {s.error_m, s.deltaError_m, s.correction_rad});
+            }
             ++rows;
         });
         if (rows == 0) {
             throw control::InputError(
-                path.string() + ": no walk under the PD teacher to learn from (" +
+                path.string() + ": no walk under a teacher (pd or com) to learn from (" +
                 (walkedWith.empty() ? std::string("no walking samples")
                                     : "walked with controller " + listed(walkedWith)) +
-                "); record one with --controller pd");
+                "); record one with --controller pd or --controller com");
         }
         samples.files.push_back({path, rows});
     }
+    samples.kind =
+        teacher == kComTeacher ? control::SvrFeatures::ComError : control::SvrFeatures::ZmpError;
     const auto rows = static_cast<Eigen::Index>(values.size() / 3);
     samples.features.resize(rows, 2);
     samples.targets_rad.resize(rows);

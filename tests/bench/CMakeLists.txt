@@ -8,6 +8,8 @@ zmp_add_benchmark(bench_decoder SOURCES bench_decoder.cpp LIBS zmp_link_codec)
 if(TARGET bench_decoder)
   endif()
 zmp_add_benchmark(bench_svr SOURCES bench_svr.cpp LIBS zmp_control LibSVM::LibSVM Eigen3::Eigen)
+target_compile_definitions(bench_svr PRIVATE
+  ZMP_DEFAULT_SVR_MODEL="${PROJECT_SOURCE_DIR}/resources/control/default-svr.model")
 zmp_add_benchmark(bench_svr_train SOURCES bench_svr_train.cpp LIBS zmp_control Eigen3::Eigen)
 zmp_add_benchmark(bench_pipeline SOURCES bench_pipeline.cpp LIBS zmp_balance)
 

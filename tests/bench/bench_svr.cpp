@@ -7,6 +7,7 @@
 #include "control/PdController.h"
 #include "control/SimdKernels.h"
 #include "control/SvrController.h"
+#include "control/SvrFiles.h"
 #include "control/SvrModel.h"
 #include "control/SvrModelReader.h"
 #include "control/TextInput.h"
@@ -193,9 +194,11 @@ void runPeriods(benchmark::State& state, Controller& controller) {
     OutputStage stage(config);
     std::size_t i = 0;
     for (auto _ : state) {
-        // Inputs of a walk's size: |e| up to 2.4 cm, |Δe| up to 0.6 mm a period.
-        const double c =
-            controller.correction({0.02 * f.inputs[i][0], 5e-4 * f.inputs[i][1], 0.01});
+        // Inputs of a walk's size: |e| up to 2.4 cm, |Δe| up to 0.6 mm a period (the CoM's
+        // error and its change given the same, for a model that reads those).
+        const double e = 0.02 * f.inputs[i][0];
+        const double de = 5e-4 * f.inputs[i][1];
+        const double c = controller.correction({e, de, 0.01, e, de});
         benchmark::DoNotOptimize(stage.apply(c, 0.01, 0.05, -0.02));
         i = (i + 1) % kInputs;
     }
@@ -204,10 +207,21 @@ void runPeriods(benchmark::State& state, Controller& controller) {
 // The whole SVR controller for one period: features scaled, model, output stage.
 void BM_SvrControllerPeriod(benchmark::State& state) {
     SvrController controller(*fixture().ours,
-                             FeatureScaling(-1.0, 1.0, {{1, -0.02, 0.02}, {2, -5e-4, 5e-4}}));
+                             FeatureScaling(-1.0, 1.0, {{1, -0.02, 0.02}, {2, -5e-4, 5e-4}}),
+                             SvrFeatures::ZmpError);
     runPeriods(state, controller);
 }
 BENCHMARK(BM_SvrControllerPeriod);
+
+// The shipped default model (resources/control/default-svr.model, the CoM-state teacher's
+// SVR), with its scaling, for one period: what the loop pays with the console's default.
+void BM_DefaultSvrControllerPeriod(benchmark::State& state) {
+    LoadedSvr loaded = loadSvr(ZMP_DEFAULT_SVR_MODEL);
+    state.SetLabel(std::to_string(loaded.model.supportVectorCount()) + " support vectors");
+    SvrController controller(std::move(loaded.model), std::move(loaded.scaling), loaded.features);
+    runPeriods(state, controller);
+}
+BENCHMARK(BM_DefaultSvrControllerPeriod);
 
 void BM_PdControllerPeriod(benchmark::State& state) {
     PdController controller({-2.0, -0.1, 0.02, 0.3});

@@ -120,6 +120,9 @@ add_dependencies(tst_svr_from_session zmpctl)
 # docs/controller.md): step responses, the sway mode, the filter's lag.
 zmp_add_test(tst_correction_step_response SOURCES control/tst_CorrectionStepResponse.cpp
   LABEL integration LIBS zmp_sim zmp_control zmp_gait zmp_signal)
-# The CoM-state PD walking the twin (issue 15): XN_RMS at least 10 % below no control.
+# The CoM-state PD walking the twin (issue 15): XN_RMS at least 10 % below no control; the
+# default SVR, trained on it, at least 5 % below.
 zmp_add_test(tst_com_state_walk SOURCES control/tst_ComStateWalk.cpp LABEL integration
   LIBS zmp_experiment TIMEOUT 600)
+target_compile_definitions(tst_com_state_walk PRIVATE
+  ZMP_DEFAULT_SVR_MODEL="${PROJECT_SOURCE_DIR}/resources/control/default-svr.model")

@@ -45,6 +45,8 @@ inline LoopSample sample(int i) {
     s.xComRef_m = i % 17 == 5 ? std::nan("") : 0.015 * std::cos(0.1 * x);
     s.error_m = s.xZmp_m - s.xZmpRef_m;
     s.deltaError_m = -1e-4 * x;
+    s.comError_m = 3e-3 * std::cos(0.05 * x);
+    s.deltaComError_m = -2e-5 * x;
     s.correction_rad = 0.05 * std::sin(0.3 * x);
     s.torsoCorrection_rad = 0.025 * std::sin(0.3 * x);
     s.ankleCorrection_rad = 0.025 / 2.76 * std::sin(0.3 * x);
@@ -116,6 +118,8 @@ inline QString difference(const LoopSample& a, const LoopSample& b) {
     ZMP_FIELD(xComRef_m)
     ZMP_FIELD(error_m)
     ZMP_FIELD(deltaError_m)
+    ZMP_FIELD(comError_m)
+    ZMP_FIELD(deltaComError_m)
     ZMP_FIELD(correction_rad)
     ZMP_FIELD(torsoCorrection_rad)
     ZMP_FIELD(ankleCorrection_rad)

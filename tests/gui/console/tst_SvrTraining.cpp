@@ -235,7 +235,7 @@ private slots:
         QVERIFY(dialog().train());
         QVERIFY(failed.wait(kPatience_ms));
         const QString why = failed.first().first().toString();
-        QVERIFY2(why.contains("none.db") && why.contains("no walk under the PD teacher") &&
+        QVERIFY2(why.contains("none.db") && why.contains("no walk under a teacher (pd or com)") &&
                      why.contains("none"),
                  qPrintable(why));
         QVERIFY(dialog().status().contains(why));

@@ -5,6 +5,7 @@
 
 #include "tst_TestFiles.h"
 
+#include <QFile>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QTemporaryDir>
@@ -16,6 +17,33 @@ using widgets::ControllerPanel;
 namespace {
 
 const QString kModel = QStringLiteral(ZMP_SOURCE_DIR "/resources/control/default-svr.model");
+
+QList<QByteArray> linesOf(const QString& path) {
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? f.readAll().split('\n') : QList<QByteArray>();
+}
+
+// key=value lines of a model's sidecar, read here rather than by the code under test.
+QMap<QString, QString> sidecarOf(const QString& model) {
+    QMap<QString, QString> keys;
+    for (const QByteArray& line : linesOf(model + ".meta")) {
+        const qsizetype eq = line.indexOf('=');
+        if (eq > 0 && !line.startsWith('#')) {
+            keys.insert(QString::fromUtf8(line.left(eq)), QString::fromUtf8(line.mid(eq + 1)));
+        }
+    }
+    return keys;
+}
+
+// The value of a "key value" line of libsvm's model header.
+QString modelHeader(const QString& model, const QByteArray& key) {
+    for (const QByteArray& line : linesOf(model)) {
+        if (line.startsWith(key + ' ')) {
+            return QString::fromUtf8(line.mid(key.size() + 1)).trimmed();
+        }
+    }
+    return {};
+}
 
 } // namespace
 
@@ -30,12 +58,19 @@ private slots:
         QVERIFY(!panel.running());
         panel.pendingApplied();
         QVERIFY(panel.running() && !panel.pending());
-        // What the shipped model's sidecar says (resources/control/default-svr.model.meta).
+        // What the shipped model's files say: its sidecar (resources/control/
+        // default-svr.model.meta) and its libsvm header's support vector count.
+        const QMap<QString, QString> meta = sidecarOf(kModel);
         const QString text = panel.description();
-        QVERIFY2(text.contains(QStringLiteral("default-svr.model\n326 support vectors, 2 "
-                                              "features, rbf kernel")),
+        QVERIFY2(text.contains(QStringLiteral("default-svr.model\n%1 support vectors of %2, rbf "
+                                              "kernel")
+                                   .arg(modelHeader(kModel, "total_sv"),
+                                        meta["feature.1"] == "com_e_m"
+                                            ? QStringLiteral("the CoM's error and its change")
+                                            : QStringLiteral("e and Δe"))),
                  qPrintable(text));
-        QVERIFY(text.contains(QStringLiteral("trained on default-svr-training.csv (1777 rows)")));
+        QVERIFY(text.contains(QStringLiteral("trained on default-svr-training.csv (%1 rows)")
+                                  .arg(meta["training.rows"])));
     }
 
     void aBadModelFileIsRefusedWithTheReadersMessage() {

@@ -2,11 +2,16 @@
 // the one walk (loop::WalkRun, as zmpctl walk and the experiments walk). At 0.07 m / 2 s, four
 // steps, seed 1, it walks every step and its XN_RMS is at least 10 % below the same walk
 // without a controller, for each of Table 2's references (docs/controller.md measured 22-29 %).
+// The default SVR, trained on that teacher's walks (scripts/train-default-svr), reads the CoM's
+// error and walks the same way at least 5 % below no control (docs/results.md measured 9-26 %
+// at this gait).
 //
 // Oracle: eq. 12 computed here from the recorded samples (the RMS of X_ZMP − X_ZMP_ref over X_S
 // of every walking sample of each step, averaged over the steps), not the product's metrics
 // (which select a step's samples their own way: both must show the drop), and the comparison
 // against the uncontrolled walk of the same twin (lock-step; seed 1).
+#include "control/SvrController.h"
+#include "control/SvrFiles.h"
 #include "experiment/CancelToken.h"
 #include "experiment/TwinWalk.h"
 #include "loop/BalanceParameters.h"
@@ -44,6 +49,11 @@ Walked walk(const QString& path, const char* reference, const char* controller) 
     spec.steps = 4;
     spec.recordPath = path.toStdString();
     spec.experiment = "tst_com_state_walk";
+    if (std::string_view(controller) == "svr") {
+        auto loaded = control::loadSvr(ZMP_DEFAULT_SVR_MODEL);
+        spec.svr = std::make_shared<control::SvrController>(
+            std::move(loaded.model), std::move(loaded.scaling), loaded.features);
+    }
     experiment::CancelToken cancel;
     const experiment::TwinWalk w = experiment::walkOnTwin(spec, cancel);
     Walked out;
@@ -105,6 +115,27 @@ private slots:
         QVERIFY2(com.xn <= 0.9 * none.xn, qPrintable(seen));
         // The walk's own index says the same (it is measured over the same steps).
         QVERIFY2(com.productXn <= 0.9 * none.productXn, qPrintable(seen));
+    }
+
+    void theDefaultSvrLowersXnRmsAgainstNoControl_data() { lowersXnRmsAgainstNoControl_data(); }
+
+    void theDefaultSvrLowersXnRmsAgainstNoControl() {
+        QFETCH(QString, reference);
+        QVERIFY(control::loadSvr(ZMP_DEFAULT_SVR_MODEL).features == control::SvrFeatures::ComError);
+        const QByteArray r = reference.toLatin1();
+        const Walked none = walk(dir_.filePath(reference + "-none2.db"), r.constData(), "none");
+        const Walked svr = walk(dir_.filePath(reference + "-svr.db"), r.constData(), "svr");
+        const QString seen = QStringLiteral("XN_RMS none %1 (the walk's %2), svr %3 (%4)")
+                                 .arg(none.xn)
+                                 .arg(none.productXn)
+                                 .arg(svr.xn)
+                                 .arg(svr.productXn);
+        qInfo("%s: %s", r.constData(), qPrintable(seen));
+        QVERIFY2(none.walked && none.steps == 4, qPrintable(seen));
+        QVERIFY2(svr.walked && svr.steps == 4, qPrintable(seen));
+        QVERIFY(svr.largestCorrection_rad > 0.005);
+        QVERIFY2(svr.xn <= 0.95 * none.xn, qPrintable(seen));
+        QVERIFY2(svr.productXn <= 0.95 * none.productXn, qPrintable(seen));
     }
 };
 

@@ -182,8 +182,8 @@ private slots:
         QVERIFY(trained.trainingRmse_rad < 0.2 * control::targetSpread(data) + 1e-4);
 
         Rig student(parameters("proposed", "svr"));
-        student.balance.setSvr(
-            std::make_shared<control::SvrController>(trained.model, trained.scaling));
+        student.balance.setSvr(std::make_shared<control::SvrController>(
+            trained.model, trained.scaling, trained.features));
         QVERIFY(student.standUp());
         QCOMPARE(student.walk(4), QStringLiteral("walked"));
         const auto walked = student.drain();

@@ -33,7 +33,7 @@ namespace {
 std::shared_ptr<control::SvrController> defaultSvr() {
     auto loaded = control::loadSvr(ZMP_DEFAULT_SVR_MODEL);
     return std::make_shared<control::SvrController>(std::move(loaded.model),
-                                                    std::move(loaded.scaling));
+                                                    std::move(loaded.scaling), loaded.features);
 }
 
 bool sameBits(double a, double b) {

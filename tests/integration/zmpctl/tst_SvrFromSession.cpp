@@ -3,7 +3,8 @@
 // and correction of every walking sample, in the sessions' order (oracle: `zmpctl session
 // export`'s CSV, read here); training on them gives the very model `--input` gives on the same
 // rows; the sidecar holds the rows' SHA-256 and the sessions relative to the model; a walk
-// without the teacher, a file that is no session and an output over a session are refused.
+// without the teacher, a file that is no session and an output over a session are refused; the
+// CoM-state teacher's walks give rows of the CoM's error.
 #include "tst_ProgramRun.h"
 
 #include <QCryptographicHash>
@@ -37,14 +38,19 @@ QMap<QString, QString> sidecar(const QString& path) {
     return keys;
 }
 
-// The walking rows of session export's CSV (state 3 walking or 4 stopping): e, Δe, and the
-// correction in radians (exported in degrees).
-QList<QList<double>> exportedRows(const QByteArray& csv) {
+// The walking rows of session export's CSV (state 3 walking or 4 stopping): the error and its
+// change (the ZMP's: error_m, delta_error_m; or the CoM's) and the correction in radians
+// (exported in degrees).
+QList<QList<double>> exportedRows(const QByteArray& csv, const QByteArray& error = "error_m",
+                                  const QByteArray& change = "delta_error_m") {
     const QList<QByteArray> lines = csv.split('\n');
     const QList<QByteArray> header = lines.value(0).split(',');
     const auto state = header.indexOf("state");
-    const QList<qsizetype> wanted{header.indexOf("error_m"), header.indexOf("delta_error_m"),
+    const QList<qsizetype> wanted{header.indexOf(error), header.indexOf(change),
                                   header.indexOf("correction_deg")};
+    if (wanted.contains(-1)) {
+        return {};
+    }
     QList<QList<double>> rows;
     for (qsizetype i = 1; i < lines.size(); ++i) {
         const QList<QByteArray> cells = lines[i].split(',');
@@ -79,6 +85,21 @@ QList<QList<double>> csvRows(const QByteArray& csv) {
         rows << row;
     }
     return rows;
+}
+
+// "" when the rows agree to 1e-15 (relative above 1), else where they do not.
+QString sameRows(const QList<QList<double>>& got, const QList<QList<double>>& expected) {
+    if (got.size() != expected.size()) {
+        return QStringLiteral("%1 rows, expected %2").arg(got.size()).arg(expected.size());
+    }
+    for (qsizetype i = 0; i < got.size(); ++i) {
+        for (int k = 0; k < 3; ++k) {
+            if (!(qAbs(got[i][k] - expected[i][k]) <= 1e-15 * qMax(1.0, qAbs(expected[i][k])))) {
+                return QStringLiteral("row %1 column %2").arg(i).arg(k);
+            }
+        }
+    }
+    return {};
 }
 
 } // namespace
@@ -130,14 +151,7 @@ private slots:
         const QByteArray saved = bytes(rows);
         QVERIFY(saved.startsWith("e_m,de_m,correction_rad\n"));
         const auto got = csvRows(saved);
-        QCOMPARE(got.size(), expected.size());
-        for (qsizetype i = 0; i < got.size(); ++i) {
-            for (int k = 0; k < 3; ++k) {
-                QVERIFY2(qAbs(got[i][k] - expected[i][k]) <=
-                             1e-15 * qMax(1.0, qAbs(expected[i][k])),
-                         qPrintable(QStringLiteral("row %1 column %2").arg(i).arg(k)));
-            }
-        }
+        QVERIFY2(sameRows(got, expected).isEmpty(), qPrintable(sameRows(got, expected)));
         QCOMPARE(QJsonDocument::fromJson(r.out).object()["rows"].toInt(),
                  static_cast<int>(expected.size()));
 
@@ -165,10 +179,78 @@ private slots:
         const Run r = zmpctl({"svr", "train", "--from-session", walks_[0], none_, "--output",
                               path("models/mixed.svr")});
         QCOMPARE(r.exitCode, 2);
-        QVERIFY2(r.err.contains("none.db") && r.err.contains("no walk under the PD teacher") &&
+        QVERIFY2(r.err.contains("none.db") &&
+                     r.err.contains("no walk under a teacher (pd or com)") &&
                      r.err.contains("controller none"),
                  qPrintable(r.err));
         QVERIFY(!QFile::exists(path("models/mixed.svr")));
+    }
+
+    // The CoM-state teacher (--controller com): its rows are the recorded CoM error and its
+    // change (schema 3's com_error_m, delta_com_error_m) -> the correction; the model says so in
+    // its sidecar and `svr predict` reads the CoM's columns with it and refuses the ZMP's. The
+    // recorded change is the error's difference over consecutive periods through a first-order
+    // low-pass of 45 ms (an identity checked here), and training on the PD's and the com
+    // teacher's walks at once is refused.
+    void comTeacherRowsAreTheRecordedCoMError() {
+        const QString walk = path("walks/com.db");
+        const Run r = zmpctl({"walk", "--simulate", "--steps", "2", "--controller", "com",
+                              "--record", walk, "--json"});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err + r.outText()));
+        const Run exported = zmpctl({"session", "export", walk});
+        QCOMPARE(exported.exitCode, 0);
+        const auto expected = exportedRows(exported.out, "com_error_m", "delta_com_error_m");
+        QVERIFY(expected.size() > 100);
+        // The recorded change is the error's difference over consecutive periods (the walking
+        // rows are), low-passed: f_i = a f_(i-1) + (1 - a)(x_i - x_(i-1)), a = exp(-10 ms / 45 ms).
+        const double a = std::exp(-0.01 / 0.045);
+        double moved = 0;
+        double changed = 0;
+        for (qsizetype i = 1; i < expected.size(); ++i) {
+            const double filtered =
+                a * expected[i - 1][1] + (1 - a) * (expected[i][0] - expected[i - 1][0]);
+            QVERIFY2(qAbs(expected[i][1] - filtered) <= 1e-12,
+                     qPrintable(QStringLiteral("row %1: %2, not %3")
+                                    .arg(i)
+                                    .arg(expected[i][1], 0, 'g', 17)
+                                    .arg(filtered, 0, 'g', 17)));
+            moved = qMax(moved, qAbs(expected[i][0]));
+            changed = qMax(changed, qAbs(expected[i][1]));
+        }
+        QVERIFY(moved > 1e-4 && changed > 1e-6); // recorded, not zeros
+
+        const QString model = path("models/com.svr");
+        const QString rows = path("models/com-rows.csv");
+        const Run train = zmpctl({"svr", "train", "--from-session", walk, "--output", model,
+                                  "--save-rows", rows, "--quiet"});
+        QVERIFY2(train.exitCode == 0, qPrintable(train.err));
+        const QByteArray saved = bytes(rows);
+        QVERIFY(saved.startsWith("com_e_m,com_de_m,correction_rad\n"));
+        const auto got = csvRows(saved);
+        QVERIFY2(sameRows(got, expected).isEmpty(), qPrintable(sameRows(got, expected)));
+        const auto meta = sidecar(model + ".meta");
+        QCOMPARE(meta["feature.1"], QStringLiteral("com_e_m"));
+        QCOMPARE(meta["feature.2"], QStringLiteral("com_de_m"));
+
+        const Run predicted = zmpctl({"svr", "predict", "--model", model, "--input", rows});
+        QVERIFY2(predicted.exitCode == 0, qPrintable(predicted.err));
+        QVERIFY(predicted.out.startsWith("com_e_m,com_de_m,correction_rad\n"));
+        QCOMPARE(csvRows(predicted.out).size(), got.size());
+        const QString zmpRows = path("models/zmp-rows.csv");
+        QVERIFY(zmpctl({"svr", "train", "--from-session", walks_[0], "--output",
+                        path("models/pd-only.svr"), "--save-rows", zmpRows, "--quiet"})
+                    .exitCode == 0);
+        const Run wrong = zmpctl({"svr", "predict", "--model", model, "--input", zmpRows});
+        QCOMPARE(wrong.exitCode, 2);
+        QVERIFY2(wrong.err.contains("com_e_m") && wrong.err.contains("e_m, de_m"),
+                 qPrintable(wrong.err));
+
+        const Run mixed = zmpctl({"svr", "train", "--from-session", walks_[0], walk, "--output",
+                                  path("models/both.svr")});
+        QCOMPARE(mixed.exitCode, 2);
+        QVERIFY2(mixed.err.contains("com.db") && mixed.err.contains("one teacher"),
+                 qPrintable(mixed.err));
+        QVERIFY(!QFile::exists(path("models/both.svr")));
     }
 
     void refusesWhatIsNoSession() {

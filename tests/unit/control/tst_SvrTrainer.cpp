@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <sstream>
 #include <thread>
 
 using namespace zmp::control;
@@ -52,7 +53,7 @@ ControlSamples teacherSamples(int rows, unsigned seed, double shrink = 1.0) {
 
 // The controller's worst gap to the teacher over fresh rows.
 double worstGap(const TrainingResult& result, const ControlSamples& test) {
-    SvrController controller(result.model, result.scaling);
+    SvrController controller(result.model, result.scaling, result.features);
     double worst = 0.0;
     for (Eigen::Index i = 0; i < test.features.rows(); ++i) {
         const double c = controller.correction({test.features(i, 0), test.features(i, 1), kPeriod});
@@ -338,8 +339,8 @@ private slots:
             QVERIFY(std::abs(other.grid[i].cvMse_rad2 - k * k * one.grid[i].cvMse_rad2) <=
                     1e-9 * k * k * one.grid[i].cvMse_rad2);
         }
-        SvrController a(one.model, one.scaling);
-        SvrController b(other.model, other.scaling);
+        SvrController a(one.model, one.scaling, one.features);
+        SvrController b(other.model, other.scaling, other.features);
         const ControlSamples test = teacherSamples(50, 13);
         for (Eigen::Index i = 0; i < test.features.rows(); ++i) {
             const ControlInput in{test.features(i, 0), test.features(i, 1), kPeriod};
@@ -386,8 +387,8 @@ private slots:
         QCOMPARE(meta.get("scale"), std::optional<std::string>("pd.svr.scale"));
         QVERIFY(meta.get("cv.mse_rad2"));
 
-        SvrController inMemory(result.model, result.scaling);
-        SvrController fromFiles(loaded.model, loaded.scaling);
+        SvrController inMemory(result.model, result.scaling, result.features);
+        SvrController fromFiles(loaded.model, loaded.scaling, loaded.features);
         for (Eigen::Index i = 0; i < samples.features.rows(); ++i) {
             const ControlInput in{samples.features(i, 0), samples.features(i, 1), kPeriod};
             QCOMPARE(fromFiles.correction(in), inMemory.correction(in));
@@ -404,6 +405,69 @@ private slots:
             side.write("format=zmp-svr-sidecar 1\nscale=gone.scale\n");
         }
         QVERIFY_THROWS_EXCEPTION(FileError, loadSvr(model));
+    }
+
+    // A model of the CoM's error (trained on the com teacher's rows, docs/controller.md) says so
+    // in its sidecar, loads back as such, and reads the CoM's error and its change, not e and
+    // Δe: the oracle is the same model read as one of the paper's features, fed the CoM's values.
+    void aModelOfTheCoMErrorReadsTheCoMError() {
+        QTemporaryDir dir;
+        const QString csv = dir.filePath(QStringLiteral("com.csv"));
+        {
+            const ControlSamples s = teacherSamples(60, 11);
+            QFile f(csv);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write("com_de_m,correction_rad,com_e_m\n"); // any column order
+            for (Eigen::Index i = 0; i < s.features.rows(); ++i) {
+                f.write(QStringLiteral("%1,%2,%3\n")
+                            .arg(s.features(i, 1), 0, 'g', 17)
+                            .arg(s.targets_rad(i), 0, 'g', 17)
+                            .arg(s.features(i, 0), 0, 'g', 17)
+                            .toUtf8());
+            }
+        }
+        const ControlSamples samples = loadControlSamples(csv.toStdString(), CsvTargets::Required);
+        QVERIFY(samples.kind == SvrFeatures::ComError);
+        QVERIFY(controlSamplesCsv(samples).starts_with("com_e_m,com_de_m,correction_rad\n"));
+        TrainerOptions options;
+        options.parameters = {10.0, 0.1 * targetSpread(samples), 1.0};
+        const TrainingResult result = trainSvr(samples, options);
+        QVERIFY(result.features == SvrFeatures::ComError);
+        const std::filesystem::path model = dir.filePath(QStringLiteral("com.svr")).toStdString();
+        saveTraining(result, samples, options, model);
+
+        const LoadedSvr loaded = loadSvr(model);
+        QVERIFY(loaded.features == SvrFeatures::ComError);
+        QCOMPARE(loaded.sidecar->get("feature.1"), std::optional<std::string>("com_e_m"));
+        QCOMPARE(loaded.sidecar->get("feature.2"), std::optional<std::string>("com_de_m"));
+        SvrController com(loaded.model, loaded.scaling, loaded.features);
+        SvrController asZmp(loaded.model, loaded.scaling, SvrFeatures::ZmpError);
+        for (Eigen::Index i = 0; i < samples.features.rows(); ++i) {
+            const double a = samples.features(i, 0);
+            const double b = samples.features(i, 1);
+            // The ZMP's error given nonsense: a model of the CoM must not read it.
+            const ControlInput in{0.5, -0.5, kPeriod, a, b};
+            QCOMPARE(com.correction(in), asZmp.correction({a, b, kPeriod}));
+            QCOMPARE(com.correctionOf({a, b}), com.correction(in));
+        }
+
+        // A CSV with both pairs is refused (which would be meant?), and so is a sidecar that
+        // names features this controller cannot give.
+        std::istringstream both("e_m,de_m,com_e_m,com_de_m,correction_rad\n0,0,0,0,0\n");
+        QVERIFY_THROWS_EXCEPTION(InputError,
+                                 readControlSamples(both, "both.csv", CsvTargets::Required));
+        {
+            QFile side(QString::fromStdString(sidecarPathFor(model).string()));
+            QVERIFY(side.open(QIODevice::WriteOnly));
+            side.write("format=zmp-svr-sidecar 1\nscale=com.svr.scale\nfeature.1=x_m\n"
+                       "feature.2=dx_m\n");
+        }
+        try {
+            loadSvr(model);
+            QFAIL("a sidecar naming unknown features was read");
+        } catch (const InputError& e) {
+            QVERIFY2(std::string(e.what()).find("x_m") != std::string::npos, e.what());
+        }
     }
 };
 

@@ -115,7 +115,7 @@ private slots:
         const QString file = path("roundtrip.db");
         writeSession(file);
         SessionReader reader(file.toStdString());
-        QCOMPARE(reader.schemaVersion(), 2);
+        QCOMPARE(reader.schemaVersion(), kSchemaVersion);
         const auto samples = reader.samples();
         QCOMPARE(samples.size(), std::size_t{kSamples});
         for (int i = 0; i < kSamples; ++i) {
@@ -167,6 +167,8 @@ private slots:
                   "ALTER TABLE samples DROP COLUMN force_count_r2; "
                   "ALTER TABLE samples DROP COLUMN force_count_r3; "
                   "ALTER TABLE samples DROP COLUMN servo_reported; "
+                  "ALTER TABLE samples DROP COLUMN com_error_m; "
+                  "ALTER TABLE samples DROP COLUMN delta_com_error_m; "
                   "DROP TABLE parameter_sets; DROP TABLE markers; PRAGMA user_version = 1");
         SessionReader reader(file.toStdString());
         QCOMPARE(reader.schemaVersion(), 1);
@@ -182,6 +184,8 @@ private slots:
             LoopSample expected = data::sample(i);
             expected.forceCounts = {}; // what schema 1 did not keep
             expected.servoReported = false;
+            expected.comError_m = 0;
+            expected.deltaComError_m = 0;
             const QString d = data::difference(samples[static_cast<std::size_t>(i)], expected);
             QVERIFY2(d.isEmpty(), qPrintable(QStringLiteral("sample %1: %2").arg(i).arg(d)));
         }
@@ -200,6 +204,39 @@ private slots:
         writeSession(partial, 3, 0);
         sql(partial, "DROP TABLE markers");
         QVERIFY_REFUSED(refusalOf(partial), SessionError::Kind::NotASession, "no table 'markers'");
+    }
+
+    // A file of schema 2 (no CoM error per sample) opens, reads its samples with the CoM's
+    // error 0, can be re-run and annotated, and exports no column it never recorded.
+    void aSchema2FileReadsWithoutTheCoMError() {
+        const QString file = path("schema2.db");
+        writeSession(file, 30, 2);
+        sql(file, "ALTER TABLE samples DROP COLUMN com_error_m; "
+                  "ALTER TABLE samples DROP COLUMN delta_com_error_m; PRAGMA user_version = 2");
+        {
+            SessionReader reader(file.toStdString());
+            QCOMPARE(reader.schemaVersion(), 2);
+            QVERIFY(reader.canRerun());
+            QVERIFY(reader.limitations().empty());
+            const auto samples = reader.samples();
+            QCOMPARE(samples.size(), std::size_t{30});
+            for (int i = 0; i < 30; ++i) {
+                LoopSample expected = data::sample(i);
+                expected.comError_m = 0;
+                expected.deltaComError_m = 0;
+                const QString d = data::difference(samples[static_cast<std::size_t>(i)], expected);
+                QVERIFY2(d.isEmpty(), qPrintable(QStringLiteral("sample %1: %2").arg(i).arg(d)));
+            }
+            std::ostringstream csv;
+            QCOMPARE(exportSamplesCsv(reader, SampleRange::all(), csv), std::size_t{30});
+            const QString header =
+                QString::fromStdString(csv.str().substr(0, csv.str().find('\n')));
+            QVERIFY2(!header.contains(QStringLiteral("com_error")) &&
+                         header.contains(QStringLiteral(",delta_error_m,correction_deg,")),
+                     qPrintable(header));
+        }
+        SessionAnnotator annotator(file.toStdString());
+        annotator.setNote("still writable");
     }
 
     void notesAndMarkersGoIntoTheFile() {
@@ -474,8 +511,9 @@ private slots:
     void newerSchemaIsRefused() {
         const QString file = path("newer.db");
         writeSession(file, 5, 0);
-        sql(file, "PRAGMA user_version = 3");
-        QVERIFY_REFUSED(refusalOf(file), SessionError::Kind::NewerSchema, "schema version 3");
+        static_assert(kSchemaVersion == 3, "the version one newer than this program's below");
+        sql(file, "PRAGMA user_version = 4");
+        QVERIFY_REFUSED(refusalOf(file), SessionError::Kind::NewerSchema, "schema version 4");
     }
 
     void wrongTableShapeIsRefused() {
