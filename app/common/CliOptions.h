@@ -21,6 +21,8 @@ enum ExitCode : int {
     Fell = 3,     ///< walk: the robot fell
     LinkLost = 4, ///< walk: the link to the robot was lost
     IoError = 5,  ///< a file could not be opened, read or written (standard output too)
+    // 6-9 are the walk's (loop::exitCode)
+    NoDisplay = 10, ///< zmp-console: no display could be opened
 };
 
 /// Thrown for a bad command line or bad input; main() prints it and exits with BadInput.

@@ -7,6 +7,7 @@ zmp_add_library(zmp_console_app
     CsvExportRunner.cpp CsvExportRunner.h
     ConsoleOptions.cpp ConsoleOptions.h
     ConnectionDocks.cpp ConnectionDocks.h
+    DisplayGuard.cpp DisplayGuard.h
     ConsoleSession.cpp ConsoleSession.h
     ExperimentsWiring.cpp ExperimentsWiring.h
     LetGoGuard.cpp LetGoGuard.h

@@ -3,6 +3,7 @@
 #include "ConnectionDocks.h"
 #include "ConsoleOptions.h"
 #include "ConsoleSession.h"
+#include "DisplayGuard.h"
 #include "MainWindow.h"
 #include "ReplayWindow.h"
 #include "ScriptedWalk.h"
@@ -49,7 +50,9 @@ int main(int argc, char** argv) {
         std::printf("zmp-console %s\n", zmp::kVersion);
         return zmp::cli::finishStandardOutput("zmp-console", zmp::cli::Ok);
     }
+    std::optional<zmp::app::DisplayGuard> noDisplay(std::in_place);
     QApplication app(argc, argv);
+    noDisplay.reset();
     zmp::app::setUpApplication(); // names (QSettings), icon, colours: once, here
 
     zmp::robot::RobotDescription robot;

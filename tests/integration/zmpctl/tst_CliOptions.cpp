@@ -1,7 +1,8 @@
 // The one command-line layer of zmpctl, zmp-console and zmp-robot-sim (app/common/CliOptions.h,
 // issue 12): an option given twice or a contradictory pair is refused the same way by all
 // three (exit 2, the message names the options), repeatable options stay repeatable, and
-// zmp-console answers --help, --version and a usage error with no display at all.
+// zmp-console answers --help, --version and a usage error with no display at all, and without
+// one to open says so and exits 10.
 // Oracle: docs/cli.md's words for the refusals.
 #include "tst_ProgramRun.h"
 
@@ -118,6 +119,28 @@ private slots:
         const auto bad = runIt(kConsole, {"--bogus"});
         QCOMPARE(bad.exitCode, 2);
         QVERIFY2(bad.err.contains("bogus"), qPrintable(bad.err));
+    }
+
+    // Started with no display to open, the console says so and exits 10 (docs/cli.md), not
+    // with Qt's abort (134 and a core dump), before anything is connected.
+    void theConsoleWithoutADisplaySaysSoAndExits10_data() {
+        QTest::addColumn<QString>("display"); // "" unset
+        QTest::newRow("no DISPLAY") << QString();
+        QTest::newRow("DISPLAY naming no server") << QStringLiteral(":987");
+    }
+
+    void theConsoleWithoutADisplaySaysSoAndExits10() {
+        QFETCH(QString, display);
+        zmp::test::ProgramOptions options;
+        options.environment = noDisplay();
+        if (!display.isEmpty()) {
+            options.environment.insert(QStringLiteral("DISPLAY"), display);
+        }
+        const auto run = zmp::test::asText(zmp::test::runProgram(kConsole, {}, options));
+        QVERIFY2(run.exitCode == 10, qPrintable(QString::number(run.exitCode) + ": " + run.err));
+        QVERIFY2(run.err.contains("no display could be opened") &&
+                     run.err.contains("QT_QPA_PLATFORM=offscreen"),
+                 qPrintable(run.err));
     }
 
     void helpNamesTheProgramOrTheSubcommand() {
