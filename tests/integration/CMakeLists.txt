@@ -55,6 +55,14 @@ zmp_add_test(tst_zmpctl_sweep SOURCES zmpctl/tst_ZmpctlSweep.cpp LABEL integrati
   LIBS Qt6::Gui Eigen3::Eigen TIMEOUT 900)
 target_compile_definitions(tst_zmpctl_sweep PRIVATE ZMPCTL_PATH="$<TARGET_FILE:zmpctl>")
 add_dependencies(tst_zmpctl_sweep zmpctl)
+# docs/results.md's short runs (issue 15's "Done when"): each command there run, its output
+# against the doc's block; what it printed, and the doc with it, in tst_ResultsDoc/ here.
+zmp_add_test(tst_results_doc SOURCES zmpctl/tst_ResultsDoc.cpp LABEL integration
+  LIBS zmp_session Qt6::Gui)
+target_compile_definitions(tst_results_doc PRIVATE ZMPCTL_PATH="$<TARGET_FILE:zmpctl>"
+  ZMP_RESULTS_DOC="${PROJECT_SOURCE_DIR}/docs/results.md"
+  ZMP_RESULTS_DOC_ACTUAL="${CMAKE_CURRENT_BINARY_DIR}/tst_ResultsDoc")
+add_dependencies(tst_results_doc zmpctl)
 zmp_add_test(tst_zmpctl_messages SOURCES zmpctl/tst_ZmpctlMessages.cpp LABEL integration
   TIMEOUT 300)
 target_compile_definitions(tst_zmpctl_messages PRIVATE ZMPCTL_PATH="$<TARGET_FILE:zmpctl>")

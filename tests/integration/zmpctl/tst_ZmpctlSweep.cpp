@@ -5,19 +5,17 @@
 // blank and its SVG well-formed; Ctrl-C stops a sweep with what finished kept and said. The
 // figures: every file there, PNGs not blank, SVGs well-formed, and Fig. 3's Kurt curve against an
 // oracle of eq. 2 that shares no code with core/gait (tst_ReferenceOracle.h).
+#include "tst_FigureFiles.h"
 #include "tst_ProgramRun.h"
 #include "tst_ReferenceOracle.h"
 #include "tst_SessionCsv.h"
 
 #include <QDir>
 #include <QFile>
-#include <QImage>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QSet>
 #include <QTemporaryDir>
-#include <QXmlStreamReader>
 #include <QtTest>
 
 #include <csignal>
@@ -25,36 +23,6 @@
 namespace {
 
 using namespace zmp::test;
-
-/// More than a handful of colours: something was drawn.
-bool notBlank(const QString& png) {
-    const QImage image(png);
-    if (image.isNull()) {
-        return false;
-    }
-    QSet<QRgb> colours;
-    for (int y = 0; y < image.height(); y += 4) {
-        for (int x = 0; x < image.width(); x += 4) {
-            colours.insert(image.pixel(x, y));
-        }
-    }
-    return colours.size() > 10;
-}
-
-bool wellFormedSvg(const QString& path) {
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly)) {
-        return false;
-    }
-    QXmlStreamReader xml(&f);
-    bool svg = false;
-    while (!xml.atEnd()) {
-        if (xml.readNext() == QXmlStreamReader::StartElement && xml.name() == u"svg") {
-            svg = true;
-        }
-    }
-    return svg && !xml.hasError();
-}
 
 /// The cells without their session paths (they differ between folders).
 QJsonArray cellsOf(const QJsonObject& o) {
