@@ -17,6 +17,8 @@ zmp_add_library(zmp_session
     SessionTrash.cpp SessionTrash.h
     SessionFolderState.cpp SessionFolderState.h
     ParameterSetRecord.h SessionMarker.h
+    InsertSql.cpp InsertSql.h
+    SampleInserter.cpp SampleInserter.h
     SessionWriter.cpp SessionWriter.h
     SessionReader.cpp SessionReader.h
     CsvExport.cpp CsvExport.h

@@ -1,13 +1,24 @@
 #include "session/RecordQueue.h"
 
+#include <iterator>
 #include <utility>
 
 namespace zmp::session {
 
+static_assert(RecordQueue::kSamplesPerBlock >= 16, "a block holds at least a few samples");
+
 void RecordQueue::Batch::clear() {
-    samples.clear();
+    sampleBlocks.clear();
+    sampleCount = 0;
     events.clear();
     parameterSets.clear();
+}
+
+void RecordQueue::noteSize() {
+    const std::size_t size = queued_.size();
+    if (size > highWater_.load(std::memory_order_relaxed)) {
+        highWater_.store(size, std::memory_order_relaxed);
+    }
 }
 
 template <class Row> bool RecordQueue::pushInto(std::vector<Row>& rows, const Row& row) {
@@ -16,15 +27,33 @@ template <class Row> bool RecordQueue::pushInto(std::vector<Row>& rows, const Ro
         return false;
     }
     rows.push_back(row);
-    const std::size_t size = queued_.size();
-    if (size > highWater_.load(std::memory_order_relaxed)) {
-        highWater_.store(size, std::memory_order_relaxed);
-    }
+    noteSize();
     return true;
 }
 
+RecordQueue::SampleBlock& RecordQueue::blockWithRoom() {
+    std::vector<SampleBlock>& blocks = queued_.sampleBlocks;
+    if (blocks.empty() || blocks.back().size() == kSamplesPerBlock) {
+        if (spare_.empty()) {
+            blocks.emplace_back().reserve(kSamplesPerBlock);
+        } else {
+            blocks.push_back(std::move(spare_.back()));
+            spare_.pop_back();
+        }
+    }
+    return blocks.back();
+}
+
 bool RecordQueue::push(const LoopSample& sample) {
-    return pushInto(queued_.samples, sample);
+    const std::lock_guard lock(mutex_);
+    if (closed_) {
+        return false;
+    }
+    // Never beyond the block's capacity: the copy is the only work, whatever the queue's length.
+    blockWithRoom().push_back(sample);
+    ++queued_.sampleCount;
+    noteSize();
+    return true;
 }
 
 bool RecordQueue::push(const SessionEvent& event) {
@@ -35,22 +64,40 @@ bool RecordQueue::push(const ParameterSetRecord& set) {
     return pushInto(queued_.parameterSets, set);
 }
 
-void RecordQueue::takeInto(Batch& batch) {
-    batch.clear();
+void RecordQueue::recycleLocked(Batch& batch) {
+    for (SampleBlock& block : batch.sampleBlocks) {
+        if (spare_.size() == kSpareBlocks) {
+            break;
+        }
+        block.clear();
+        spare_.push_back(std::move(block));
+    }
+    batch.clear(); // the outer vectors keep their capacity
+}
+
+void RecordQueue::recycle(Batch& batch) {
     const std::lock_guard lock(mutex_);
-    std::swap(batch.samples, queued_.samples);
-    std::swap(batch.events, queued_.events);
-    std::swap(batch.parameterSets, queued_.parameterSets);
+    recycleLocked(batch);
+}
+
+void RecordQueue::takeInto(Batch& batch) {
+    const std::lock_guard lock(mutex_);
+    recycleLocked(batch);
+    std::swap(batch, queued_);
 }
 
 void RecordQueue::putBack(Batch& batch) {
     const std::lock_guard lock(mutex_);
     const auto prepend = [](auto& front, auto& queued) {
-        front.insert(front.end(), queued.begin(), queued.end());
+        front.insert(front.end(), std::make_move_iterator(queued.begin()),
+                     std::make_move_iterator(queued.end()));
         std::swap(front, queued);
         front.clear();
     };
-    prepend(batch.samples, queued_.samples);
+    // The batch's last block may have room: later samples go into the queue's own last block,
+    // which follows it, so the order holds.
+    prepend(batch.sampleBlocks, queued_.sampleBlocks);
+    queued_.sampleCount += std::exchange(batch.sampleCount, 0);
     prepend(batch.events, queued_.events);
     prepend(batch.parameterSets, queued_.parameterSets);
 }

@@ -12,18 +12,29 @@
 namespace zmp::session {
 
 /// The queue from the balance loop to the recorder: any number of producers, one consumer; it
-/// never drops and never waits for the disk. A push is a push_back under a mutex that the
-/// consumer only holds to swap vectors, so the producer's critical section is a copy, and in the
-/// steady state not even an allocation (the consumer hands its emptied vectors back).
+/// never drops and never waits for the disk. A push is a copy under a mutex that the consumer
+/// only holds to swap lists. Samples are queued in blocks of a fixed capacity, never in one
+/// vector that grows: a queue that lengthens (a flood, a file locked for seconds) never
+/// reallocates and copies what it holds on the loop's thread, and the blocks the consumer has
+/// written come back to be filled again, so the steady state allocates nothing.
 class RecordQueue {
 public:
+    /// Samples in order; its capacity is kSamplesPerBlock and it never reallocates.
+    using SampleBlock = std::vector<LoopSample>;
+    /// About 64 KiB a block: below the C library's threshold for memory of its own mapping, so
+    /// that blocks come from, and go back to, the heap that is already mapped.
+    static constexpr std::size_t kSamplesPerBlock = 64 * 1024 / sizeof(LoopSample);
+    /// Blocks kept for reuse beyond those in use (about 2 MiB); the rest go back to the heap.
+    static constexpr std::size_t kSpareBlocks = 32;
+
     /// What the consumer takes at once: the rows queued since its last take, in order.
     struct Batch {
-        std::vector<LoopSample> samples;
+        std::vector<SampleBlock> sampleBlocks; ///< the samples, block after block
+        std::size_t sampleCount = 0;           ///< the samples in all blocks
         std::vector<SessionEvent> events;
         std::vector<ParameterSetRecord> parameterSets;
 
-        std::size_t size() const { return samples.size() + events.size() + parameterSets.size(); }
+        std::size_t size() const { return sampleCount + events.size() + parameterSets.size(); }
         bool empty() const { return size() == 0; }
         void clear();
     };
@@ -33,9 +44,11 @@ public:
     bool push(const SessionEvent& event);
     bool push(const ParameterSetRecord& set);
 
-    /// Swaps the queued rows into `batch`, whose (emptied) vectors are given back to the queue
-    /// so that their capacity is reused.
+    /// Swaps the queued rows into `batch`; what `batch` held is given back to the queue emptied
+    /// (recycle()), so that its blocks and capacity are reused.
     void takeInto(Batch& batch);
+    /// Gives a written batch's blocks and capacity back to the queue; `batch` is left empty.
+    void recycle(Batch& batch);
     /// Puts a batch the consumer could not write back in front of what was queued since, so
     /// that the rows keep their order; `batch` is left empty.
     void putBack(Batch& batch);
@@ -53,9 +66,14 @@ public:
 
 private:
     template <class Row> bool pushInto(std::vector<Row>& rows, const Row& row);
+    /// The block the next sample goes into (the mutex held).
+    SampleBlock& blockWithRoom();
+    void noteSize(); ///< the mutex held
+    void recycleLocked(Batch& batch);
 
     mutable std::mutex mutex_;
     Batch queued_;
+    std::vector<SampleBlock> spare_; ///< emptied blocks, their capacity kept
     bool closed_ = false;
     std::atomic<std::size_t> highWater_{0};
 };

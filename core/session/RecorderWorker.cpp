@@ -41,9 +41,10 @@ void RecorderWorker::drain() {
         return;
     }
     try {
-        writer_->write(batch_.samples, batch_.events, batch_.parameterSets);
-        counters_.samplesWritten.fetch_add(batch_.samples.size(), std::memory_order_relaxed);
+        writer_->writeBlocks(batch_.sampleBlocks, batch_.events, batch_.parameterSets);
+        counters_.samplesWritten.fetch_add(batch_.sampleCount, std::memory_order_relaxed);
         counters_.eventsWritten.fetch_add(batch_.events.size(), std::memory_order_relaxed);
+        queue_.recycle(batch_); // its blocks are filled again at once, not at the next take
         counters_.transactions.fetch_add(1, std::memory_order_relaxed);
         counters_.fileBytes.store(writer_->fileBytes(), std::memory_order_relaxed);
         checkpointWhenDue();

@@ -1,5 +1,6 @@
 #include "session/SessionWriter.h"
 
+#include "session/InsertSql.h"
 #include "session/SessionSchema.h"
 
 #include "core/Version.h"
@@ -14,13 +15,6 @@
 namespace zmp::session {
 
 namespace {
-
-std::string insertSql(const char* table) {
-    const TableShape& shape = sessionTable(table);
-    // The table's first column is its key (seq) that SQLite numbers itself.
-    return "INSERT INTO " + shape.name + " (" + columnList(shape, false) + ") VALUES (" +
-           placeholders(shape.columns.size() - 1) + ")";
-}
 
 std::string insertMetadataSql() {
     const TableShape& shape = sessionTable("metadata");
@@ -151,31 +145,37 @@ SessionWriter::SessionWriter(const std::string& path, const SessionMetadata& met
     : metadata_(completed(metadata))
     , tally_(metadata_)
     , db_(createSession(path, metadata_, options))
-    , insertSample_(db_.prepare(insertSql("samples")))
-    , insertEvent_(db_.prepare(insertSql("events")))
-    , insertParameterSet_(db_.prepare(insertSql("parameter_sets")))
+    , insertSamples_(db_)
+    , insertEvent_(db_.prepare(insertSql(sessionTable("events"))))
+    , insertParameterSet_(db_.prepare(insertSql(sessionTable("parameter_sets"))))
     , insertMetadata_(db_.prepare(insertMetadataSql())) {}
 
 void SessionWriter::write(std::span<const LoopSample> samples, std::span<const SessionEvent> events,
                           std::span<const ParameterSetRecord> parameterSets) {
+    const std::span<const LoopSample> blocks[] = {samples};
+    writeRows(blocks, events, parameterSets);
+}
+
+void SessionWriter::writeBlocks(std::span<const std::vector<LoopSample>> sampleBlocks,
+                                std::span<const SessionEvent> events,
+                                std::span<const ParameterSetRecord> parameterSets) {
+    writeRows(sampleBlocks, events, parameterSets);
+}
+
+template <class Blocks>
+void SessionWriter::writeRows(const Blocks& sampleBlocks, std::span<const SessionEvent> events,
+                              std::span<const ParameterSetRecord> parameterSets) {
     if (closed_) {
         throw std::logic_error("SessionWriter::write after close");
     }
-    const auto columns = sampleColumns();
     SqliteTransaction transaction(db_);
     try {
-        for (const LoopSample& s : samples) {
-            int index = 1;
-            for (const SampleColumn& c : columns) {
-                if (c.integer) {
-                    insertSample_.bind(index++, c.getInteger(s));
-                } else {
-                    insertSample_.bind(index++, c.getReal(s));
-                }
+        for (const auto& block : sampleBlocks) {
+            for (const LoopSample& s : block) {
+                insertSamples_.add(s);
             }
-            insertSample_.step();
-            insertSample_.reset();
         }
+        insertSamples_.finish();
         for (const SessionEvent& e : events) {
             insertEvent_.bind(1, e.time_ns);
             insertEvent_.bind(2, static_cast<std::int64_t>(e.period));
@@ -194,14 +194,16 @@ void SessionWriter::write(std::span<const LoopSample> samples, std::span<const S
         }
     } catch (...) {
         // A statement that failed mid-step must be reset before the rollback can run.
-        insertSample_.reset();
+        insertSamples_.abandon();
         insertEvent_.reset();
         insertParameterSet_.reset();
         throw;
     }
     transaction.commit();
-    for (const LoopSample& s : samples) {
-        tally_.add(s);
+    for (const auto& block : sampleBlocks) {
+        for (const LoopSample& s : block) {
+            tally_.add(s);
+        }
     }
     for (const ParameterSetRecord& p : parameterSets) {
         tally_.add(p);

@@ -3,6 +3,7 @@
 #include "session/LoopSample.h"
 #include "session/ParameterSetRecord.h"
 #include "session/RecordingTally.h"
+#include "session/SampleInserter.h"
 #include "session/SessionEvent.h"
 #include "session/SessionMetadata.h"
 #include "session/SqliteDatabase.h"
@@ -10,6 +11,7 @@
 #include <cstdint>
 #include <span>
 #include <string>
+#include <vector>
 
 namespace zmp::session {
 
@@ -40,6 +42,10 @@ public:
     /// Appends rows in one transaction (all or nothing: rolled back on failure, then thrown).
     void write(std::span<const LoopSample> samples, std::span<const SessionEvent> events,
                std::span<const ParameterSetRecord> parameterSets = {});
+    /// The same for samples in blocks (the Recorder's queue's), block after block, in order.
+    void writeBlocks(std::span<const std::vector<LoopSample>> sampleBlocks,
+                     std::span<const SessionEvent> events,
+                     std::span<const ParameterSetRecord> parameterSets = {});
 
     /// Copies what the write-ahead log holds into the file (a PASSIVE checkpoint: it waits for
     /// no reader), so that the file alone keeps what was committed up to now should the log be
@@ -58,10 +64,14 @@ public:
     const SessionMetadata& metadata() const { return metadata_; }
 
 private:
+    template <class Blocks>
+    void writeRows(const Blocks& sampleBlocks, std::span<const SessionEvent> events,
+                   std::span<const ParameterSetRecord> parameterSets);
+
     SessionMetadata metadata_;
     RecordingTally tally_; ///< refers to metadata_
     SqliteDatabase db_;
-    SqliteStatement insertSample_;
+    SampleInserter insertSamples_;
     SqliteStatement insertEvent_;
     SqliteStatement insertParameterSet_;
     SqliteStatement insertMetadata_;

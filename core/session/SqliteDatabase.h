@@ -15,7 +15,8 @@ class SqliteStatement;
 
 /// One connection to an SQLite file through Debian's sqlite3 C API, owned (RAII, move-only).
 /// Every failure is thrown as a SessionError whose kind follows SQLite's result code and whose
-/// message names the file. Used by one thread at a time.
+/// message names the file. Used by one thread at a time: a Create connection is opened without
+/// SQLite's connection mutex (SQLITE_OPEN_NOMUTEX), so two threads using it at once would race.
 class SqliteDatabase {
 public:
     enum class Mode {
@@ -23,7 +24,7 @@ public:
         /// The same, for a file that nothing can change while it is read (SQLite's immutable=1):
         /// no locks, no -wal or -shm looked for or created beside it; only what the file holds.
         ReadOnlyImmutable,
-        Create,    ///< a new file (or an existing one to be replaced), read-write
+        Create,    ///< a new file (or an existing one to be replaced), read-write, no mutex
         ReadWrite, ///< an existing file, read-write (never created)
     };
 
@@ -69,7 +70,9 @@ public:
 
     /// Steps once: true when a row is ready, false when the statement is done.
     bool step();
-    /// Resets for another run with new bindings.
+    /// Resets for another run. The bindings stay until bound again (sqlite3_clear_bindings is not
+    /// called: it costs a pass over every parameter, and every caller binds each parameter
+    /// before each step).
     void reset();
 
     void bind(int index, std::int64_t value);

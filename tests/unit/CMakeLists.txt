@@ -36,6 +36,9 @@ zmp_add_test(tst_performance_metrics SOURCES session/tst_PerformanceMetrics.cpp 
 zmp_add_test(tst_recorded_inputs SOURCES session/tst_RecordedInputs.cpp LABEL unit LIBS zmp_balance)
 zmp_add_test(tst_session_file SOURCES session/tst_SessionFile.cpp LABEL unit
   LIBS zmp_session zmp_version SQLite::SQLite3)
+zmp_add_test(tst_record_queue SOURCES session/tst_RecordQueue.cpp LABEL unit LIBS zmp_session)
+zmp_add_test(tst_sample_inserter SOURCES session/tst_SampleInserter.cpp LABEL unit
+  LIBS zmp_session SQLite::SQLite3)
 zmp_add_test(tst_replay_cursor SOURCES session/tst_ReplayCursor.cpp LABEL unit LIBS zmp_session)
 zmp_add_test(tst_session_trash SOURCES session/tst_SessionTrash.cpp LABEL unit LIBS zmp_session)
 zmp_add_test(tst_estimated_parameters SOURCES session/tst_EstimatedParameters.cpp LABEL unit LIBS zmp_session)
