@@ -20,6 +20,8 @@
 #include <thread>
 #include <vector>
 
+#include <time.h>
+
 using namespace zmp::session;
 
 namespace {
@@ -105,19 +107,31 @@ void BM_PushBackReference(benchmark::State& state) {
 }
 BENCHMARK(BM_PushBackReference)->Iterations(kCalls)->Repetitions(3);
 
+// CPU time of the whole process (every thread: the producer's and the recorder's), in seconds.
+double processCpu_s() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 // End to end: kSustained samples recorded as fast as the producer can, then close(), which
-// returns once every one is committed and the file is closed.
+// returns once every one is committed and the file is closed. `samples_per_cpu_s`: the samples
+// over the CPU time of both threads from the first record() to close()'s return (the figure
+// issue 14's target is about: what a core sustains, whatever else the machine runs).
 void BM_RecorderSustained(benchmark::State& state) {
+    double cpu_s = 0;
     for (auto _ : state) {
         state.PauseTiming();
         QTemporaryDir dir;
         Recorder recorder;
         recorder.open(fileIn(dir), {});
         state.ResumeTiming();
+        const double cpuBefore = processCpu_s();
         for (int i = 0; i < kSustained; ++i) {
             recorder.record(sample(static_cast<std::uint64_t>(i)));
         }
         const bool ok = recorder.close();
+        cpu_s += processCpu_s() - cpuBefore;
         state.PauseTiming();
         if (!ok || recorder.stats().samplesWritten != kSustained) {
             state.SkipWithError("the recorder lost samples");
@@ -128,6 +142,8 @@ void BM_RecorderSustained(benchmark::State& state) {
     state.counters["headroom_vs_100Hz"] =
         benchmark::Counter(static_cast<double>(state.iterations()) * kSustained / kLoopRate_Hz,
                            benchmark::Counter::kIsRate);
+    state.counters["samples_per_cpu_s"] =
+        static_cast<double>(state.iterations()) * kSustained / cpu_s;
 }
 BENCHMARK(BM_RecorderSustained)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 
