@@ -34,6 +34,7 @@ zmp_add_library(zmp_session
     SessionTimeline.cpp SessionTimeline.h
     ReplayPlayer.cpp ReplayPlayer.h
     TeacherSamples.cpp TeacherSamples.h
+    SampleBlock.cpp SampleBlock.h
     RecordQueue.cpp RecordQueue.h
     RecorderStats.h
     RecorderWorker.cpp RecorderWorker.h

@@ -5,8 +5,6 @@
 
 namespace zmp::session {
 
-static_assert(RecordQueue::kSamplesPerBlock >= 16, "a block holds at least a few samples");
-
 void RecordQueue::Batch::clear() {
     sampleBlocks.clear();
     sampleCount = 0;
@@ -31,11 +29,11 @@ template <class Row> bool RecordQueue::pushInto(std::vector<Row>& rows, const Ro
     return true;
 }
 
-RecordQueue::SampleBlock& RecordQueue::blockWithRoom() {
+SampleBlock& RecordQueue::blockWithRoom() {
     std::vector<SampleBlock>& blocks = queued_.sampleBlocks;
-    if (blocks.empty() || blocks.back().size() == kSamplesPerBlock) {
+    if (blocks.empty() || blocks.back().full()) {
         if (spare_.empty()) {
-            blocks.emplace_back().reserve(kSamplesPerBlock);
+            blocks.emplace_back();
         } else {
             blocks.push_back(std::move(spare_.back()));
             spare_.pop_back();
@@ -50,7 +48,7 @@ bool RecordQueue::push(const LoopSample& sample) {
         return false;
     }
     // Never beyond the block's capacity: the copy is the only work, whatever the queue's length.
-    blockWithRoom().push_back(sample);
+    blockWithRoom().push(sample);
     ++queued_.sampleCount;
     noteSize();
     return true;

@@ -2,6 +2,7 @@
 
 #include "session/LoopSample.h"
 #include "session/ParameterSetRecord.h"
+#include "session/SampleBlock.h"
 #include "session/SessionEvent.h"
 
 #include <atomic>
@@ -13,19 +14,16 @@ namespace zmp::session {
 
 /// The queue from the balance loop to the recorder: any number of producers, one consumer; it
 /// never drops and never waits for the disk. A push is a copy under a mutex that the consumer
-/// only holds to swap lists. Samples are queued in blocks of a fixed capacity, never in one
-/// vector that grows: a queue that lengthens (a flood, a file locked for seconds) never
-/// reallocates and copies what it holds on the loop's thread, and the blocks the consumer has
-/// written come back to be filled again, so the steady state allocates nothing.
+/// only holds to swap lists. Samples are queued in blocks of a fixed capacity (SampleBlock),
+/// never in one vector that grows: a queue that lengthens (a flood, a file locked for seconds)
+/// never reallocates and copies what it holds on the loop's thread, and the blocks the consumer
+/// has written come back to be filled again, so the steady state allocates nothing.
 class RecordQueue {
 public:
-    /// Samples in order; its capacity is kSamplesPerBlock and it never reallocates.
-    using SampleBlock = std::vector<LoopSample>;
-    /// About 64 KiB a block: below the C library's threshold for memory of its own mapping, so
-    /// that blocks come from, and go back to, the heap that is already mapped.
-    static constexpr std::size_t kSamplesPerBlock = 64 * 1024 / sizeof(LoopSample);
-    /// Blocks kept for reuse beyond those in use (about 2 MiB); the rest go back to the heap.
-    static constexpr std::size_t kSpareBlocks = 32;
+    static constexpr std::size_t kSamplesPerBlock = SampleBlock::kCapacity;
+    /// Blocks kept for reuse beyond those in use: at 100 Hz the consumer writes one while the
+    /// producer fills another, and they take turns. The rest are unmapped.
+    static constexpr std::size_t kSpareBlocks = 2;
 
     /// What the consumer takes at once: the rows queued since its last take, in order.
     struct Batch {

@@ -156,7 +156,7 @@ void SessionWriter::write(std::span<const LoopSample> samples, std::span<const S
     writeRows(blocks, events, parameterSets);
 }
 
-void SessionWriter::writeBlocks(std::span<const std::vector<LoopSample>> sampleBlocks,
+void SessionWriter::writeBlocks(std::span<const SampleBlock> sampleBlocks,
                                 std::span<const SessionEvent> events,
                                 std::span<const ParameterSetRecord> parameterSets) {
     writeRows(sampleBlocks, events, parameterSets);

@@ -3,6 +3,7 @@
 #include "session/LoopSample.h"
 #include "session/ParameterSetRecord.h"
 #include "session/RecordingTally.h"
+#include "session/SampleBlock.h"
 #include "session/SampleInserter.h"
 #include "session/SessionEvent.h"
 #include "session/SessionMetadata.h"
@@ -11,7 +12,6 @@
 #include <cstdint>
 #include <span>
 #include <string>
-#include <vector>
 
 namespace zmp::session {
 
@@ -43,7 +43,7 @@ public:
     void write(std::span<const LoopSample> samples, std::span<const SessionEvent> events,
                std::span<const ParameterSetRecord> parameterSets = {});
     /// The same for samples in blocks (the Recorder's queue's), block after block, in order.
-    void writeBlocks(std::span<const std::vector<LoopSample>> sampleBlocks,
+    void writeBlocks(std::span<const SampleBlock> sampleBlocks,
                      std::span<const SessionEvent> events,
                      std::span<const ParameterSetRecord> parameterSets = {});
 

@@ -124,9 +124,11 @@ private slots:
         QCOMPARE(periods(batch), iota(0, 20));
     }
 
+    // As many as the queue keeps spare; the others are given back to the system.
     void writtenBlocksAreFilledAgain() {
+        constexpr std::size_t kSpare = RecordQueue::kSpareBlocks;
         RecordQueue queue;
-        pushRange(queue, 0, 3 * kBlock);
+        pushRange(queue, 0, kSpare * kBlock);
         RecordQueue::Batch batch;
         queue.takeInto(batch);
         std::set<const LoopSample*> written;
@@ -135,7 +137,7 @@ private slots:
         }
         queue.recycle(batch);
         QCOMPARE(batch.size(), std::size_t{0});
-        pushRange(queue, 0, 3 * kBlock);
+        pushRange(queue, 0, kSpare * kBlock);
         queue.takeInto(batch);
         for (const auto& block : batch.sampleBlocks) {
             QVERIFY(written.count(block.data()) == 1);
@@ -145,7 +147,7 @@ private slots:
         for (const auto& block : batch.sampleBlocks) {
             written.insert(block.data());
         }
-        queue.takeInto(batch); // nothing queued: only gives the three blocks back
+        queue.takeInto(batch); // nothing queued: only gives its blocks back
         QCOMPARE(batch.size(), std::size_t{0});
         pushRange(queue, 0, kBlock);
         queue.takeInto(batch);

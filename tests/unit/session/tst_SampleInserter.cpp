@@ -4,6 +4,7 @@
 // nothing) and leaves the writer able to write again.
 #include "tst_SessionTestData.h"
 
+#include "session/SampleBlock.h"
 #include "session/SampleInserter.h"
 #include "session/SessionError.h"
 #include "session/SessionReader.h"
@@ -92,10 +93,13 @@ private slots:
                              2 * kPerStatement + 1,
                              5,
                              0};
-        std::vector<std::vector<LoopSample>> blocks;
+        std::vector<SampleBlock> blocks;
         int next = 0;
         for (int size : sizes) {
-            blocks.push_back(samples(next, next + size));
+            SampleBlock& block = blocks.emplace_back();
+            for (const LoopSample& s : samples(next, next + size)) {
+                block.push(s);
+            }
             next += size;
         }
         writer.writeBlocks(blocks, {});
