@@ -100,6 +100,25 @@ void RecordQueue::putBack(Batch& batch) {
     prepend(batch.parameterSets, queued_.parameterSets);
 }
 
+void RecordQueue::prepareBlocks() {
+    std::vector<SampleBlock> ready;
+    for (std::size_t i = 0; i < kSpareBlocks; ++i) { // outside the lock: it takes a while
+        ready.emplace_back().prefault();
+    }
+    const std::lock_guard lock(mutex_);
+    for (SampleBlock& block : ready) {
+        if (spare_.size() == kSpareBlocks) {
+            break;
+        }
+        spare_.push_back(std::move(block));
+    }
+}
+
+std::size_t RecordQueue::spareBlocks() const {
+    const std::lock_guard lock(mutex_);
+    return spare_.size();
+}
+
 void RecordQueue::close() {
     const std::lock_guard lock(mutex_);
     closed_ = true;

@@ -51,6 +51,13 @@ public:
     /// that the rows keep their order; `batch` is left empty.
     void putBack(Batch& batch);
 
+    /// Maps and touches the spare blocks now (on the caller's thread, e.g. when a recording
+    /// opens), so that neither the first push nor the first after a take maps or faults memory
+    /// in on the producer's thread.
+    void prepareBlocks();
+    /// Blocks kept ready for the next samples.
+    std::size_t spareBlocks() const;
+
     /// Refuses every later push; what was queued stays to be taken.
     void close();
     /// Accepts pushes again (a new queue accepts them).

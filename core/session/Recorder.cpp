@@ -26,6 +26,7 @@ void Recorder::open(const std::string& path, const SessionMetadata& metadata,
         throw std::logic_error("Recorder::open: a Recorder records one session");
     }
     auto writer = std::make_unique<SessionWriter>(path, metadata, options.file);
+    queue_.prepareBlocks(); // here, not on the loop's thread at its first record()
     used_ = true;
     worker_ = new RecorderWorker(std::move(writer), queue_, counters_, options.flushInterval,
                                  options.checkpointInterval);

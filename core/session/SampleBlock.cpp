@@ -44,6 +44,14 @@ void* mapAligned(std::size_t bytes) {
 SampleBlock::SampleBlock()
     : rows_(static_cast<LoopSample*>(mapAligned(kBytes))) {}
 
+void SampleBlock::prefault() {
+    constexpr std::size_t kPage = 4096; // the smallest page: a huge one is touched many times
+    auto* bytes = reinterpret_cast<volatile unsigned char*>(rows_);
+    for (std::size_t offset = 0; offset < kBytes; offset += kPage) {
+        bytes[offset] = 0;
+    }
+}
+
 SampleBlock::~SampleBlock() {
     if (rows_) {
         munmap(rows_, kBytes);

@@ -32,6 +32,9 @@ public:
         std::construct_at(rows_ + size_, sample);
         ++size_;
     }
+    /// Touches every page of the block, so that filling it later faults no page in (on the
+    /// loop's thread, which should never wait for the kernel's page handling).
+    void prefault();
     /// Forgets the samples; the memory stays mapped for the next ones.
     void clear() { size_ = 0; }
 

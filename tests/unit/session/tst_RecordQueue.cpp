@@ -155,6 +155,24 @@ private slots:
         QVERIFY(written.count(batch.sampleBlocks.front().data()) == 1);
     }
 
+    // Prepared blocks are the ones the first samples go into, and the ones after a take.
+    void preparedBlocksTakeTheFirstSamples() {
+        RecordQueue queue;
+        QCOMPARE(queue.spareBlocks(), std::size_t{0});
+        queue.prepareBlocks();
+        QCOMPARE(queue.spareBlocks(), RecordQueue::kSpareBlocks);
+        QVERIFY(queue.push(numbered(0)));
+        QCOMPARE(queue.spareBlocks(), RecordQueue::kSpareBlocks - 1);
+        RecordQueue::Batch batch;
+        queue.takeInto(batch);
+        QVERIFY(queue.push(numbered(1)));
+        QCOMPARE(queue.spareBlocks(), RecordQueue::kSpareBlocks - 2);
+        queue.prepareBlocks(); // tops up to the spare count, never beyond
+        QCOMPARE(queue.spareBlocks(), RecordQueue::kSpareBlocks);
+        queue.recycle(batch);
+        QCOMPARE(queue.spareBlocks(), RecordQueue::kSpareBlocks);
+    }
+
     void aClosedQueueRefusesButKeepsWhatItHolds() {
         RecordQueue queue;
         pushRange(queue, 0, 5);
