@@ -41,9 +41,9 @@ ControlSamples readControlSamples(std::istream& in, const std::string& source, C
         }
     }
     if (headerLine.empty()) {
-        reader.failFile("no header line (expected columns e_m,de_m or com_e_m,com_de_m" +
-                        std::string(targets == CsvTargets::Required ? ",correction_rad" : "") +
-                        ")");
+        const std::string target = targets == CsvTargets::Required ? ",correction_rad" : "";
+        reader.failFile("no header line (expected columns e_m,de_m" + target +
+                        " or com_e_m,com_de_m" + target + ")");
     }
     const std::vector<std::string_view> header = splitCells(headerLine, ',');
     const auto need = [&](std::string_view name) {

@@ -1,6 +1,7 @@
 // `zmpctl session info | export | metrics` on session files written by the recorder's writer:
 // the figures against analytic values, the CSV's shape, and the exit codes for bad files.
 #include "session/SessionReader.h"
+#include "session/SessionSchema.h"
 #include "session/SessionWriter.h"
 
 #include "tst_ProgramRun.h"
@@ -173,7 +174,7 @@ private slots:
         QCOMPARE(o.value("samples").toInt(), kSampleRows);
         QCOMPARE(o.value("events").toInt(), kEvents);
         QCOMPARE(o.value("steps").toInt(), 4);
-        QCOMPARE(o.value("schema_version").toInt(), 2);
+        QCOMPARE(o.value("schema_version").toInt(), kSchemaVersion); // as written here
         QCOMPARE(o.value("robot_id").toString(), QStringLiteral("sim-1"));
         QVERIFY(near(o.value("duration_s").toDouble(), (kSampleRows - 1) * 0.01));
         QVERIFY(o.value("metadata").toObject().contains("end_time_utc"));

@@ -71,7 +71,9 @@ private slots:
         const auto row = [](const char* name, const char* text, const char* expected) {
             QTest::newRow(name) << QString::fromUtf8(text) << QString::fromUtf8(expected);
         };
-        row("empty", "", "d.csv: no header line (expected columns e_m,de_m,correction_rad)");
+        row("empty", "",
+            "d.csv: no header line (expected columns e_m,de_m,correction_rad or "
+            "com_e_m,com_de_m,correction_rad)");
         row("no e", "x,de_m,correction_rad\n", "d.csv:1: the header has no column 'e_m'");
         row("no target", "e_m,de_m\n1,2\n",
             "d.csv:1: the header has no target column 'correction_rad' or 'correction_deg'");
