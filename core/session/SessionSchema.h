@@ -14,6 +14,8 @@ namespace zmp::session {
 /// read older ones (kOldestSchemaVersion on) with the tables and columns those had.
 inline constexpr int kSchemaVersion = 3;
 inline constexpr int kOldestSchemaVersion = 1;
+/// The schema that added the CoM's error per sample (com_error_m, delta_com_error_m).
+inline constexpr int kComErrorSchemaVersion = 3;
 
 /// PRAGMA application_id of a session file: "ZMPS" in ASCII. Tells our files from any other
 /// SQLite database at the first read.

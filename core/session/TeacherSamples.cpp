@@ -4,6 +4,7 @@
 #include "control/Sha256.h"
 #include "session/PerformanceIndexes.h"
 #include "session/SessionReader.h"
+#include "session/SessionSchema.h"
 
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -20,7 +21,6 @@ namespace {
 // and its change (recorded from schema 3 on).
 constexpr const char* kPdTeacher = "pd";
 constexpr const char* kComTeacher = "com";
-constexpr int kComErrorSchemaVersion = 3;
 
 // The controller a parameter set's JSON names ("" when it names none).
 std::string controllerIn(const std::string& json) {

@@ -120,7 +120,8 @@ zmp_add_test(tst_session_rerun_cli SOURCES zmpctl/tst_SessionRerunCli.cpp LABEL 
 target_compile_definitions(tst_session_rerun_cli PRIVATE ZMPCTL_PATH="$<TARGET_FILE:zmpctl>")
 add_dependencies(tst_session_rerun_cli zmpctl)
 # zmpctl svr train --from-session on walks recorded under the PD teacher (issue 14).
-zmp_add_test(tst_svr_from_session SOURCES zmpctl/tst_SvrFromSession.cpp LABEL integration TIMEOUT 600)
+zmp_add_test(tst_svr_from_session SOURCES zmpctl/tst_SvrFromSession.cpp LABEL integration TIMEOUT 600
+  LIBS SQLite::SQLite3)
 target_compile_definitions(tst_svr_from_session PRIVATE ZMPCTL_PATH="$<TARGET_FILE:zmpctl>")
 add_dependencies(tst_svr_from_session zmpctl)
 

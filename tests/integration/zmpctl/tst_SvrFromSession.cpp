@@ -16,6 +16,7 @@
 #include <QtTest>
 
 #include <cmath>
+#include <sqlite3.h>
 
 namespace {
 
@@ -251,6 +252,27 @@ private slots:
         QVERIFY2(mixed.err.contains("com.db") && mixed.err.contains("one teacher"),
                  qPrintable(mixed.err));
         QVERIFY(!QFile::exists(path("models/both.svr")));
+
+        // The same walk as a file of schema 2, which kept no CoM error: refused, saying so,
+        // rather than trained on zeros.
+        const QString old = path("walks/com-schema2.db");
+        QVERIFY(QFile::copy(walk, old));
+        sqlite3* db = nullptr;
+        QCOMPARE(sqlite3_open(old.toUtf8().constData(), &db), SQLITE_OK);
+        const int dropped = sqlite3_exec(db,
+                                         "ALTER TABLE samples DROP COLUMN com_error_m; "
+                                         "ALTER TABLE samples DROP COLUMN delta_com_error_m; "
+                                         "PRAGMA user_version = 2",
+                                         nullptr, nullptr, nullptr);
+        sqlite3_close(db);
+        QCOMPARE(dropped, SQLITE_OK);
+        const Run refused =
+            zmpctl({"svr", "train", "--from-session", old, "--output", path("models/schema2.svr")});
+        QCOMPARE(refused.exitCode, 2);
+        QVERIFY2(refused.err.contains("com-schema2.db") && refused.err.contains("schema 2") &&
+                     refused.err.contains("no CoM error"),
+                 qPrintable(refused.err));
+        QVERIFY(!QFile::exists(path("models/schema2.svr")));
     }
 
     void refusesWhatIsNoSession() {
