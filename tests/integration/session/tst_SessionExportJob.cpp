@@ -74,7 +74,7 @@ private slots:
         QSignalSpy done(&job, &SessionExportJob::finished);
         QSignalSpy progress(&job, &SessionExportJob::progressed);
         QVERIFY(job.start({session_, out("all.csv"), session::SampleRange::all()}));
-        QVERIFY(done.wait(60000));
+        QTRY_VERIFY_WITH_TIMEOUT(done.count() > 0, 60000);
         QCOMPARE(done.first().at(1).toULongLong(), 1500ULL);
         const QByteArray csv = contents(out("all.csv"));
         QCOMPARE(csv.count('\n'), 1501); // the header and a line a sample
@@ -94,7 +94,7 @@ private slots:
         SessionExportJob job;
         QSignalSpy done(&job, &SessionExportJob::finished);
         QVERIFY(job.start({session_, out("range.csv"), session::SampleRange::time(2.0, 5.0)}));
-        QVERIFY(done.wait(60000));
+        QTRY_VERIFY_WITH_TIMEOUT(done.count() > 0, 60000);
         QCOMPARE(done.first().at(1).toULongLong(), 301ULL); // 2.00 .. 5.00 s at 100 Hz
         QCOMPARE(contents(out("range.csv")), zmpctlExport({session_, "--from", "2", "--to", "5"}));
     }
@@ -108,7 +108,7 @@ private slots:
         QSignalSpy done(&job, &SessionExportJob::finished);
         const QStringList before = QDir(dir_.path()).entryList(QDir::Files);
         QVERIFY(job.start({session_, out("cancelled.csv"), session::SampleRange::all()}));
-        QVERIFY(cancelled.wait(60000));
+        QTRY_VERIFY_WITH_TIMEOUT(cancelled.count() > 0, 60000);
         QCOMPARE(done.size(), 0);
         QVERIFY(!QFile::exists(out("cancelled.csv")));
         QCOMPARE(QDir(dir_.path()).entryList(QDir::Files), before); // no temporary file either
@@ -126,7 +126,7 @@ private slots:
                 Qt::DirectConnection);
         QSignalSpy cancelled(&job, &SessionExportJob::cancelled);
         QVERIFY(job.start({session_, path, session::SampleRange::all()}));
-        QVERIFY(cancelled.wait(60000));
+        QTRY_VERIFY_WITH_TIMEOUT(cancelled.count() > 0, 60000);
         QCOMPARE(contents(path), QByteArray("the older export\n"));
     }
 
@@ -164,6 +164,10 @@ private slots:
         }
     }
 
+    // The job's signals come from its worker thread, and QSignalSpy counts them there (a direct
+    // connection): a signal emitted before wait() begins is counted but does not end the wait
+    // (unreadableSessionFails timed out so once under asan with both cores busy). So the tests
+    // wait for the count.
     void unreadableSessionFails() {
         const QString bad = out("not-a-session.db");
         {
@@ -174,7 +178,7 @@ private slots:
         SessionExportJob job;
         QSignalSpy failed(&job, &SessionExportJob::failed);
         QVERIFY(job.start({bad, out("bad.csv"), session::SampleRange::all()}));
-        QVERIFY(failed.wait(60000));
+        QTRY_VERIFY_WITH_TIMEOUT(failed.count() > 0, 60000);
         QVERIFY2(failed.first().at(1).toString().contains("not-a-session.db"),
                  qPrintable(failed.first().at(1).toString()));
         QVERIFY(!QFile::exists(out("bad.csv")));
@@ -185,7 +189,7 @@ private slots:
         QSignalSpy failed(&job, &SessionExportJob::failed);
         const QString path = out("no-such-folder/x.csv");
         QVERIFY(job.start({session_, path, session::SampleRange::all()}));
-        QVERIFY(failed.wait(60000));
+        QTRY_VERIFY_WITH_TIMEOUT(failed.count() > 0, 60000);
         QVERIFY2(failed.first().at(1).toString().contains("no-such-folder"),
                  qPrintable(failed.first().at(1).toString()));
     }
@@ -214,7 +218,7 @@ private slots:
         QVERIFY(!job.start({session_, out("second.csv"), session::SampleRange::all()}, &why));
         QVERIFY2(why.contains("under way"), qPrintable(why));
         release.release();
-        QVERIFY(done.wait(60000));
+        QTRY_VERIFY_WITH_TIMEOUT(done.count() > 0, 60000);
         QVERIFY(!QFile::exists(out("second.csv")));
     }
 };
